@@ -1,0 +1,105 @@
+// The computational domains of permeate and their meshes.
+//
+// membrane pore: the channel [0,L]x[0,H] of Ishigami et al. 2013 (Fig. 2)
+//   with a membrane x0 <= x <= x1 across it, pierced by a straight slit pore
+//   y0 <= y <= y1. The fluid region is the channel minus the solid
+//   {x0 <= x <= x1, y <= y0 or y >= y1}.
+// channel: the plain channel [0,L]x[0,H] (Poiseuille flow, manufactured
+//   solutions).
+// cylinder in channel: the DFG benchmark (Schaefer & Turek 1996), built by
+//   GridGenerator::channel_with_cylinder with a polar manifold on the
+//   cylinder, so that a higher-order mapping follows the curved boundary.
+//
+// All coordinates handed to the solver are non-dimensional (divided by the
+// reference length, see core/scaling.h).
+#pragma once
+
+#include <permeate/core/parameters.h>
+#include <permeate/core/scaling.h>
+
+#include <deal.II/base/point.h>
+#include <deal.II/base/types.h>
+
+#include <array>
+#include <vector>
+
+namespace dealii
+{
+  namespace parallel
+  {
+    namespace distributed
+    {
+      template <int dim, int spacedim>
+      class Triangulation;
+    }
+  } // namespace parallel
+} // namespace dealii
+
+namespace permeate
+{
+  /// Boundary ids of all permeate meshes.
+  namespace BoundaryIds
+  {
+    constexpr dealii::types::boundary_id inlet          = 1;
+    constexpr dealii::types::boundary_id outlet         = 2;
+    constexpr dealii::types::boundary_id lateral_bottom = 3;
+    constexpr dealii::types::boundary_id lateral_top    = 4;
+    constexpr dealii::types::boundary_id membrane       = 5;
+    constexpr dealii::types::boundary_id obstacle       = 6;
+  } // namespace BoundaryIds
+
+  template <int dim>
+  class Domain
+  {
+  public:
+    explicit Domain(const Parameters &prm);
+
+    /// Scales of the non-dimensional problem chosen for this geometry.
+    const Scaling &
+    scaling() const
+    {
+      return scales;
+    }
+
+    /// Coarse mesh, boundary ids, manifolds, periodicity.
+    void
+    create_coarse_mesh(
+      dealii::parallel::distributed::Triangulation<dim, dim> &tria) const;
+
+    /// Global refinements, then the pore, corner and obstacle refinements
+    /// the parameters ask for.
+    void
+    refine_initial(dealii::parallel::distributed::Triangulation<dim, dim> &tria,
+                   unsigned int global_refinements) const;
+
+    GeometryType
+    type() const
+    {
+      return prm.geometry_type;
+    }
+
+    // Non-dimensional geometry.
+    double length, height;
+    /// membrane pore: membrane faces x0 (pore inlet plane), x1 (outlet
+    /// plane); pore walls y0 (lower), y1 (upper).
+    double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+    /// cylinder in channel: centre and diameter.
+    dealii::Point<dim> obstacle_centre;
+    double             obstacle_diameter = 0;
+
+    /// The four re-entrant corners of the pore (membrane pore only):
+    /// lower inlet, upper inlet, lower outlet, upper outlet.
+    std::array<dealii::Point<dim>, 4>
+    pore_corners() const;
+
+    /// The probe points of tmp_corner: the lower inlet and lower outlet
+    /// corner moved by delta (non-dimensional) into the fluid along the
+    /// bisector of the 270-degree fluid angle.
+    std::array<dealii::Point<dim>, 2>
+    corner_probe_points(double delta) const;
+
+  private:
+    const Parameters &prm;
+    Scaling           scales;
+  };
+} // namespace permeate

@@ -1,0 +1,73 @@
+// The quantities permeate reports about a flow, in SI units.
+//
+// membrane pore (Ishigami et al. 2013 define the TMP as the pressure at the
+// lower corner of the pore inlet minus that at the lower corner of the pore
+// outlet):
+//   tmp_corner  p(c_in + delta b_in) - p(c_out + delta b_out) [Pa]: the
+//               corners moved by the probe distance delta along the
+//               bisectors b of the fluid's 270-degree angles. At the corner
+//               itself the Stokes pressure is singular (p ~ r^-0.4555, with
+//               opposite signs on the two walls), so its vertex value has no
+//               mesh limit; at fixed delta the probe value converges.
+//   tmp_vertex  the same at the corner vertices themselves [Pa] (reported
+//               to show its mesh dependence; not a converging quantity)
+//   tmp_plane   mean p over the pore inlet plane minus mean p over the
+//               pore outlet plane [Pa]
+//   dp_total    mean p over the inlet minus mean p over the outlet [Pa]
+//   flux        flow rate through the pore inlet plane per unit depth [m^2/s]
+// cylinder in channel (DFG, Schaefer & Turek 1996):
+//   drag, lift  force of the fluid on the cylinder per unit depth [N/m]
+//   drag_coefficient, lift_coefficient  C = 2 F / (rho U^2 D)
+//   dp_probe    p(0.15, 0.2) - p(0.25, 0.2) [Pa]
+//   dp_total
+// channel: dp_total, flux (through the outlet).
+// Manufactured solutions add velocity_l2_error, pressure_l2_error,
+// velocity_h1_error (non-dimensional).
+#pragma once
+
+#include <permeate/fluid/navier_stokes.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace permeate
+{
+  using NamedValues = std::vector<std::pair<std::string, double>>;
+
+  template <int dim>
+  class FlowDiagnostics
+  {
+  public:
+    FlowDiagnostics(const Parameters &               prm,
+                    const Domain<dim> &              domain,
+                    const NavierStokesSolver<dim> &solver);
+
+    /// Names of the quantities, in the order evaluate() returns them.
+    std::vector<std::string>
+    names() const;
+
+    /// Evaluate all quantities for the current solution.
+    NamedValues
+    evaluate() const;
+
+    /// The pressure at a point (non-dimensional coordinates), in Pa; NaN if
+    /// the point is outside the mesh. Collective.
+    double
+    pressure_at(const dealii::Point<dim> &p) const;
+
+    /// Mean pressure [Pa] and normal flux [m^2/s] over the interior plane
+    /// x = x_plane, a < y < b (faces of the mesh). Collective.
+    std::pair<double, double>
+    plane_mean_pressure_and_flux(double x_plane, double a, double b) const;
+
+    /// Mean pressure [Pa] and outward flux [m^2/s] over a boundary.
+    std::pair<double, double>
+    boundary_mean_pressure_and_flux(dealii::types::boundary_id id) const;
+
+  private:
+    const Parameters &             prm;
+    const Domain<dim> &            domain;
+    const NavierStokesSolver<dim> &solver;
+  };
+} // namespace permeate

@@ -1,0 +1,16 @@
+# The deal.II-based library of permeate and the thin `permeate` program.
+add_library(permeate_lib STATIC
+  core/parameters.cc
+  core/simulation.cc
+  geometry/domain.cc
+  fluid/manufactured_solution.cc
+  fluid/navier_stokes.cc
+  postprocess/flow_diagnostics.cc
+  io/output.cc
+)
+target_include_directories(permeate_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
+deal_ii_setup_target(permeate_lib)
+
+add_executable(permeate main.cc)
+target_link_libraries(permeate permeate_lib)
+deal_ii_setup_target(permeate)

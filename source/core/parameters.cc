@@ -1,0 +1,697 @@
+// Declaration, parsing and validation of the scene parameters (SI units).
+#include <permeate/core/parameters.h>
+
+#include <deal.II/base/utilities.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace permeate
+{
+  using dealii::ParameterHandler;
+  using dealii::Patterns::Anything;
+  using dealii::Patterns::Bool;
+  using dealii::Patterns::Double;
+  using dealii::Patterns::Integer;
+  using dealii::Patterns::Map;
+  using dealii::Patterns::Selection;
+
+  namespace
+  {
+    [[noreturn]] void
+    fail(const std::string &entry, const std::string &what)
+    {
+      throw InputError("invalid value of `" + entry + "': " + what);
+    }
+  } // namespace
+
+  std::string
+  to_string(ConvectionTreatment c)
+  {
+    switch (c)
+      {
+        case ConvectionTreatment::implicit:
+          return "implicit";
+        case ConvectionTreatment::semi_implicit:
+          return "semi-implicit";
+        case ConvectionTreatment::explicit_:
+          return "explicit";
+        case ConvectionTreatment::off:
+          return "off";
+      }
+    return "?";
+  }
+
+  std::string
+  to_string(GeometryType g)
+  {
+    switch (g)
+      {
+        case GeometryType::membrane_pore:
+          return "membrane pore";
+        case GeometryType::channel:
+          return "channel";
+        case GeometryType::cylinder_in_channel:
+          return "cylinder in channel";
+      }
+    return "?";
+  }
+
+  std::string
+  to_string(RunMode m)
+  {
+    switch (m)
+      {
+        case RunMode::steady:
+          return "steady";
+        case RunMode::unsteady:
+          return "unsteady";
+        case RunMode::convergence_study:
+          return "convergence study";
+      }
+    return "?";
+  }
+
+  void
+  Parameters::declare(ParameterHandler &prm)
+  {
+    prm.declare_entry("Dimension",
+                      "2",
+                      Integer(2, 3),
+                      "Space dimension of the scene. Allowed: 2 (3 is "
+                      "reserved for the 3D extension and refused for now).");
+
+    prm.enter_subsection("Simulation control");
+    {
+      prm.declare_entry("Run mode",
+                        "steady",
+                        Selection("steady|unsteady|convergence study"),
+                        "steady: one steady (Newton) solve of the flow. "
+                        "unsteady: time stepping from the initial condition "
+                        "to the end time. convergence study: the steady "
+                        "problem (or the unsteady one, when the study varies "
+                        "the time step) at successive resolutions, written "
+                        "to convergence.csv with DOFs and wall time.");
+      prm.declare_entry("Output directory",
+                        "output",
+                        Anything(),
+                        "Directory for time_series.csv, fields and "
+                        "run_summary.txt. Created at start (after all input "
+                        "is checked).");
+      prm.declare_entry("Progress",
+                        "auto",
+                        Selection("auto|on|off"),
+                        "Progress line (step, simulated time, ETA) on the "
+                        "terminal. auto: only when standard output is a "
+                        "terminal.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Physical properties");
+    {
+      prm.declare_entry("Fluid density",
+                        "1000",
+                        Double(0),
+                        "Fluid density rho [kg/m^3], > 0. Water: 1000.");
+      prm.declare_entry("Kinematic viscosity",
+                        "1e-6",
+                        Double(0),
+                        "Kinematic viscosity nu [m^2/s], > 0. Water at "
+                        "20 C: 1e-6.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Geometry");
+    {
+      prm.declare_entry(
+        "Type",
+        "membrane pore",
+        Selection("membrane pore|channel|cylinder in channel"),
+        "membrane pore: channel [0,L]x[0,H] with a membrane of a given "
+        "thickness across it, pierced by a straight slit pore (Ishigami "
+        "et al. 2013, Fig. 2). channel: plain channel [0,L]x[0,H]. "
+        "cylinder in channel: the DFG benchmark geometry of Schaefer & "
+        "Turek 1996 ([0,2.2]x[0,0.41] m, cylinder of radius 0.05 m at "
+        "(0.2,0.2)); Length and Height are ignored.");
+      prm.declare_entry("Length",
+                        "21e-6",
+                        Double(0),
+                        "Streamwise length L of the domain [m], > 0. Paper: "
+                        "21 d = 21 um.");
+      prm.declare_entry("Height",
+                        "6e-6",
+                        Double(0),
+                        "Lateral height H of the domain [m], > 0. Paper: "
+                        "6 d = 6 um.");
+      prm.declare_entry("Lateral boundary",
+                        "slip",
+                        Selection("slip|no-slip|periodic"),
+                        "Condition on the lateral sides y = 0 and y = H: "
+                        "slip (symmetry: no normal flow, no shear stress), "
+                        "no-slip (walls), or periodic (a membrane of many "
+                        "pores).");
+      prm.declare_entry("Reference length",
+                        "0",
+                        Double(0),
+                        "Length scale [m] of the internal non-dimensional "
+                        "problem; >= 0. 0 chooses it from the geometry (pore "
+                        "scene: 1 um, channel: the height, DFG: 1 m).");
+      prm.enter_subsection("Membrane");
+      {
+        prm.declare_entry("Position",
+                          "10.5e-6",
+                          Double(),
+                          "Streamwise position of the membrane's centre "
+                          "plane [m]; the membrane must lie inside (0, L). "
+                          "Paper: the middle of the domain.");
+        prm.declare_entry("Thickness",
+                          "10e-6",
+                          Double(0),
+                          "Membrane thickness [m], > 0. Paper: 10 um.");
+        prm.declare_entry("Pore width",
+                          "2e-6",
+                          Double(0),
+                          "Width D of the slit pore [m], > 0 and the pore "
+                          "must fit inside (0, H). Paper: 2, 3, 5 um.");
+        prm.declare_entry("Pore centre",
+                          "3e-6",
+                          Double(),
+                          "Lateral position of the pore's centre line [m]. "
+                          "Paper: H/2.");
+      }
+      prm.leave_subsection();
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Mesh");
+    {
+      prm.declare_entry("Coarse cell size",
+                        "0",
+                        Double(0),
+                        "Target edge length [m] of the coarse mesh before "
+                        "refinement; >= 0. 0: automatic (half the pore "
+                        "width; a quarter of the height for a channel).");
+      prm.declare_entry("Global refinements",
+                        "2",
+                        Integer(0, 12),
+                        "Uniform refinements of the coarse mesh, 0..12.");
+      prm.declare_entry("Corner refinements",
+                        "3",
+                        Integer(0, 20),
+                        "Graded refinements toward the four pore corners, "
+                        "0..20: refinement i refines the cells within "
+                        "radius R/2^i of a corner.");
+      prm.declare_entry("Corner refinement radius",
+                        "1e-6",
+                        Double(0),
+                        "Radius R [m] of the outermost corner-refinement "
+                        "disk, > 0.");
+      prm.declare_entry("Pore refinements",
+                        "1",
+                        Integer(0, 10),
+                        "Extra uniform refinements, 0..10, of the cells in "
+                        "the pore and within the margin of its inlet and "
+                        "outlet planes.");
+      prm.declare_entry("Pore refinement margin",
+                        "1e-6",
+                        Double(0),
+                        "Distance [m] upstream of the pore inlet and "
+                        "downstream of its outlet included in the pore "
+                        "refinement, >= 0.");
+      prm.declare_entry("Obstacle refinements",
+                        "0",
+                        Integer(0, 10),
+                        "Cylinder scene: extra refinements, 0..10, of the "
+                        "cells within one diameter of the cylinder.");
+      prm.enter_subsection("Adaptive refinement");
+      {
+        prm.declare_entry("Cycles",
+                          "0",
+                          Integer(0, 20),
+                          "Steady runs: solve-estimate-refine cycles with "
+                          "the Kelly error indicator of the velocity, "
+                          "0..20. 0 switches adaptivity off.");
+        prm.declare_entry("Refine fraction",
+                          "0.3",
+                          Double(0, 1),
+                          "Fraction of cells refined per cycle, in [0,1].");
+        prm.declare_entry("Coarsen fraction",
+                          "0.0",
+                          Double(0, 1),
+                          "Fraction of cells coarsened per cycle, in [0,1].");
+        prm.declare_entry("Maximum cells",
+                          "400000",
+                          Integer(1),
+                          "Adaptive refinement stops growing the mesh "
+                          "beyond this number of cells, >= 1.");
+      }
+      prm.leave_subsection();
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Inflow");
+    {
+      prm.declare_entry("Profile",
+                        "uniform",
+                        Selection("uniform|parabolic"),
+                        "Velocity profile at the inlet x = 0: uniform "
+                        "(constant flux, the paper's condition) or "
+                        "parabolic with the given mean.");
+      prm.declare_entry("Mean velocity",
+                        "1.0",
+                        Double(0),
+                        "Mean inflow velocity U [m/s], > 0. Paper: Re = U "
+                        "d / nu = 1 with d = 1 um: 1 m/s. DFG 2D-1: 0.2 "
+                        "(U_max = 0.3).");
+      prm.declare_entry("Time dependence",
+                        "constant",
+                        Selection("constant|sine"),
+                        "constant, or sine: U(t) = U sin(2 pi t / period) "
+                        "(DFG 2D-3: period 16 s, U = 1.0 for U_max = 1.5).");
+      prm.declare_entry("Period",
+                        "16",
+                        Double(0),
+                        "Period [s] of the sine inflow, > 0.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Fluid solver");
+    {
+      prm.declare_entry("Pressure degree",
+                        "1",
+                        Integer(1, 4),
+                        "k of the Taylor-Hood pair Q(k+1)/Q(k), 1..4.");
+      prm.declare_entry("Mapping degree",
+                        "0",
+                        Integer(0, 6),
+                        "Polynomial degree of the geometry mapping (curved "
+                        "boundaries), 0..6. 0: the velocity degree k+1.");
+      prm.declare_entry(
+        "Convection",
+        "implicit",
+        Selection("implicit|semi-implicit|explicit|off"),
+        "Treatment of the convection term u.grad(u): implicit (Newton), "
+        "semi-implicit (Oseen, extrapolated convecting velocity; one "
+        "linear solve per step), explicit (extrapolated, on the right-hand "
+        "side; constant operator, factorised once), off (Stokes; constant "
+        "operator). Steady runs accept implicit or off.");
+      prm.declare_entry("Grad-div stabilization",
+                        "0",
+                        Double(0),
+                        "gamma >= 0 of the consistent term gamma "
+                        "(div u, div v), relative to the non-dimensional "
+                        "viscosity scale (gamma = 1: as strong as the "
+                        "viscous term at Re = 1).");
+      prm.declare_entry("Linear solver",
+                        "direct",
+                        Selection("direct|iterative"),
+                        "direct: sparse LU (MUMPS through Trilinos "
+                        "Amesos), distributed. iterative: FGMRES with a "
+                        "block-triangular preconditioner (AMG on the "
+                        "velocity block, pressure mass matrix for the Schur "
+                        "complement).");
+      prm.declare_entry("Direct solver package",
+                        "Amesos_Mumps",
+                        Selection("Amesos_Mumps|Amesos_Klu"),
+                        "Amesos package of the direct solver.");
+      prm.declare_entry("Linear tolerance",
+                        "1e-10",
+                        Double(1e-16, 1),
+                        "Iterative solver: relative residual reduction, in "
+                        "[1e-16, 1].");
+      prm.declare_entry("Linear max iterations",
+                        "1000",
+                        Integer(1),
+                        "Iterative solver: maximum iterations, >= 1.");
+      prm.declare_entry("Nonlinear tolerance",
+                        "1e-10",
+                        Double(1e-16, 1),
+                        "Newton: stop when the l2 norm of the "
+                        "non-dimensional residual falls below this, in "
+                        "[1e-16, 1].");
+      prm.declare_entry("Nonlinear max iterations",
+                        "25",
+                        Integer(1),
+                        "Newton: maximum iterations per solve, >= 1; "
+                        "exceeding them stops the run with an error.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Time stepping");
+    {
+      prm.declare_entry("Scheme",
+                        "BDF2",
+                        Selection("BDF1|BDF2"),
+                        "Backward differentiation formula of order 1 "
+                        "(implicit Euler) or 2 (started with one BDF1 "
+                        "step).");
+      prm.declare_entry("Time step",
+                        "1.88e-8",
+                        Double(0),
+                        "Time step [s], > 0. Paper: 1.88e-8 s.");
+      prm.declare_entry("End time",
+                        "1e-6",
+                        Double(0),
+                        "End of the simulated interval [s], > 0.");
+      prm.declare_entry("Initial condition",
+                        "steady",
+                        Selection("steady|rest"),
+                        "steady: the steady flow at t = 0 (the paper's "
+                        "initial condition); rest: u = 0.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Output");
+    {
+      prm.declare_entry("Time series interval",
+                        "1",
+                        Integer(1),
+                        "Write a row of time_series.csv every this many "
+                        "time steps, >= 1.");
+      prm.declare_entry("Field interval",
+                        "0",
+                        Integer(0),
+                        "Write velocity and pressure fields every this many "
+                        "time steps; 0: only the initial and final state "
+                        "(steady runs: the solution).");
+      prm.declare_entry("Field format",
+                        "vtu",
+                        Selection("vtu|hdf5|none"),
+                        "vtu: PVTU + PVD (ParaView); hdf5: HDF5 + XDMF; "
+                        "none.");
+      prm.declare_entry("Corner probe distance",
+                        "7.5e-8",
+                        Double(0),
+                        "delta [m] > 0: tmp_corner is p(inlet corner + "
+                        "delta along its bisector) - p(outlet corner + "
+                        "delta along its bisector), at the lower pore "
+                        "corners. Default: the paper's grid spacing 21 "
+                        "um / 280.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Convergence study");
+    {
+      prm.declare_entry("Parameter",
+                        "refinement",
+                        Selection("refinement|degree|time step"),
+                        "What varies between levels: refinement (global "
+                        "refinements = level), degree (pressure degree k = "
+                        "level), time step (time step / 2^level, unsteady "
+                        "runs).");
+      prm.declare_entry("First level",
+                        "0",
+                        Integer(0, 12),
+                        "First level of the study, 0..12.");
+      prm.declare_entry("Last level",
+                        "3",
+                        Integer(0, 12),
+                        "Last level of the study, >= First level.");
+      prm.declare_entry("Reference values",
+                        "",
+                        Map(Anything(), Double()),
+                        "Reference values of reported quantities, as "
+                        "name:value pairs (e.g. drag_coefficient:5.5795). "
+                        "A quantity without a reference is compared with "
+                        "the finest level.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Manufactured solution");
+    {
+      prm.declare_entry(
+        "Name",
+        "none",
+        Selection("none|stokes trig|navier-stokes trig|unsteady quadratic"),
+        "An exact solution on the channel that replaces the inflow and "
+        "wall data and adds the body force that makes it a solution; "
+        "errors against it are reported. stokes trig / navier-stokes "
+        "trig: u = (pi sin(pi x) cos(pi y), -pi cos(pi x) sin(pi y)), "
+        "p = cos(pi x) sin(pi y). unsteady quadratic: u = cos(t) (y^2, "
+        "x^2), p = cos(t)(x + y), in the finite element space, so only "
+        "the time error remains. Coordinates and time are "
+        "non-dimensional (reference length and velocity 1 m, 1 m/s).");
+    }
+    prm.leave_subsection();
+  }
+
+  void
+  Parameters::parse(ParameterHandler &prm)
+  {
+    dimension = prm.get_integer("Dimension");
+
+    prm.enter_subsection("Simulation control");
+    {
+      const std::string m = prm.get("Run mode");
+      run_mode            = m == "steady"   ? RunMode::steady :
+                            m == "unsteady" ? RunMode::unsteady :
+                                              RunMode::convergence_study;
+      output_directory    = prm.get("Output directory");
+      progress            = prm.get("Progress");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Physical properties");
+    fluid_density       = prm.get_double("Fluid density");
+    kinematic_viscosity = prm.get_double("Kinematic viscosity");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Geometry");
+    {
+      const std::string t = prm.get("Type");
+      geometry_type       = t == "membrane pore" ? GeometryType::membrane_pore :
+                            t == "channel"       ? GeometryType::channel :
+                                           GeometryType::cylinder_in_channel;
+      length              = prm.get_double("Length");
+      height              = prm.get_double("Height");
+      const std::string l = prm.get("Lateral boundary");
+      lateral_boundary    = l == "slip"    ? LateralBoundary::slip :
+                            l == "no-slip" ? LateralBoundary::no_slip :
+                                             LateralBoundary::periodic;
+      reference_length    = prm.get_double("Reference length");
+      prm.enter_subsection("Membrane");
+      membrane_position  = prm.get_double("Position");
+      membrane_thickness = prm.get_double("Thickness");
+      pore_width         = prm.get_double("Pore width");
+      pore_centre        = prm.get_double("Pore centre");
+      prm.leave_subsection();
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Mesh");
+    {
+      coarse_cell_size         = prm.get_double("Coarse cell size");
+      global_refinements       = prm.get_integer("Global refinements");
+      corner_refinements       = prm.get_integer("Corner refinements");
+      corner_refinement_radius = prm.get_double("Corner refinement radius");
+      pore_refinements         = prm.get_integer("Pore refinements");
+      pore_refinement_margin   = prm.get_double("Pore refinement margin");
+      obstacle_refinements     = prm.get_integer("Obstacle refinements");
+      prm.enter_subsection("Adaptive refinement");
+      adaptive_cycles           = prm.get_integer("Cycles");
+      adaptive_refine_fraction  = prm.get_double("Refine fraction");
+      adaptive_coarsen_fraction = prm.get_double("Coarsen fraction");
+      adaptive_max_cells        = prm.get_integer("Maximum cells");
+      prm.leave_subsection();
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Inflow");
+    inflow_profile = prm.get("Profile") == "uniform" ? InflowProfile::uniform :
+                                                       InflowProfile::parabolic;
+    mean_inflow_velocity   = prm.get_double("Mean velocity");
+    inflow_time_dependence = prm.get("Time dependence");
+    inflow_period          = prm.get_double("Period");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Fluid solver");
+    {
+      pressure_degree     = prm.get_integer("Pressure degree");
+      mapping_degree      = prm.get_integer("Mapping degree");
+      const std::string c = prm.get("Convection");
+      convection          = c == "implicit"      ? ConvectionTreatment::implicit :
+                            c == "semi-implicit" ? ConvectionTreatment::semi_implicit :
+                            c == "explicit"      ? ConvectionTreatment::explicit_ :
+                                                   ConvectionTreatment::off;
+      grad_div            = prm.get_double("Grad-div stabilization");
+      linear_solver = prm.get("Linear solver") == "direct" ?
+                        LinearSolverType::direct :
+                        LinearSolverType::iterative;
+      direct_solver_package    = prm.get("Direct solver package");
+      linear_tolerance         = prm.get_double("Linear tolerance");
+      linear_max_iterations    = prm.get_integer("Linear max iterations");
+      nonlinear_tolerance      = prm.get_double("Nonlinear tolerance");
+      nonlinear_max_iterations = prm.get_integer("Nonlinear max iterations");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Time stepping");
+    bdf_order               = prm.get("Scheme") == "BDF1" ? 1 : 2;
+    time_step               = prm.get_double("Time step");
+    end_time                = prm.get_double("End time");
+    start_from_steady_state = prm.get("Initial condition") == "steady";
+    prm.leave_subsection();
+
+    prm.enter_subsection("Output");
+    time_series_interval  = prm.get_integer("Time series interval");
+    field_interval        = prm.get_integer("Field interval");
+    field_format          = prm.get("Field format");
+    corner_probe_distance = prm.get_double("Corner probe distance");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Convergence study");
+    {
+      const std::string p   = prm.get("Parameter");
+      convergence_parameter = p == "refinement" ?
+                                ConvergenceParameter::refinement :
+                              p == "degree" ? ConvergenceParameter::degree :
+                                              ConvergenceParameter::time_step;
+      convergence_first     = prm.get_integer("First level");
+      convergence_last      = prm.get_integer("Last level");
+      reference_values.clear();
+      const std::string refs = prm.get("Reference values");
+      for (const auto &pair : dealii::Utilities::split_string_list(refs, ','))
+        {
+          const auto kv = dealii::Utilities::split_string_list(pair, ':');
+          if (kv.size() == 2)
+            reference_values[kv[0]] = dealii::Utilities::string_to_double(kv[1]);
+        }
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Manufactured solution");
+    manufactured_solution = prm.get("Name");
+    prm.leave_subsection();
+
+    validate();
+  }
+
+  void
+  Parameters::validate() const
+  {
+    if (dimension != 2)
+      fail("Dimension",
+           "only 2 is available in this version (3D is planned); got " +
+             std::to_string(dimension));
+
+    if (!(fluid_density > 0))
+      fail("Physical properties/Fluid density", "must be > 0 kg/m^3");
+    if (!(kinematic_viscosity > 0))
+      fail("Physical properties/Kinematic viscosity", "must be > 0 m^2/s");
+    if (!(mean_inflow_velocity > 0))
+      fail("Inflow/Mean velocity", "must be > 0 m/s");
+
+    if (geometry_type != GeometryType::cylinder_in_channel)
+      {
+        if (!(length > 0))
+          fail("Geometry/Length", "must be > 0 m");
+        if (!(height > 0))
+          fail("Geometry/Height", "must be > 0 m");
+      }
+
+    if (has_membrane())
+      {
+        const double x0 = membrane_position - membrane_thickness / 2;
+        const double x1 = membrane_position + membrane_thickness / 2;
+        if (!(membrane_thickness > 0))
+          fail("Geometry/Membrane/Thickness", "must be > 0 m");
+        if (!(x0 > 0 && x1 < length))
+          {
+            std::ostringstream s;
+            s << "the membrane [" << x0 << ", " << x1
+              << "] m (Position -+ Thickness/2) must lie strictly inside the "
+                 "domain (0, Length = "
+              << length << ") m";
+            fail("Geometry/Membrane/Position", s.str());
+          }
+        if (!(pore_width > 0))
+          fail("Geometry/Membrane/Pore width", "must be > 0 m");
+        if (!(pore_width < height))
+          {
+            std::ostringstream s;
+            s << "the pore (" << pore_width
+              << " m) must be narrower than the channel (Geometry/Height = "
+              << height << " m)";
+            fail("Geometry/Membrane/Pore width", s.str());
+          }
+        const double y0 = pore_centre - pore_width / 2;
+        const double y1 = pore_centre + pore_width / 2;
+        if (!(y0 > 0 && y1 < height))
+          {
+            std::ostringstream s;
+            s << "the pore [" << y0 << ", " << y1
+              << "] m (Pore centre -+ Pore width/2) must lie strictly inside "
+                 "(0, Height = "
+              << height << ") m";
+            fail("Geometry/Membrane/Pore centre", s.str());
+          }
+        if (!(corner_probe_distance < 0.5 * std::min(pore_width, x0)))
+          fail("Output/Corner probe distance",
+               "must be > 0 and below half the pore width and the membrane's "
+               "distance from the inlet");
+      }
+
+    if (geometry_type == GeometryType::cylinder_in_channel &&
+        lateral_boundary != LateralBoundary::no_slip)
+      fail("Geometry/Lateral boundary",
+           "the cylinder-in-channel (DFG) scene has channel walls: use "
+           "no-slip");
+
+    if (coarse_cell_size > 0 && geometry_type != GeometryType::cylinder_in_channel)
+      {
+        const double n = std::max(length, height) / coarse_cell_size;
+        if (n > 4000)
+          fail("Mesh/Coarse cell size",
+               "gives more than 4000 coarse cells along the domain; use a "
+               "larger value and Global refinements");
+      }
+
+    if (run_mode == RunMode::steady &&
+        !(convection == ConvectionTreatment::implicit ||
+          convection == ConvectionTreatment::off))
+      fail("Fluid solver/Convection",
+           "a steady run needs implicit (Newton) or off (Stokes); " +
+             to_string(convection) + " is a time-stepping choice");
+
+    if (run_mode == RunMode::unsteady || (run_mode == RunMode::convergence_study &&
+                                          convergence_parameter ==
+                                            ConvergenceParameter::time_step))
+      {
+        if (!(time_step > 0))
+          fail("Time stepping/Time step", "must be > 0 s");
+        if (!(end_time >= time_step))
+          fail("Time stepping/End time", "must be >= the time step");
+        if (end_time / time_step > 1e8)
+          fail("Time stepping/End time",
+               "more than 1e8 time steps; raise the time step");
+      }
+
+    if (convergence_last < convergence_first)
+      fail("Convergence study/Last level", "must be >= First level");
+    if (run_mode == RunMode::convergence_study &&
+        convergence_parameter == ConvergenceParameter::degree &&
+        (convergence_first < 1 || convergence_last > 4))
+      fail("Convergence study/First level",
+           "a degree study needs levels (pressure degrees) in 1..4");
+
+    if (manufactured_solution != "none")
+      {
+        if (geometry_type != GeometryType::channel)
+          fail("Manufactured solution/Name",
+               "manufactured solutions are defined on the channel geometry "
+               "(Geometry/Type = channel)");
+        if (lateral_boundary == LateralBoundary::periodic)
+          fail("Geometry/Lateral boundary",
+               "manufactured solutions need slip or no-slip lateral sides "
+               "(their exact values are imposed there)");
+        if (manufactured_solution == "stokes trig" &&
+            convection != ConvectionTreatment::off)
+          fail("Fluid solver/Convection",
+               "the `stokes trig' solution needs Convection = off");
+        if (manufactured_solution == "navier-stokes trig" &&
+            convection == ConvectionTreatment::off)
+          fail("Fluid solver/Convection",
+               "the `navier-stokes trig' solution needs convection on");
+      }
+  }
+} // namespace permeate

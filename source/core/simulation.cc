@@ -1,0 +1,417 @@
+// The run modes; see include/permeate/core/simulation.h.
+#include <permeate/core/simulation.h>
+#include <permeate/fluid/navier_stokes.h>
+#include <permeate/io/output.h>
+#include <permeate/postprocess/flow_diagnostics.h>
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/convergence_table.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/base/utilities.h>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace permeate
+{
+  using namespace dealii;
+
+  namespace
+  {
+    /// One line on the terminal, rewritten in place: step, simulated time,
+    /// estimated wall time to the end. Silent unless asked for, or `auto'
+    /// and standard output is a terminal.
+    class ProgressLine
+    {
+    public:
+      ProgressLine(const std::string &mode, const bool root)
+        : enabled(root && (mode == "on" || (mode == "auto" && isatty(1))))
+        , start(std::chrono::steady_clock::now())
+        , last(start)
+      {}
+
+      void
+      update(const unsigned int step,
+             const unsigned int n_steps,
+             const double       time_si)
+      {
+        if (!enabled)
+          return;
+        const auto now = std::chrono::steady_clock::now();
+        if (step != n_steps &&
+            std::chrono::duration<double>(now - last).count() < 0.5)
+          return;
+        last = now;
+        const double elapsed =
+          std::chrono::duration<double>(now - start).count();
+        const double eta = elapsed / step * (n_steps - step);
+        std::cout << "\r  step " << step << "/" << n_steps << "  t = "
+                  << std::setprecision(4) << std::scientific << time_si
+                  << " s  ETA " << std::fixed << std::setprecision(0) << eta
+                  << " s   " << std::defaultfloat << std::flush;
+        if (step == n_steps)
+          std::cout << std::endl;
+      }
+
+    private:
+      bool                                  enabled;
+      std::chrono::steady_clock::time_point start, last;
+    };
+
+    std::vector<double>
+    values_of(const NamedValues &v)
+    {
+      std::vector<double> r;
+      for (const auto &p : v)
+        r.push_back(p.second);
+      return r;
+    }
+
+    /// The state of one run: mesh, solver, diagnostics, outputs.
+    template <int dim>
+    class FlowRun
+    {
+    public:
+      FlowRun(const Parameters &prm, MPI_Comm comm, TimerOutput &timer,
+              ConditionalOStream &pcout)
+        : prm(prm)
+        , comm(comm)
+        , pcout(pcout)
+        , domain(prm)
+        , solver(prm, domain, comm, timer, pcout)
+        , diagnostics(prm, domain, solver)
+      {
+        solver.setup(prm.global_refinements);
+      }
+
+      /// Steady solve, with adaptive refinement cycles if asked for.
+      void
+      solve_steady()
+      {
+        for (unsigned int cycle = 0; cycle <= prm.adaptive_cycles; ++cycle)
+          {
+            if (cycle > 0)
+              solver.refine_adaptively();
+            const unsigned int it = solver.solve_steady();
+            pcout << "  steady solve" << (prm.adaptive_cycles ? " (cycle " + std::to_string(cycle) + ")" : std::string())
+                  << ": " << solver.description() << ", " << it
+                  << " Newton iterations" << std::endl;
+          }
+      }
+
+      /// Time stepping to the end time; calls @p on_step after each step.
+      template <typename OnStart, typename OnStep>
+      void
+      run_unsteady(const double dt_si, OnStart on_start, OnStep on_step)
+      {
+        const Scaling &sc = domain.scaling();
+        if (prm.start_from_steady_state)
+          solve_steady();
+        solver.start_time_stepping(0, dt_si / sc.time());
+        on_start();
+        const unsigned int n_steps =
+          static_cast<unsigned int>(std::llround(prm.end_time / dt_si));
+        ProgressLine progress(prm.progress,
+                              Utilities::MPI::this_mpi_process(comm) == 0);
+        for (unsigned int step = 1; step <= n_steps; ++step)
+          {
+            solver.advance();
+            on_step(step, n_steps);
+            progress.update(step, n_steps, solver.get_time() * sc.time());
+          }
+      }
+
+      const Parameters &            prm;
+      MPI_Comm                      comm;
+      ConditionalOStream &          pcout;
+      Domain<dim>                   domain;
+      NavierStokesSolver<dim>       solver;
+      FlowDiagnostics<dim>          diagnostics;
+    };
+
+    template <int dim>
+    void
+    write_summary(const Parameters &         prm,
+                  const std::string &        parameter_file,
+                  const FlowRun<dim> &       run,
+                  const std::string &        timer_text,
+                  const double               wall_time,
+                  MPI_Comm                   comm,
+                  const NamedValues &        final_values)
+    {
+      if (Utilities::MPI::this_mpi_process(comm) != 0)
+        return;
+      std::ofstream s(prm.output_directory + "/run_summary.txt");
+      const auto &  st = run.solver.statistics();
+      const Scaling &sc = run.domain.scaling();
+      s << "permeate run summary\n"
+        << "scene:            " << parameter_file << "\n"
+        << "run mode:         " << to_string(prm.run_mode) << "\n"
+        << "geometry:         " << to_string(prm.geometry_type) << "\n"
+        << "dimension:        " << dim << "\n"
+        << "MPI ranks:        " << Utilities::MPI::n_mpi_processes(comm)
+        << "\n"
+        << "Reynolds number:  " << sc.reynolds_number()
+        << " (reference length " << sc.length << " m, velocity "
+        << sc.velocity << " m/s)\n"
+        << "effects active:\n"
+        << "  fluid: Navier-Stokes, convection "
+        << to_string(prm.convection)
+        << (prm.grad_div > 0 ? ", grad-div " + std::to_string(prm.grad_div) :
+                               std::string())
+        << "\n"
+        << "  manufactured solution: " << prm.manufactured_solution << "\n"
+        << "  particles: none (no particle code constructed)\n"
+        << "mesh and solver:  " << run.solver.description() << "\n"
+        << "work:             " << st.nonlinear_solves << " nonlinear solves, "
+        << st.nonlinear_iterations << " Newton iterations, "
+        << st.linear_solves << " linear solves, " << st.linear_iterations
+        << " Krylov iterations, " << st.matrix_assemblies
+        << " matrix assemblies, " << st.preconditioner_builds
+        << " factorisations/preconditioner builds\n"
+        << "wall time:        " << wall_time << " s\n"
+        << "final values (SI):\n";
+      for (const auto &[name, value] : final_values)
+        s << "  " << name << " = " << std::setprecision(12) << value << "\n";
+      s << "\n" << timer_text;
+    }
+
+    template <int dim>
+    void
+    run_convergence_study(const Parameters &prm,
+                          MPI_Comm          comm,
+                          TimerOutput &     timer,
+                          ConditionalOStream &pcout)
+    {
+      struct Level
+      {
+        unsigned int level;
+        unsigned long long cells, dofs;
+        double             wall_time, resolution;
+        NamedValues        values;
+      };
+      std::vector<Level> levels;
+      for (unsigned int l = prm.convergence_first; l <= prm.convergence_last;
+           ++l)
+        {
+          Parameters p = prm;
+          double     dt_si = prm.time_step;
+          switch (prm.convergence_parameter)
+            {
+              case ConvergenceParameter::refinement:
+                p.global_refinements = l;
+                break;
+              case ConvergenceParameter::degree:
+                p.pressure_degree = l;
+                break;
+              case ConvergenceParameter::time_step:
+                dt_si = prm.time_step / std::pow(2., l);
+                break;
+            }
+          Timer wall;
+          wall.start();
+          FlowRun<dim> run(p, comm, timer, pcout);
+          if (prm.convergence_parameter == ConvergenceParameter::time_step)
+            run.run_unsteady(
+              dt_si, []() {}, [](unsigned int, unsigned int) {});
+          else
+            run.solve_steady();
+          Level lv;
+          lv.values    = run.diagnostics.evaluate();
+          lv.wall_time = wall.wall_time();
+          lv.level     = l;
+          lv.cells     = run.solver.get_triangulation().n_global_active_cells();
+          const auto nd = run.solver.n_dofs();
+          lv.dofs       = nd[0] + nd[1];
+          lv.resolution =
+            prm.convergence_parameter == ConvergenceParameter::time_step ?
+              dt_si :
+              std::pow(static_cast<double>(lv.cells), -1. / dim);
+          levels.push_back(lv);
+          pcout << "  level " << l << ": " << lv.cells << " cells, "
+                << lv.dofs << " DOFs, " << lv.wall_time << " s" << std::endl;
+        }
+
+      // Errors against the reference values, or else the finest level;
+      // observed order from successive levels, in terms of the time step or
+      // the mesh size h ~ cells^(-1/dim).
+      const auto &names = levels.back().values;
+      ConvergenceTable table;
+      std::vector<std::string> header = {"level", "cells", "dofs", "wall_time"};
+      for (const auto &[name, v] : names)
+        {
+          header.push_back(name);
+          header.push_back(name + "_error");
+          header.push_back(name + "_order");
+        }
+      CsvWriter csv(prm.output_directory + "/convergence.csv", header, comm);
+      std::vector<double> previous_error(names.size(), 0);
+      for (std::size_t i = 0; i < levels.size(); ++i)
+        {
+          const Level &lv = levels[i];
+          std::vector<double> row = {double(lv.level),
+                                     double(lv.cells),
+                                     double(lv.dofs),
+                                     lv.wall_time};
+          table.add_value("level", lv.level);
+          table.add_value("cells", lv.cells);
+          table.add_value("dofs", lv.dofs);
+          for (std::size_t q = 0; q < names.size(); ++q)
+            {
+              const std::string &name  = names[q].first;
+              const double       value = lv.values[q].second;
+              const bool is_error = name.find("_error") != std::string::npos;
+              const auto ref      = prm.reference_values.find(name);
+              double     error;
+              if (is_error)
+                error = value;
+              else if (ref != prm.reference_values.end())
+                error = std::abs(value - ref->second) /
+                        (ref->second != 0 ? std::abs(ref->second) : 1.);
+              else
+                error = std::abs(value - levels.back().values[q].second) /
+                        std::max(std::abs(levels.back().values[q].second),
+                                 1e-300);
+              double order = std::numeric_limits<double>::quiet_NaN();
+              if (i > 0 && previous_error[q] > 0 && error > 0)
+                order = std::log(previous_error[q] / error) /
+                        std::log(levels[i - 1].resolution / lv.resolution);
+              previous_error[q] = error;
+              row.push_back(value);
+              row.push_back(error);
+              row.push_back(order);
+              table.add_value(name, value);
+              table.set_scientific(name, true);
+              table.set_precision(name, 8);
+              if (!is_error)
+                {
+                  table.add_value(name + " err", error);
+                  table.set_scientific(name + " err", true);
+                  table.set_precision(name + " err", 2);
+                }
+              table.add_value(name + " order", order);
+              table.set_precision(name + " order", 2);
+            }
+          table.add_value("wall time [s]", lv.wall_time);
+          table.set_precision("wall time [s]", 3);
+          csv.write_row(row);
+        }
+      if (Utilities::MPI::this_mpi_process(comm) == 0)
+        {
+          std::cout << "\nConvergence study (errors relative to the reference "
+                       "value where given, else to the finest level):\n";
+          table.write_text(std::cout,
+                           TableHandler::TextOutputFormat::org_mode_table);
+        }
+    }
+  } // namespace
+
+  template <int dim>
+  void
+  run_simulation(const Parameters & prm,
+                 const std::string &parameter_file,
+                 MPI_Comm           comm)
+  {
+    const bool         root = Utilities::MPI::this_mpi_process(comm) == 0;
+    ConditionalOStream pcout(std::cout, root);
+    Timer              wall;
+    wall.start();
+
+    // All input has been checked: only now does the output directory appear.
+    if (root)
+      std::filesystem::create_directories(prm.output_directory);
+    MPI_Barrier(comm);
+
+    std::ostringstream timer_text;
+    ConditionalOStream timer_stream(timer_text, root);
+    TimerOutput        timer(comm,
+                      timer_stream,
+                      TimerOutput::never,
+                      TimerOutput::wall_times);
+
+    pcout << "permeate: " << to_string(prm.run_mode) << " run of "
+          << parameter_file << " on "
+          << Utilities::MPI::n_mpi_processes(comm) << " MPI rank(s)"
+          << std::endl;
+
+    if (prm.run_mode == RunMode::convergence_study)
+      {
+        run_convergence_study<dim>(prm, comm, timer, pcout);
+        timer.print_summary();
+        if (root)
+          {
+            std::ofstream s(prm.output_directory + "/run_summary.txt");
+            s << "permeate convergence study of " << parameter_file << "\n"
+              << "MPI ranks: " << Utilities::MPI::n_mpi_processes(comm)
+              << "\nwall time: " << wall.wall_time() << " s\n\n"
+              << timer_text.str();
+          }
+        return;
+      }
+
+    FlowRun<dim> run(prm, comm, timer, pcout);
+    const Scaling &sc = run.domain.scaling();
+    FieldWriter<dim> fields(prm.output_directory, prm.field_format, sc);
+    std::vector<std::string> columns = {"time"};
+    for (const auto &n : run.diagnostics.names())
+      columns.push_back(n);
+    CsvWriter   series(prm.output_directory + "/time_series.csv", columns, comm);
+    NamedValues last;
+    const auto  record = [&](const double time_si) {
+      TimerOutput::Scope t(timer, "diagnostics");
+      last                    = run.diagnostics.evaluate();
+      std::vector<double> row = {time_si};
+      for (const double v : values_of(last))
+        row.push_back(v);
+      series.write_row(row);
+    };
+    const auto write_fields = [&](const double time_si) {
+      TimerOutput::Scope t(timer, "field output");
+      fields.write(run.solver, time_si);
+    };
+
+    if (prm.run_mode == RunMode::steady)
+      {
+        run.solve_steady();
+        record(0);
+        write_fields(0);
+      }
+    else
+      {
+        run.run_unsteady(
+          prm.time_step,
+          [&]() {
+            record(0);
+            write_fields(0);
+          },
+          [&](unsigned int step, unsigned int n) {
+            const double t_si = run.solver.get_time() * sc.time();
+            if (step % prm.time_series_interval == 0 || step == n)
+              record(t_si);
+            if ((prm.field_interval > 0 && step % prm.field_interval == 0) ||
+                step == n)
+              write_fields(t_si);
+          });
+      }
+
+    pcout << "  final values (SI):";
+    for (const auto &[name, value] : last)
+      pcout << "  " << name << " = " << std::setprecision(10) << value;
+    pcout << std::endl;
+    timer.print_summary();
+    write_summary(prm, parameter_file, run, timer_text.str(), wall.wall_time(),
+                  comm, last);
+    pcout << "  output in " << prm.output_directory << "/ (wall time "
+          << std::setprecision(3) << wall.wall_time() << " s)" << std::endl;
+  }
+
+  template void
+  run_simulation<2>(const Parameters &, const std::string &, MPI_Comm);
+} // namespace permeate

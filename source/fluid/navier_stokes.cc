@@ -1,0 +1,1036 @@
+// Taylor-Hood Navier-Stokes solver; the equations and the choices are
+// described in include/permeate/fluid/navier_stokes.h.
+#include <permeate/fluid/navier_stokes.h>
+
+#include <deal.II/base/quadrature_lib.h>
+
+#include <deal.II/distributed/grid_refinement.h>
+#include <deal.II/distributed/solution_transfer.h>
+
+#include <deal.II/dofs/dof_renumbering.h>
+#include <deal.II/dofs/dof_tools.h>
+
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
+#include <deal.II/lac/block_sparsity_pattern.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+
+#include <deal.II/numerics/error_estimator.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace permeate
+{
+  using namespace dealii;
+
+  namespace
+  {
+    /// Velocity data on the Dirichlet boundaries, as a (dim+1)-component
+    /// function: the inflow profile (uniform, or parabolic 6 y (H - y) / H^2,
+    /// both of mean 1 in units of the mean inflow velocity) times the time
+    /// factor, or the manufactured solution.
+    template <int dim>
+    class BoundaryVelocity : public Function<dim>
+    {
+    public:
+      BoundaryVelocity(const Parameters &                prm,
+                       const Domain<dim> &               domain,
+                       const ManufacturedSolution<dim> *exact,
+                       const double                      t)
+        : Function<dim>(dim + 1, t)
+        , prm(prm)
+        , domain(domain)
+        , exact(exact)
+      {}
+
+      double
+      value(const Point<dim> &p, const unsigned int c) const override
+      {
+        if (c == dim)
+          return 0;
+        const double t = this->get_time();
+        if (exact)
+          return exact->velocity(p, t)[c];
+        if (c != 0)
+          return 0;
+        double factor = 1;
+        if (prm.inflow_time_dependence == "sine")
+          factor = std::sin(2 * numbers::PI * t * domain.scaling().time() /
+                            prm.inflow_period);
+        if (prm.inflow_profile == InflowProfile::uniform)
+          return factor;
+        const double H = domain.height, y = p[1];
+        return factor * 6 * y * (H - y) / (H * H);
+      }
+
+    private:
+      const Parameters &               prm;
+      const Domain<dim> &              domain;
+      const ManufacturedSolution<dim> *exact;
+    };
+
+    /// The manufactured solution as a (dim+1)-component function, for
+    /// error norms.
+    template <int dim>
+    class ExactSolution : public Function<dim>
+    {
+    public:
+      ExactSolution(const ManufacturedSolution<dim> &exact, const double t)
+        : Function<dim>(dim + 1, t)
+        , exact(exact)
+      {}
+      double
+      value(const Point<dim> &p, const unsigned int c) const override
+      {
+        return c < dim ? exact.velocity(p, this->get_time())[c] :
+                         exact.pressure(p, this->get_time());
+      }
+      Tensor<1, dim>
+      gradient(const Point<dim> &p, const unsigned int c) const override
+      {
+        if (c == dim)
+          return Tensor<1, dim>();
+        return exact.velocity_gradient(p, this->get_time())[c];
+      }
+
+    private:
+      const ManufacturedSolution<dim> &exact;
+    };
+
+    /// Upper block-triangular preconditioner for the Jacobian
+    ///   [ A  B^T ]        P = [ A  B^T ]
+    ///   [ B   0  ],           [ 0   S  ],  S = -B A^-1 B^T.
+    /// A^-1 is one AMG V-cycle. S^-1 is the Cahouet-Chabard approximation
+    ///   S^-1 ~ -(nu + gamma) M_p^-1 - (a0/dt) L_p^-1,
+    /// with M_p the pressure mass matrix and L_p the pressure Laplacian
+    /// (Dirichlet at the outlet); the second term is absent in steady runs.
+    /// Used inside FGMRES, so the inexact inner solves are allowed.
+    class BlockSchurPreconditioner : public Subscriptor
+    {
+    public:
+      BlockSchurPreconditioner(
+        const TrilinosWrappers::BlockSparseMatrix &jacobian,
+        const TrilinosWrappers::PreconditionAMG &  velocity_amg,
+        const TrilinosWrappers::PreconditionILU &  mass_ilu,
+        const TrilinosWrappers::PreconditionAMG *  laplace_amg,
+        const double                               viscous_coefficient,
+        const double                               time_coefficient)
+        : jacobian(jacobian)
+        , velocity_amg(velocity_amg)
+        , mass_ilu(mass_ilu)
+        , laplace_amg(laplace_amg)
+        , viscous_coefficient(viscous_coefficient)
+        , time_coefficient(time_coefficient)
+      {}
+
+      void
+      vmult(BlockVector &dst, const BlockVector &src) const
+      {
+        mass_ilu.vmult(dst.block(1), src.block(1));
+        dst.block(1) *= -viscous_coefficient;
+        if (laplace_amg)
+          {
+            pressure_tmp.reinit(src.block(1), true);
+            laplace_amg->vmult(pressure_tmp, src.block(1));
+            dst.block(1).add(-time_coefficient, pressure_tmp);
+          }
+        velocity_tmp.reinit(src.block(0), true);
+        jacobian.block(0, 1).vmult(velocity_tmp, dst.block(1));
+        velocity_tmp.sadd(-1., src.block(0));
+        velocity_amg.vmult(dst.block(0), velocity_tmp);
+      }
+
+    private:
+      const TrilinosWrappers::BlockSparseMatrix &jacobian;
+      const TrilinosWrappers::PreconditionAMG &  velocity_amg;
+      const TrilinosWrappers::PreconditionILU &  mass_ilu;
+      const TrilinosWrappers::PreconditionAMG *  laplace_amg;
+      const double                               viscous_coefficient;
+      const double                               time_coefficient;
+      mutable TrilinosWrappers::MPI::Vector      velocity_tmp, pressure_tmp;
+    };
+  } // namespace
+
+  template <int dim>
+  struct NavierStokesSolver<dim>::ScratchData
+  {
+    ScratchData(const Mapping<dim> &mapping, const FESystem<dim> &fe)
+      : fe_values(mapping,
+                  fe,
+                  QGauss<dim>(fe.degree + 2),
+                  update_values | update_gradients | update_quadrature_points |
+                    update_JxW_values)
+      , fe_face_values(mapping,
+                       fe,
+                       QGauss<dim - 1>(fe.degree + 2),
+                       update_values | update_quadrature_points |
+                         update_normal_vectors | update_JxW_values)
+    {
+      const unsigned int nq = fe_values.n_quadrature_points;
+      const unsigned int nd = fe.n_dofs_per_cell();
+      u.resize(nq);
+      u_old.resize(nq);
+      u_older.resize(nq);
+      grad_u.resize(nq);
+      grad_u_old.resize(nq);
+      grad_u_older.resize(nq);
+      div_u.resize(nq);
+      p.resize(nq);
+      phi_u.resize(nd);
+      grad_phi_u.resize(nd);
+      div_phi_u.resize(nd);
+      phi_p.resize(nd);
+      grad_phi_p.resize(nd);
+    }
+    ScratchData(const ScratchData &) = delete;
+
+    FEValues<dim>                   fe_values;
+    FEFaceValues<dim>               fe_face_values;
+    std::vector<Tensor<1, dim>>     u, u_old, u_older;
+    std::vector<Tensor<2, dim>>     grad_u, grad_u_old, grad_u_older;
+    std::vector<double>             div_u, p;
+    std::vector<Tensor<1, dim>>     phi_u;
+    std::vector<Tensor<2, dim>>     grad_phi_u;
+    std::vector<double>             div_phi_u, phi_p;
+    std::vector<Tensor<1, dim>>     grad_phi_p;
+  };
+
+  template <int dim>
+  NavierStokesSolver<dim>::NavierStokesSolver(const Parameters &  prm,
+                                              const Domain<dim> & domain,
+                                              MPI_Comm            comm,
+                                              TimerOutput &       timer,
+                                              ConditionalOStream &pcout)
+    : prm(prm)
+    , domain(domain)
+    , comm(comm)
+    , timer(timer)
+    , pcout(pcout)
+    , nu(1. / domain.scaling().reynolds_number())
+    , exact(create_manufactured_solution<dim>(prm.manufactured_solution))
+    , triangulation(comm,
+                    typename Triangulation<dim>::MeshSmoothing(
+                      Triangulation<dim>::smoothing_on_refinement |
+                      Triangulation<dim>::smoothing_on_coarsening))
+    , dof_handler(triangulation)
+  {}
+
+  template <int dim>
+  NavierStokesSolver<dim>::~NavierStokesSolver()
+  {
+    dof_handler.clear();
+  }
+
+  template <int dim>
+  std::string
+  NavierStokesSolver<dim>::description() const
+  {
+    std::ostringstream s;
+    s << "Taylor-Hood Q" << fe->degree << "/Q" << fe->degree - 1
+      << ", mapping degree " << mapping->get_degree() << ", "
+      << triangulation.n_global_active_cells() << " cells, "
+      << dof_handler.n_dofs() << " DOFs (velocity " << n_velocity_dofs
+      << ", pressure " << n_pressure_dofs << "), "
+      << (prm.linear_solver == LinearSolverType::direct ?
+            "direct solver " + prm.direct_solver_package :
+            std::string("FGMRES + block Schur preconditioner"));
+    return s.str();
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::setup(const unsigned int global_refinements)
+  {
+    TimerOutput::Scope t(timer, "setup");
+    const unsigned int k = prm.pressure_degree;
+    fe = std::make_unique<FESystem<dim>>(FE_Q<dim>(k + 1), dim, FE_Q<dim>(k), 1);
+    mapping = std::make_unique<MappingQ<dim>>(
+      prm.mapping_degree == 0 ? k + 1 : prm.mapping_degree);
+
+    triangulation.clear();
+    domain.create_coarse_mesh(triangulation);
+    domain.refine_initial(triangulation, global_refinements);
+    setup_dofs();
+
+    BlockVector zero(owned_partitioning, comm);
+    nonzero_constraints.distribute(zero);
+    solution = zero;
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::setup_dofs()
+  {
+    dof_handler.distribute_dofs(*fe);
+    DoFRenumbering::Cuthill_McKee(dof_handler);
+    std::vector<unsigned int> block_component(dim + 1, 0);
+    block_component[dim] = 1;
+    DoFRenumbering::component_wise(dof_handler, block_component);
+    const std::vector<types::global_dof_index> dofs_per_block =
+      DoFTools::count_dofs_per_fe_block(dof_handler, block_component);
+    n_velocity_dofs = dofs_per_block[0];
+    n_pressure_dofs = dofs_per_block[1];
+
+    locally_owned_dofs = dof_handler.locally_owned_dofs();
+    DoFTools::extract_locally_relevant_dofs(dof_handler, locally_relevant_dofs);
+    const auto n_u     = n_velocity_dofs;
+    const auto n_total = n_velocity_dofs + n_pressure_dofs;
+    owned_partitioning = {locally_owned_dofs.get_view(0, n_u),
+                          locally_owned_dofs.get_view(n_u, n_total)};
+    relevant_partitioning = {locally_relevant_dofs.get_view(0, n_u),
+                             locally_relevant_dofs.get_view(n_u, n_total)};
+
+    make_constraints(nonzero_constraints, false);
+    make_constraints(zero_constraints, true);
+
+    Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1);
+    for (unsigned int c = 0; c < dim + 1; ++c)
+      for (unsigned int d = 0; d < dim + 1; ++d)
+        coupling[c][d] = (c == dim && d == dim) ? DoFTools::none :
+                                                  DoFTools::always;
+    const auto rank = Utilities::MPI::this_mpi_process(comm);
+
+    monolithic_matrix.clear();
+    block_matrix.clear();
+    pressure_mass_matrix.clear();
+    pressure_laplace_matrix.clear();
+    if (prm.linear_solver == LinearSolverType::direct)
+      {
+        TrilinosWrappers::SparsityPattern sp(locally_owned_dofs,
+                                             locally_owned_dofs,
+                                             locally_relevant_dofs,
+                                             comm);
+        DoFTools::make_sparsity_pattern(
+          dof_handler, coupling, sp, zero_constraints, false, rank);
+        sp.compress();
+        monolithic_matrix.reinit(sp);
+      }
+    else
+      {
+        TrilinosWrappers::BlockSparsityPattern bsp(owned_partitioning,
+                                                   owned_partitioning,
+                                                   relevant_partitioning,
+                                                   comm);
+        DoFTools::make_sparsity_pattern(
+          dof_handler, coupling, bsp, zero_constraints, false, rank);
+        bsp.compress();
+        block_matrix.reinit(bsp);
+
+        Table<2, DoFTools::Coupling> pressure_coupling(dim + 1, dim + 1);
+        for (unsigned int c = 0; c < dim + 1; ++c)
+          for (unsigned int d = 0; d < dim + 1; ++d)
+            pressure_coupling[c][d] = (c == dim && d == dim) ?
+                                        DoFTools::always :
+                                        DoFTools::none;
+        TrilinosWrappers::BlockSparsityPattern psp(owned_partitioning,
+                                                   owned_partitioning,
+                                                   relevant_partitioning,
+                                                   comm);
+        DoFTools::make_sparsity_pattern(
+          dof_handler, pressure_coupling, psp, zero_constraints, false, rank);
+        psp.compress();
+        pressure_mass_matrix.reinit(psp);
+        pressure_laplace_matrix.reinit(psp);
+      }
+
+    solution.reinit(owned_partitioning, relevant_partitioning, comm);
+    old_solution.reinit(owned_partitioning, relevant_partitioning, comm);
+    older_solution.reinit(owned_partitioning, relevant_partitioning, comm);
+    newton_update.reinit(owned_partitioning, comm);
+    system_rhs.reinit(owned_partitioning, comm);
+
+    matrix_valid = false;
+    direct_solver.reset();
+    velocity_amg.reset();
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::make_constraints(AffineConstraints<double> &c,
+                                            const bool homogeneous) const
+  {
+    c.clear();
+    c.reinit(locally_relevant_dofs);
+    DoFTools::make_hanging_node_constraints(dof_handler, c);
+    if (prm.lateral_boundary == LateralBoundary::periodic)
+      DoFTools::make_periodicity_constraints(dof_handler,
+                                             BoundaryIds::lateral_bottom,
+                                             BoundaryIds::lateral_top,
+                                             1,
+                                             c);
+
+    const FEValuesExtractors::Vector velocities(0);
+    const ComponentMask velocity_mask = fe->component_mask(velocities);
+    const Functions::ZeroFunction<dim> zero(dim + 1);
+    const BoundaryVelocity<dim> data(prm, domain, exact.get(), time);
+    const Function<dim> &       g = homogeneous ? static_cast<const Function<dim> &>(zero) :
+                                                  data;
+
+    VectorTools::interpolate_boundary_values(
+      *mapping, dof_handler, BoundaryIds::inlet, g, c, velocity_mask);
+    for (const auto id : {BoundaryIds::membrane, BoundaryIds::obstacle})
+      VectorTools::interpolate_boundary_values(
+        *mapping, dof_handler, id, zero, c, velocity_mask);
+    for (const auto id :
+         {BoundaryIds::lateral_bottom, BoundaryIds::lateral_top})
+      {
+        if (exact)
+          VectorTools::interpolate_boundary_values(
+            *mapping, dof_handler, id, g, c, velocity_mask);
+        else if (prm.lateral_boundary == LateralBoundary::no_slip)
+          VectorTools::interpolate_boundary_values(
+            *mapping, dof_handler, id, zero, c, velocity_mask);
+        else if (prm.lateral_boundary == LateralBoundary::slip)
+          // The lateral sides are the lines y = const: slip means v_y = 0
+          // there, with the tangential stress free (natural).
+          VectorTools::interpolate_boundary_values(
+            *mapping,
+            dof_handler,
+            id,
+            zero,
+            c,
+            fe->component_mask(FEValuesExtractors::Scalar(1)));
+      }
+    c.close();
+  }
+
+  template <int dim>
+  bool
+  NavierStokesSolver<dim>::jacobian_is_constant() const
+  {
+    return prm.convection == ConvectionTreatment::off ||
+           (!steady && prm.convection == ConvectionTreatment::explicit_);
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::local_assemble(
+    const typename DoFHandler<dim>::active_cell_iterator &cell,
+    ScratchData &                                         s,
+    FullMatrix<double> *                                  local_matrix,
+    FullMatrix<double> *                                  local_mass,
+    FullMatrix<double> *                                  local_laplace,
+    Vector<double> &                                      local_rhs) const
+  {
+    const FEValuesExtractors::Vector velocities(0);
+    const FEValuesExtractors::Scalar pressure(dim);
+    auto &                           fv = s.fe_values;
+    fv.reinit(cell);
+    const unsigned int nq = fv.n_quadrature_points;
+    const unsigned int nd = fv.dofs_per_cell;
+
+    local_rhs = 0;
+    if (local_matrix)
+      *local_matrix = 0;
+    if (local_mass)
+      *local_mass = 0;
+    if (local_laplace)
+      *local_laplace = 0;
+
+    fv[velocities].get_function_values(solution, s.u);
+    fv[velocities].get_function_gradients(solution, s.grad_u);
+    fv[velocities].get_function_divergences(solution, s.div_u);
+    fv[pressure].get_function_values(solution, s.p);
+    const ConvectionTreatment conv = prm.convection;
+    if (!steady)
+      {
+        fv[velocities].get_function_values(old_solution, s.u_old);
+        fv[velocities].get_function_values(older_solution, s.u_older);
+        if (conv == ConvectionTreatment::explicit_)
+          {
+            fv[velocities].get_function_gradients(old_solution, s.grad_u_old);
+            fv[velocities].get_function_gradients(older_solution,
+                                                  s.grad_u_older);
+          }
+      }
+    // Extrapolation of the convecting velocity u* to the new time level:
+    // second order (2 u^n - u^{n-1}) for BDF2, first order (u^n) for BDF1.
+    const double e0 = current_order == 2 ? 2. : 1.;
+    const double e1 = current_order == 2 ? -1. : 0.;
+    const double a0 = steady ? 0. : bdf_a[0] / dt;
+
+    for (unsigned int q = 0; q < nq; ++q)
+      {
+        const double JxW = fv.JxW(q);
+        for (unsigned int i = 0; i < nd; ++i)
+          {
+            s.phi_u[i]      = fv[velocities].value(i, q);
+            s.grad_phi_u[i] = fv[velocities].gradient(i, q);
+            s.div_phi_u[i]  = fv[velocities].divergence(i, q);
+            s.phi_p[i]      = fv[pressure].value(i, q);
+            if (local_laplace)
+              s.grad_phi_p[i] = fv[pressure].gradient(i, q);
+          }
+
+        // Momentum residual terms tested with phi_u, apart from the
+        // viscous, pressure and grad-div terms.
+        Tensor<1, dim> r;
+        Tensor<1, dim> u_star;
+        if (!steady)
+          {
+            r += (bdf_a[0] * s.u[q] + bdf_a[1] * s.u_old[q] +
+                  bdf_a[2] * s.u_older[q]) /
+                 dt;
+            u_star = e0 * s.u_old[q] + e1 * s.u_older[q];
+          }
+        switch (conv)
+          {
+            case ConvectionTreatment::implicit:
+              r += s.grad_u[q] * s.u[q];
+              break;
+            case ConvectionTreatment::semi_implicit:
+              r += s.grad_u[q] * (steady ? s.u[q] : u_star);
+              break;
+            case ConvectionTreatment::explicit_:
+              if (steady)
+                r += s.grad_u[q] * s.u[q];
+              else
+                r += (e0 * s.grad_u_old[q] + e1 * s.grad_u_older[q]) * u_star;
+              break;
+            case ConvectionTreatment::off:
+              break;
+          }
+        if (exact)
+          r -= exact->body_force(fv.quadrature_point(q),
+                                 time,
+                                 nu,
+                                 conv != ConvectionTreatment::off);
+
+        const double gd = prm.grad_div * s.div_u[q];
+        for (unsigned int i = 0; i < nd; ++i)
+          {
+            local_rhs(i) -=
+              (r * s.phi_u[i] + nu * scalar_product(s.grad_u[q], s.grad_phi_u[i]) -
+               s.p[q] * s.div_phi_u[i] + gd * s.div_phi_u[i] -
+               s.phi_p[i] * s.div_u[q]) *
+              JxW;
+
+            if (local_matrix)
+              for (unsigned int j = 0; j < nd; ++j)
+                {
+                  double a = nu * scalar_product(s.grad_phi_u[j], s.grad_phi_u[i]) -
+                             s.div_phi_u[i] * s.phi_p[j] -
+                             s.phi_p[i] * s.div_phi_u[j] +
+                             prm.grad_div * s.div_phi_u[j] * s.div_phi_u[i];
+                  if (!steady)
+                    a += a0 * s.phi_u[j] * s.phi_u[i];
+                  if (conv == ConvectionTreatment::implicit)
+                    a += (s.grad_phi_u[j] * s.u[q] + s.grad_u[q] * s.phi_u[j]) *
+                         s.phi_u[i];
+                  else if (conv == ConvectionTreatment::semi_implicit)
+                    a += (s.grad_phi_u[j] * (steady ? s.u[q] : u_star)) *
+                         s.phi_u[i];
+                  (*local_matrix)(i, j) += a * JxW;
+                }
+            if (local_mass)
+              for (unsigned int j = 0; j < nd; ++j)
+                (*local_mass)(i, j) += s.phi_p[i] * s.phi_p[j] * JxW;
+            if (local_laplace)
+              for (unsigned int j = 0; j < nd; ++j)
+                (*local_laplace)(i, j) += s.grad_phi_p[i] * s.grad_phi_p[j] * JxW;
+          }
+      }
+
+    // Outlet faces: the traction of the manufactured solution, and the
+    // Dirichlet condition of the pressure Laplacian of the preconditioner
+    // (the do-nothing outlet fixes the pressure there), by a penalty.
+    if (cell->at_boundary() && (exact || local_laplace))
+      for (const unsigned int f : cell->face_indices())
+        if (cell->face(f)->at_boundary() &&
+            cell->face(f)->boundary_id() == BoundaryIds::outlet)
+          {
+            auto &ff = s.fe_face_values;
+            ff.reinit(cell, f);
+            const double penalty = 10. / cell->diameter();
+            for (unsigned int q = 0; q < ff.n_quadrature_points; ++q)
+              {
+                Tensor<1, dim> traction;
+                if (exact)
+                  {
+                    const auto &x = ff.quadrature_point(q);
+                    const auto &n = ff.normal_vector(q);
+                    traction      = nu * (exact->velocity_gradient(x, time) * n) -
+                               exact->pressure(x, time) * n;
+                  }
+                for (unsigned int i = 0; i < nd; ++i)
+                  {
+                    if (exact)
+                      local_rhs(i) += traction *
+                                      ff[velocities].value(i, q) * ff.JxW(q);
+                    if (local_laplace)
+                      for (unsigned int j = 0; j < nd; ++j)
+                        (*local_laplace)(i, j) +=
+                          penalty * ff[pressure].value(i, q) *
+                          ff[pressure].value(j, q) * ff.JxW(q);
+                  }
+              }
+          }
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::assemble(const bool with_matrix)
+  {
+    TimerOutput::Scope t(timer, with_matrix ? "assembly (matrix + rhs)" :
+                                              "assembly (rhs)");
+    const bool direct  = prm.linear_solver == LinearSolverType::direct;
+    const bool precond = with_matrix && !direct;
+    const bool laplace = precond && !steady;
+    if (with_matrix)
+      {
+        if (direct)
+          monolithic_matrix = 0;
+        else
+          {
+            block_matrix            = 0;
+            pressure_mass_matrix    = 0;
+            pressure_laplace_matrix = 0;
+          }
+      }
+    system_rhs = 0;
+
+    ScratchData              scratch(*mapping, *fe);
+    const unsigned int       nd = fe->n_dofs_per_cell();
+    FullMatrix<double>       local_matrix(nd, nd), local_mass(nd, nd),
+      local_laplace(nd, nd);
+    Vector<double>           local_rhs(nd);
+    std::vector<types::global_dof_index> indices(nd);
+
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          local_assemble(cell,
+                         scratch,
+                         with_matrix ? &local_matrix : nullptr,
+                         precond ? &local_mass : nullptr,
+                         laplace ? &local_laplace : nullptr,
+                         local_rhs);
+          cell->get_dof_indices(indices);
+          zero_constraints.distribute_local_to_global(local_rhs,
+                                                      indices,
+                                                      system_rhs);
+          if (with_matrix)
+            {
+              if (direct)
+                zero_constraints.distribute_local_to_global(local_matrix,
+                                                            indices,
+                                                            monolithic_matrix);
+              else
+                {
+                  zero_constraints.distribute_local_to_global(local_matrix,
+                                                              indices,
+                                                              block_matrix);
+                  zero_constraints.distribute_local_to_global(
+                    local_mass, indices, pressure_mass_matrix);
+                  if (laplace)
+                    zero_constraints.distribute_local_to_global(
+                      local_laplace, indices, pressure_laplace_matrix);
+                }
+            }
+        }
+    system_rhs.compress(VectorOperation::add);
+    if (with_matrix)
+      {
+        if (direct)
+          monolithic_matrix.compress(VectorOperation::add);
+        else
+          {
+            block_matrix.compress(VectorOperation::add);
+            pressure_mass_matrix.compress(VectorOperation::add);
+            if (laplace)
+              pressure_laplace_matrix.compress(VectorOperation::add);
+          }
+        ++stats.matrix_assemblies;
+      }
+  }
+
+  template <int dim>
+  unsigned int
+  NavierStokesSolver<dim>::solve_linear_system(const bool rebuild)
+  {
+    TimerOutput::Scope t(timer, "linear solve");
+    ++stats.linear_solves;
+    if (prm.linear_solver == LinearSolverType::direct)
+      {
+        if (rebuild || !direct_solver)
+          {
+            direct_control = std::make_unique<SolverControl>(1, 0);
+            direct_solver  = std::make_unique<TrilinosWrappers::SolverDirect>(
+              *direct_control,
+              TrilinosWrappers::SolverDirect::AdditionalData(
+                false, prm.direct_solver_package));
+            direct_solver->initialize(monolithic_matrix);
+            ++stats.preconditioner_builds;
+          }
+        // The direct solver sees one vector in the numbering of the DoF
+        // handler: block 0 is [0, n_u), block 1 is [n_u, n_u + n_p).
+        TrilinosWrappers::MPI::Vector b(locally_owned_dofs, comm),
+          x(locally_owned_dofs, comm);
+        for (const auto i : owned_partitioning[0])
+          b[i] = system_rhs.block(0)[i];
+        for (const auto i : owned_partitioning[1])
+          b[n_velocity_dofs + i] = system_rhs.block(1)[i];
+        b.compress(VectorOperation::insert);
+        direct_solver->solve(x, b);
+        for (const auto i : owned_partitioning[0])
+          newton_update.block(0)[i] = x[i];
+        for (const auto i : owned_partitioning[1])
+          newton_update.block(1)[i] = x[n_velocity_dofs + i];
+        newton_update.compress(VectorOperation::insert);
+        zero_constraints.distribute(newton_update);
+        return 0;
+      }
+
+    if (rebuild || !velocity_amg)
+      {
+        TimerOutput::Scope t2(timer, "preconditioner setup");
+        std::vector<std::vector<bool>> constant_modes;
+        DoFTools::extract_constant_modes(dof_handler,
+                                         fe->component_mask(
+                                           FEValuesExtractors::Vector(0)),
+                                         constant_modes);
+        TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
+        amg_data.constant_modes        = constant_modes;
+        amg_data.elliptic              = prm.convection == ConvectionTreatment::off ||
+                            prm.convection == ConvectionTreatment::explicit_;
+        amg_data.higher_order_elements = true;
+        amg_data.smoother_sweeps       = 2;
+        amg_data.aggregation_threshold = 0.02;
+        velocity_amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+        velocity_amg->initialize(block_matrix.block(0, 0), amg_data);
+        pressure_mass_ilu = std::make_unique<TrilinosWrappers::PreconditionILU>();
+        pressure_mass_ilu->initialize(pressure_mass_matrix.block(1, 1));
+        if (!steady)
+          {
+            TrilinosWrappers::PreconditionAMG::AdditionalData lp_data;
+            lp_data.elliptic = true;
+            pressure_laplace_amg =
+              std::make_unique<TrilinosWrappers::PreconditionAMG>();
+            pressure_laplace_amg->initialize(pressure_laplace_matrix.block(1, 1),
+                                             lp_data);
+          }
+        else
+          pressure_laplace_amg.reset();
+        ++stats.preconditioner_builds;
+      }
+    const BlockSchurPreconditioner preconditioner(block_matrix,
+                                                  *velocity_amg,
+                                                  *pressure_mass_ilu,
+                                                  pressure_laplace_amg.get(),
+                                                  nu + prm.grad_div,
+                                                  steady ? 0. :
+                                                           bdf_a[0] / dt);
+    SolverControl control(prm.linear_max_iterations,
+                          prm.linear_tolerance * system_rhs.l2_norm(),
+                          false,
+                          false);
+    SolverFGMRES<BlockVector> solver(
+      control, SolverFGMRES<BlockVector>::AdditionalData(100));
+    newton_update = 0;
+    try
+      {
+        solver.solve(block_matrix, newton_update, system_rhs, preconditioner);
+      }
+    catch (const SolverControl::NoConvergence &e)
+      {
+        std::ostringstream s;
+        s << "the linear solver (FGMRES) did not converge in "
+          << e.last_step << " iterations (residual " << e.last_residual
+          << "); raise `Fluid solver/Linear max iterations' or use "
+             "`Linear solver = direct'";
+        throw std::runtime_error(s.str());
+      }
+    zero_constraints.distribute(newton_update);
+    stats.linear_iterations += control.last_step();
+    return control.last_step();
+  }
+
+  template <int dim>
+  unsigned int
+  NavierStokesSolver<dim>::newton()
+  {
+    ++stats.nonlinear_solves;
+    {
+      // Impose the boundary data of the current time on the iterate, so
+      // that all updates satisfy homogeneous constraints.
+      BlockVector owned(owned_partitioning, comm);
+      owned = solution;
+      nonzero_constraints.distribute(owned);
+      solution = owned;
+    }
+    const double time_coefficient = steady ? 0. : bdf_a[0] / dt;
+    // With implicit convection the problem is nonlinear; otherwise one
+    // iteration solves it (to the accuracy of the linear solver).
+    const bool nonlinear = prm.convection == ConvectionTreatment::implicit ||
+                           (steady && prm.convection != ConvectionTreatment::off);
+    double     residual  = 0;
+    for (unsigned int it = 0; it <= prm.nonlinear_max_iterations; ++it)
+      {
+        const bool rebuild =
+          !matrix_valid || !jacobian_is_constant() ||
+          std::abs(matrix_time_coeff - time_coefficient) >
+            1e-14 * std::abs(time_coefficient);
+        assemble(rebuild && it < prm.nonlinear_max_iterations);
+        residual = system_rhs.l2_norm();
+        if (!std::isfinite(residual))
+          throw std::runtime_error(
+            "the flow residual is not finite (NaN or Inf) at t = " +
+            std::to_string(time * domain.scaling().time()) +
+            " s; reduce `Time stepping/Time step' or use implicit convection");
+        if (nonlinear && residual < prm.nonlinear_tolerance)
+          {
+            stats.nonlinear_iterations += it;
+            return it;
+          }
+        if (it == prm.nonlinear_max_iterations)
+          break;
+        if (rebuild)
+          {
+            matrix_valid      = true;
+            matrix_time_coeff = time_coefficient;
+          }
+        solve_linear_system(rebuild);
+        BlockVector owned(owned_partitioning, comm);
+        owned = solution;
+        owned.add(1., newton_update);
+        solution = owned;
+        if (!nonlinear)
+          {
+            stats.nonlinear_iterations += 1;
+            return 1;
+          }
+      }
+    std::ostringstream s;
+    s << "Newton's method did not converge in " << prm.nonlinear_max_iterations
+      << " iterations (residual " << residual << " > "
+      << prm.nonlinear_tolerance
+      << "); raise `Fluid solver/Nonlinear max iterations' or reduce the "
+         "time step";
+    throw std::runtime_error(s.str());
+  }
+
+  template <int dim>
+  unsigned int
+  NavierStokesSolver<dim>::solve_steady()
+  {
+    steady = true;
+    make_constraints(nonzero_constraints, false);
+    return newton();
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::start_time_stepping(const double t0,
+                                               const double time_step)
+  {
+    steady       = false;
+    time         = t0;
+    dt           = time_step;
+    step_number  = 0;
+    matrix_valid = false;
+    old_solution = solution;
+    older_solution = solution;
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::advance()
+  {
+    ++step_number;
+    // BDF2 starts with one BDF1 step.
+    current_order = (prm.bdf_order == 2 && step_number >= 2) ? 2 : 1;
+    if (current_order == 1)
+      {
+        bdf_a[0] = 1;
+        bdf_a[1] = -1;
+        bdf_a[2] = 0;
+      }
+    else
+      {
+        bdf_a[0] = 1.5;
+        bdf_a[1] = -2;
+        bdf_a[2] = 0.5;
+      }
+    older_solution = old_solution;
+    old_solution   = solution;
+    time += dt;
+    if (exact || prm.inflow_time_dependence != "constant")
+      make_constraints(nonzero_constraints, false);
+    newton();
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::refine_adaptively()
+  {
+    TimerOutput::Scope t(timer, "adaptive refinement");
+    Vector<float>      indicator(triangulation.n_active_cells());
+    KellyErrorEstimator<dim>::estimate(
+      *mapping,
+      dof_handler,
+      QGauss<dim - 1>(fe->degree + 1),
+      {},
+      solution,
+      indicator,
+      fe->component_mask(FEValuesExtractors::Vector(0)),
+      nullptr,
+      numbers::invalid_unsigned_int,
+      triangulation.locally_owned_subdomain());
+    parallel::distributed::GridRefinement::refine_and_coarsen_fixed_number(
+      triangulation,
+      indicator,
+      prm.adaptive_refine_fraction,
+      prm.adaptive_coarsen_fraction,
+      prm.adaptive_max_cells);
+    parallel::distributed::SolutionTransfer<dim, BlockVector> transfer(
+      dof_handler);
+    triangulation.prepare_coarsening_and_refinement();
+    transfer.prepare_for_coarsening_and_refinement(solution);
+    triangulation.execute_coarsening_and_refinement();
+    setup_dofs();
+    BlockVector owned(owned_partitioning, comm);
+    transfer.interpolate(owned);
+    nonzero_constraints.distribute(owned);
+    solution = owned;
+  }
+
+  template <int dim>
+  Tensor<1, dim>
+  NavierStokesSolver<dim>::boundary_force(const types::boundary_id id) const
+  {
+    // Test fields w_d = e_d on the boundary, zero elsewhere; kept
+    // conforming across hanging nodes.
+    AffineConstraints<double> hanging;
+    hanging.reinit(locally_relevant_dofs);
+    DoFTools::make_hanging_node_constraints(dof_handler, hanging);
+    hanging.close();
+    std::array<BlockVector, dim> w;
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        std::map<types::global_dof_index, double> values;
+        Vector<double>                            e(dim + 1);
+        e[d] = 1;
+        VectorTools::interpolate_boundary_values(
+          *mapping,
+          dof_handler,
+          id,
+          Functions::ConstantFunction<dim>(e),
+          values,
+          fe->component_mask(FEValuesExtractors::Vector(0)));
+        BlockVector owned(owned_partitioning, comm);
+        for (const auto &[i, v] : values)
+          if (locally_owned_dofs.is_element(i))
+            owned(i) = v;
+        owned.compress(VectorOperation::insert);
+        hanging.distribute(owned);
+        w[d].reinit(owned_partitioning, relevant_partitioning, comm);
+        w[d] = owned;
+      }
+
+    ScratchData        scratch(*mapping, *fe);
+    const unsigned int nd = fe->n_dofs_per_cell();
+    Vector<double>     local_rhs(nd), local_w(nd);
+    Tensor<1, dim>     force;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          bool assembled = false;
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              cell->get_dof_values(w[d], local_w);
+              if (local_w.linfty_norm() == 0)
+                continue;
+              if (!assembled)
+                {
+                  local_assemble(
+                    cell, scratch, nullptr, nullptr, nullptr, local_rhs);
+                  assembled = true;
+                }
+              // local_rhs = -R_K, and F.e_d = -R(u; w_d).
+              force[d] += local_rhs * local_w;
+            }
+        }
+    for (unsigned int d = 0; d < dim; ++d)
+      force[d] = Utilities::MPI::sum(force[d], comm);
+    return force;
+  }
+
+  template <int dim>
+  std::array<double, 3>
+  NavierStokesSolver<dim>::manufactured_errors() const
+  {
+    if (!exact)
+      return {{0, 0, 0}};
+    const ExactSolution<dim> exact_function(*exact, time);
+    const QGauss<dim>        quadrature(fe->degree + 3);
+    const ComponentSelectFunction<dim> velocity_mask(std::make_pair(0u, dim),
+                                                     dim + 1);
+    const ComponentSelectFunction<dim> pressure_mask(dim, dim + 1);
+    Vector<float> cellwise(triangulation.n_active_cells());
+    std::array<double, 3> errors;
+    VectorTools::integrate_difference(*mapping,
+                                      dof_handler,
+                                      solution,
+                                      exact_function,
+                                      cellwise,
+                                      quadrature,
+                                      VectorTools::L2_norm,
+                                      &velocity_mask);
+    errors[0] = VectorTools::compute_global_error(triangulation,
+                                                  cellwise,
+                                                  VectorTools::L2_norm);
+    VectorTools::integrate_difference(*mapping,
+                                      dof_handler,
+                                      solution,
+                                      exact_function,
+                                      cellwise,
+                                      quadrature,
+                                      VectorTools::L2_norm,
+                                      &pressure_mask);
+    errors[1] = VectorTools::compute_global_error(triangulation,
+                                                  cellwise,
+                                                  VectorTools::L2_norm);
+    VectorTools::integrate_difference(*mapping,
+                                      dof_handler,
+                                      solution,
+                                      exact_function,
+                                      cellwise,
+                                      quadrature,
+                                      VectorTools::H1_seminorm,
+                                      &velocity_mask);
+    errors[2] = VectorTools::compute_global_error(triangulation,
+                                                  cellwise,
+                                                  VectorTools::H1_seminorm);
+    return errors;
+  }
+
+  template <int dim>
+  double
+  NavierStokesSolver<dim>::max_divergence() const
+  {
+    FEValues<dim>       fv(*mapping,
+                     *fe,
+                     QGauss<dim>(fe->degree + 1),
+                     update_gradients);
+    std::vector<double> div(fv.n_quadrature_points);
+    double              m = 0;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fv.reinit(cell);
+          fv[FEValuesExtractors::Vector(0)].get_function_divergences(solution,
+                                                                     div);
+          for (const double d : div)
+            m = std::max(m, std::abs(d));
+        }
+    return Utilities::MPI::max(m, comm);
+  }
+
+  template class NavierStokesSolver<2>;
+} // namespace permeate

@@ -1,0 +1,158 @@
+// Output writers; see include/permeate/io/output.h.
+#include <permeate/io/output.h>
+
+#include <deal.II/base/utilities.h>
+
+#include <deal.II/numerics/data_component_interpretation.h>
+#include <deal.II/numerics/data_out.h>
+
+#include <iomanip>
+
+namespace permeate
+{
+  using namespace dealii;
+
+  CsvWriter::CsvWriter(const std::string &             filename,
+                       const std::vector<std::string> &columns,
+                       MPI_Comm                        comm)
+    : n_columns(columns.size())
+  {
+    if (Utilities::MPI::this_mpi_process(comm) != 0)
+      return;
+    out.open(filename);
+    if (!out)
+      throw std::runtime_error("cannot write " + filename);
+    for (std::size_t i = 0; i < columns.size(); ++i)
+      out << (i ? "," : "") << columns[i];
+    out << '\n';
+    out << std::setprecision(12);
+  }
+
+  void
+  CsvWriter::write_row(const std::vector<double> &values)
+  {
+    if (!out.is_open())
+      return;
+    AssertThrow(values.size() == n_columns, ExcInternalError());
+    for (std::size_t i = 0; i < values.size(); ++i)
+      out << (i ? "," : "") << values[i];
+    out << '\n';
+    out.flush();
+  }
+
+  namespace
+  {
+    /// DataOut whose patches are in SI coordinates: the solver's mesh is
+    /// non-dimensional, ParaView should show metres.
+    template <int dim>
+    class ScaledDataOut : public DataOut<dim>
+    {
+    public:
+      void
+      scale_patches(const double length)
+      {
+        scaled = DataOut<dim>::get_patches();
+        for (auto &patch : scaled)
+          {
+            for (auto &v : patch.vertices)
+              v *= length;
+            if (patch.points_are_available)
+              for (unsigned int r = 0; r < dim; ++r)
+                for (unsigned int c = 0; c < patch.data.n_cols(); ++c)
+                  patch.data(r, c) *= length;
+          }
+      }
+
+      const std::vector<typename DataOut<dim>::Patch> &
+      get_patches() const override
+      {
+        return scaled;
+      }
+
+    private:
+      std::vector<typename DataOut<dim>::Patch> scaled;
+    };
+  } // namespace
+
+  template <int dim>
+  FieldWriter<dim>::FieldWriter(const std::string &directory,
+                                const std::string &format,
+                                const Scaling &    scaling)
+    : directory(directory)
+    , format(format)
+    , scaling(scaling)
+  {}
+
+  template <int dim>
+  void
+  FieldWriter<dim>::write(const NavierStokesSolver<dim> &solver,
+                          const double                   time_si)
+  {
+    if (format == "none")
+      return;
+    const auto &dh   = solver.get_dof_handler();
+    MPI_Comm    comm = dh.get_communicator();
+
+    // Fields in SI units.
+    BlockVector si(solver.get_solution());
+    si.block(0) *= scaling.velocity;
+    si.block(1) *= scaling.pressure();
+
+    std::vector<std::string> names(dim, "velocity");
+    names.emplace_back("pressure");
+    std::vector<DataComponentInterpretation::DataComponentInterpretation>
+      interpretation(dim,
+                     DataComponentInterpretation::component_is_part_of_vector);
+    interpretation.push_back(DataComponentInterpretation::component_is_scalar);
+
+    ScaledDataOut<dim> data_out;
+    data_out.attach_dof_handler(dh);
+    data_out.add_data_vector(si,
+                             names,
+                             DataOut<dim>::type_dof_data,
+                             interpretation);
+    Vector<float> subdomain(solver.get_triangulation().n_active_cells());
+    for (auto &s : subdomain)
+      s = solver.get_triangulation().locally_owned_subdomain();
+    data_out.add_data_vector(subdomain, "subdomain");
+    const unsigned int degree = dh.get_fe().degree;
+    data_out.build_patches(solver.get_mapping(),
+                           degree,
+                           DataOut<dim>::curved_inner_cells);
+    data_out.scale_patches(scaling.length);
+
+    DataOutBase::VtkFlags flags;
+    flags.time                     = time_si;
+    flags.write_higher_order_cells = true;
+    data_out.set_flags(flags);
+
+    if (format == "vtu")
+      {
+        const std::string pvtu = data_out.write_vtu_with_pvtu_record(
+          directory + "/", "solution", counter, comm, 4, 0);
+        pvd_records.emplace_back(time_si, pvtu);
+        if (Utilities::MPI::this_mpi_process(comm) == 0)
+          {
+            std::ofstream pvd(directory + "/solution.pvd");
+            DataOutBase::write_pvd_record(pvd, pvd_records);
+          }
+      }
+    else
+      {
+        const std::string h5 =
+          "solution-" + Utilities::int_to_string(counter, 4) + ".h5";
+        DataOutBase::DataOutFilter filter(
+          DataOutBase::DataOutFilterFlags(true, true));
+        data_out.write_filtered_data(filter);
+        data_out.write_hdf5_parallel(filter, directory + "/" + h5, comm);
+        xdmf_entries.push_back(
+          data_out.create_xdmf_entry(filter, h5, time_si, comm));
+        data_out.write_xdmf_file(xdmf_entries,
+                                 directory + "/solution.xdmf",
+                                 comm);
+      }
+    ++counter;
+  }
+
+  template class FieldWriter<2>;
+} // namespace permeate
