@@ -1,0 +1,284 @@
+// The force models of the paper (Ishigami et al. 2013):
+//   ContactModel      Voigt spring-dashpot-slider, eqs 15-20 (+ Hertz option)
+//   VanDerWaalsModel  eq 21
+//   DoubleLayerModel  eqs 22-23
+//   GravityModel      gravity with buoyancy (not used in the paper)
+// In 2D every force is per unit depth: the paper's sphere formulas are
+// divided by the depth b of the cylinder a disk stands for (doc/dem.md).
+#ifndef PERMEATE_DEM_FORCE_MODELS_H
+#define PERMEATE_DEM_FORCE_MODELS_H
+
+#include <permeate/dem/force_model.h>
+
+namespace permeate
+{
+  namespace dem
+  {
+    /// Voigt model (paper eqs 15-20). Normal: F_n = K_n delta + eta_n
+    /// d(delta)/dt along the normal; tangential: incremental spring
+    /// e_s += K_s du_s (eq 19), dashpot eta_s du_s/dt (eq 20), Coulomb
+    /// slider |F_s| <= mu |F_n|; torque r_i n x F_s.
+    ///   linear: K_n = 2 b E / (3 (1 - nu^2)) (eq 17); per unit depth in 2D
+    ///           K_n = 2 E / (3 (1 - nu^2)) [N/m^2].
+    ///   Hertz:  F_n = 4/3 E* sqrt(R*) delta^(3/2), E* = E / (2 (1 - nu^2))
+    ///           (same material on both sides), divided by b in 2D; the
+    ///           dashpot and K_s use the tangent stiffness dF_n/d delta.
+    ///   eta_n = 2 zeta sqrt(m* K_n) (eq 18 with the damping ratio zeta),
+    ///   K_s = c K_n (eq 19), eta_s = c eta_n (eq 20).
+    template <int dim>
+    class ContactModel : public ForceModel<dim>
+    {
+    public:
+      explicit ContactModel(const Parameters &parameters);
+
+      static std::string
+      name()
+      {
+        return "contact";
+      }
+
+      std::string
+      model_name() const override
+      {
+        return name();
+      }
+
+      bool
+      acts_on_pairs() const override
+      {
+        return true;
+      }
+
+      bool
+      needs_history() const override
+      {
+        return true;
+      }
+
+      void
+      pair_force(const Interaction<dim> &interaction,
+                 Vector<dim>            &spring,
+                 double                  dt,
+                 InteractionForce<dim>  &result) const override;
+
+      double
+      pair_energy(const Interaction<dim> &interaction,
+                  const Vector<dim>      &spring) const override;
+
+      double
+      critical_time(double effective_mass,
+                    double effective_radius,
+                    double rotational_factor) const override;
+
+      std::string
+      description() const override;
+
+      /// Normal stiffness at overlap delta [N/m, N/m^2 per unit depth in 2D]
+      /// (tangent stiffness for Hertz) and the normal force.
+      double
+      normal_stiffness(double delta, double effective_radius) const;
+
+      double
+      normal_elastic_force(double delta, double effective_radius) const;
+
+      /// Undamped contact duration pi sqrt(m*/K_n) for the linear law; the
+      /// Hertz estimate 2.87 (m*^2 / (R* E*^2 v))^(1/5) at the reference
+      /// speed otherwise (m* per unit depth times b in 2D).
+      double
+      contact_duration(double effective_mass, double effective_radius) const;
+
+    private:
+      ContactParameters contact;
+      double            linear_stiffness; // K_n of the linear law
+      double            hertz_modulus;    // E*
+      double            depth_factor;     // 1/b in 2D, 1 in 3D
+      double            depth;
+    };
+
+    /// Regularisation and cutoff shared by the DLVO models: the raw law is
+    /// evaluated at max(H, H_min) and multiplied by a C1 taper that is 1
+    /// below (1 - taper) H_cut and 0 beyond H_cut.
+    struct DLVORange
+    {
+      double minimum_separation;
+      double cutoff;
+      double taper_start;
+
+      explicit DLVORange(const DLVOParameters &p);
+
+      double
+      regularised(double gap) const;
+
+      double
+      taper(double gap) const;
+    };
+
+    /// van der Waals attraction, paper eq 21 in Derjaguin form
+    /// F = A R* / (6 H^2), R* = r/2 for equal spheres (A r / (12 H^2)) and r
+    /// at the membrane (A r / (6 H^2)). Units N (3D), N/m (2D: / b).
+    template <int dim>
+    class VanDerWaalsModel : public ForceModel<dim>
+    {
+    public:
+      explicit VanDerWaalsModel(const Parameters &parameters);
+
+      static std::string
+      name()
+      {
+        return "van der Waals";
+      }
+
+      std::string
+      model_name() const override
+      {
+        return name();
+      }
+
+      bool
+      acts_on_pairs() const override
+      {
+        return true;
+      }
+
+      double
+      range() const override
+      {
+        return dlvo_range.cutoff;
+      }
+
+      void
+      pair_force(const Interaction<dim> &interaction,
+                 Vector<dim>            &spring,
+                 double                  dt,
+                 InteractionForce<dim>  &result) const override;
+
+      double
+      pair_energy(const Interaction<dim> &interaction,
+                  const Vector<dim>      &spring) const override;
+
+      std::string
+      description() const override;
+
+      /// Raw (unregularised, uncut) magnitude of eq 21 for radius R*:
+      /// A R* / (6 H^2), per unit depth in 2D. Attractive.
+      double
+      raw_force(double gap, double effective_radius) const;
+
+      /// Regularised and cut magnitude (attractive).
+      double
+      force(double gap, double effective_radius) const;
+
+    private:
+      double    hamaker;
+      bool      lateral_walls;
+      double    depth_factor;
+      DLVORange dlvo_range;
+    };
+
+    /// Double-layer repulsion at constant potential, paper eq 22:
+    /// F = 4 pi R* kappa eps_r eps_0 zeta^2 exp(-kappa H) / (1 + exp(-kappa
+    /// H)), i.e. 2 pi r ... for equal spheres and 4 pi r ... at the membrane;
+    /// kappa from eq 23. Units N (3D), N/m (2D: / b).
+    template <int dim>
+    class DoubleLayerModel : public ForceModel<dim>
+    {
+    public:
+      explicit DoubleLayerModel(const Parameters &parameters);
+
+      static std::string
+      name()
+      {
+        return "double layer";
+      }
+
+      std::string
+      model_name() const override
+      {
+        return name();
+      }
+
+      bool
+      acts_on_pairs() const override
+      {
+        return true;
+      }
+
+      double
+      range() const override
+      {
+        return dlvo_range.cutoff;
+      }
+
+      void
+      pair_force(const Interaction<dim> &interaction,
+                 Vector<dim>            &spring,
+                 double                  dt,
+                 InteractionForce<dim>  &result) const override;
+
+      double
+      pair_energy(const Interaction<dim> &interaction,
+                  const Vector<dim>      &spring) const override;
+
+      std::string
+      description() const override;
+
+      double
+      raw_force(double gap, double effective_radius) const;
+
+      double
+      force(double gap, double effective_radius) const;
+
+      double
+      kappa() const
+      {
+        return debye_kappa;
+      }
+
+    private:
+      double    prefactor; // 4 pi kappa eps_r eps_0 zeta^2 (times 1/b in 2D)
+      double    debye_kappa;
+      double    energy_prefactor; // 4 pi eps_r eps_0 zeta^2 (/ b)
+      bool      lateral_walls;
+      DLVORange dlvo_range;
+    };
+
+    /// Gravity with buoyancy, F = (rho_p - rho_f) V g (per unit depth in 2D
+    /// through the mass per unit depth).
+    template <int dim>
+    class GravityModel : public ForceModel<dim>
+    {
+    public:
+      explicit GravityModel(const Parameters &parameters);
+
+      static std::string
+      name()
+      {
+        return "gravity";
+      }
+
+      std::string
+      model_name() const override
+      {
+        return name();
+      }
+
+      bool
+      acts_on_bodies() const override
+      {
+        return true;
+      }
+
+      Vector<dim>
+      body_force(const Particle<dim> &particle) const override;
+
+      std::string
+      description() const override;
+
+    private:
+      Vector<dim> gravity;
+      double      fluid_density;
+    };
+  } // namespace dem
+} // namespace permeate
+
+#endif

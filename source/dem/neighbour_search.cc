@@ -1,0 +1,230 @@
+// Cell-list neighbour search, O(N): particles are binned by a counting sort
+// into cells no smaller than the largest interaction distance
+// (2 r_max + range), and each particle is compared with the particles of its
+// own and the adjacent cells only. Periodic directions wrap when they hold
+// at least three cells; with fewer, that direction is a single cell and the
+// minimum image gives the distance.
+#include <permeate/dem/neighbour_search.h>
+
+#include <algorithm>
+#include <limits>
+
+namespace permeate
+{
+  namespace dem
+  {
+    template <int dim>
+    void
+    CellList<dim>::find_pairs(const std::vector<Particle<dim>> &particles,
+                              const Periodicity<dim>           &periodicity,
+                              const double                      range,
+                              std::vector<NeighbourPair>       &pairs)
+    {
+      pairs.clear();
+      const std::size_t n = particles.size();
+      if (n < 2)
+      {
+        cell_start.assign(1, 0);
+        return;
+      }
+
+      double      r_max = 0.0;
+      Vector<dim> lo
+        = Vector<dim>::Constant(std::numeric_limits<double>::infinity());
+      Vector<dim> hi = -lo;
+      for (const auto &p : particles)
+      {
+        r_max = std::max(r_max, p.radius);
+        lo    = lo.cwiseMin(p.position);
+        hi    = hi.cwiseMax(p.position);
+      }
+      const double reach = 2.0 * r_max + range;
+
+      // Cells per direction; the total is capped near 2 N so that sparse
+      // sets do not allocate huge grids.
+      std::array<int, dim>  n_cells;
+      std::array<bool, dim> wraps;
+      Vector<dim>           origin, size;
+      double                cell_size = reach;
+      for (int attempt = 0; attempt < 64; ++attempt)
+      {
+        double total = 1.0;
+        for (int k = 0; k < dim; ++k)
+        {
+          double extent;
+          if (periodicity.periodic[k])
+          {
+            origin(k) = 0.0;
+            extent    = periodicity.period(k);
+          }
+          else
+          {
+            origin(k) = lo(k);
+            extent    = hi(k) - lo(k);
+          }
+          int c    = std::max(1, static_cast<int>(extent / cell_size));
+          wraps[k] = periodicity.periodic[k] && c >= 3;
+          if (periodicity.periodic[k] && c < 3)
+            c = 1;
+          n_cells[k] = c;
+          size(k)    = std::max(extent / c, cell_size);
+          if (periodicity.periodic[k])
+            size(k) = extent / c;
+          total *= c;
+        }
+        if (total <= 2.0 * n + 8)
+          break;
+        cell_size *= 1.26;
+      }
+
+      std::size_t total_cells = 1;
+      for (int k = 0; k < dim; ++k)
+        total_cells *= n_cells[k];
+
+      cell_of.resize(n);
+      cell_start.assign(total_cells + 1, 0);
+      for (std::size_t p = 0; p < n; ++p)
+      {
+        std::size_t index = 0;
+        for (int k = dim - 1; k >= 0; --k)
+        {
+          int c = static_cast<int>(
+            std::floor((particles[p].position(k) - origin(k)) / size(k)));
+          c     = std::min(std::max(c, 0), n_cells[k] - 1);
+          index = index * n_cells[k] + c;
+        }
+        cell_of[p] = static_cast<std::uint32_t>(index);
+        ++cell_start[index + 1];
+      }
+      for (std::size_t c = 0; c < total_cells; ++c)
+        cell_start[c + 1] += cell_start[c];
+      fill.assign(cell_start.begin(), cell_start.end() - 1);
+      sorted.resize(n);
+      for (std::size_t p = 0; p < n; ++p)
+        sorted[fill[cell_of[p]]++] = static_cast<std::uint32_t>(p);
+
+      // Stencil of neighbour cells: offsets in {-1, 0, 1}^dim, restricted
+      // to distinct cells.
+      std::array<int, dim> coord;
+      for (std::size_t p = 0; p < n; ++p)
+      {
+        std::size_t rest = cell_of[p];
+        for (int k = 0; k < dim; ++k)
+        {
+          coord[k] = static_cast<int>(rest % n_cells[k]);
+          rest /= n_cells[k];
+        }
+        const Vector<dim> &xp        = particles[p].position;
+        const double       rp        = particles[p].radius;
+        int                n_offsets = 1;
+        for (int k = 0; k < dim; ++k)
+          n_offsets *= 3;
+        for (int o = 0; o < n_offsets; ++o)
+        {
+          int         code   = o;
+          bool        valid  = true;
+          std::size_t index  = 0;
+          std::size_t stride = 1;
+          for (int k = 0; k < dim; ++k)
+          {
+            const int off = code % 3 - 1;
+            code /= 3;
+            int c = coord[k] + off;
+            if (n_cells[k] == 1 && off != 0)
+            {
+              valid = false;
+              break;
+            }
+            if (c < 0 || c >= n_cells[k])
+            {
+              if (!wraps[k])
+              {
+                valid = false;
+                break;
+              }
+              c = (c + n_cells[k]) % n_cells[k];
+            }
+            index += stride * c;
+            stride *= n_cells[k];
+          }
+          if (!valid)
+            continue;
+          for (std::uint32_t s = cell_start[index]; s < cell_start[index + 1];
+               ++s)
+          {
+            const std::uint32_t q = sorted[s];
+            if (q <= p)
+              continue;
+            const Vector<dim> d
+              = periodicity.difference(xp, particles[q].position);
+            const double reach_pq = rp + particles[q].radius + range;
+            if (d.squaredNorm() <= reach_pq * reach_pq)
+              pairs.push_back({static_cast<std::uint32_t>(p), q});
+          }
+        }
+      }
+      sort_pairs(particles, pairs);
+    }
+
+    template <int dim>
+    void
+    find_pairs_brute_force(const std::vector<Particle<dim>> &particles,
+                           const Periodicity<dim>           &periodicity,
+                           const double                      range,
+                           std::vector<NeighbourPair>       &pairs)
+    {
+      pairs.clear();
+      for (std::size_t p = 0; p < particles.size(); ++p)
+        for (std::size_t q = p + 1; q < particles.size(); ++q)
+        {
+          const Vector<dim> d = periodicity.difference(particles[p].position,
+                                                       particles[q].position);
+          const double      reach
+            = particles[p].radius + particles[q].radius + range;
+          if (d.norm() <= reach)
+            pairs.push_back(
+              {static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(q)});
+        }
+      sort_pairs(particles, pairs);
+    }
+
+    template <int dim>
+    void
+    sort_pairs(const std::vector<Particle<dim>> &particles,
+               std::vector<NeighbourPair>       &pairs)
+    {
+      for (auto &pair : pairs)
+        if (particles[pair.i].id > particles[pair.j].id)
+          std::swap(pair.i, pair.j);
+      std::sort(pairs.begin(),
+                pairs.end(),
+                [&particles](const NeighbourPair &a, const NeighbourPair &b)
+                {
+                  const ParticleId ai = particles[a.i].id;
+                  const ParticleId bi = particles[b.i].id;
+                  if (ai != bi)
+                    return ai < bi;
+                  return particles[a.j].id < particles[b.j].id;
+                });
+    }
+
+    template class CellList<2>;
+    template class CellList<3>;
+    template void
+    find_pairs_brute_force<2>(const std::vector<Particle<2>> &,
+                              const Periodicity<2> &,
+                              double,
+                              std::vector<NeighbourPair> &);
+    template void
+    find_pairs_brute_force<3>(const std::vector<Particle<3>> &,
+                              const Periodicity<3> &,
+                              double,
+                              std::vector<NeighbourPair> &);
+    template void
+    sort_pairs<2>(const std::vector<Particle<2>> &,
+                  std::vector<NeighbourPair> &);
+    template void
+    sort_pairs<3>(const std::vector<Particle<3>> &,
+                  std::vector<NeighbourPair> &);
+  } // namespace dem
+} // namespace permeate

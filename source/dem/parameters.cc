@@ -1,0 +1,180 @@
+// Validation of the DEM parameter structs and the Debye parameter (paper
+// eq 23): kappa = sqrt(2 n z^2 e^2 / (eps_r eps_0 k T)), n = c N_A 1000 the
+// number density of each ion species [1/m^3] for c in mol/L.
+#include <permeate/dem/parameters.h>
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace permeate
+{
+  namespace dem
+  {
+    namespace
+    {
+      void
+      require(const bool         condition,
+              const std::string &name,
+              const double       value,
+              const std::string &range)
+      {
+        if (!condition)
+        {
+          std::ostringstream message;
+          message << "DEM parameter '" << name << "' = " << value
+                  << " is out of range: it must be " << range << ".";
+          throw std::invalid_argument(message.str());
+        }
+      }
+    } // namespace
+
+    void
+    MaterialParameters::validate() const
+    {
+      require(particle_diameter > 0 && std::isfinite(particle_diameter),
+              "particle diameter",
+              particle_diameter,
+              "> 0 [m]");
+      require(particle_density > 0 && std::isfinite(particle_density),
+              "particle density",
+              particle_density,
+              "> 0 [kg/m^3]");
+      require(youngs_modulus > 0 && std::isfinite(youngs_modulus),
+              "Young's modulus",
+              youngs_modulus,
+              "> 0 [Pa]");
+      require(poisson_ratio > -1.0 && poisson_ratio < 0.5,
+              "Poisson ratio",
+              poisson_ratio,
+              "in (-1, 0.5)");
+      require(depth > 0 && std::isfinite(depth), "depth", depth, "> 0 [m]");
+    }
+
+    void
+    ContactParameters::validate() const
+    {
+      require(friction_coefficient >= 0 && std::isfinite(friction_coefficient),
+              "friction coefficient",
+              friction_coefficient,
+              ">= 0");
+      require(damping_ratio >= 0 && std::isfinite(damping_ratio),
+              "damping ratio",
+              damping_ratio,
+              ">= 0");
+      require(tangential_ratio > 0 && tangential_ratio <= 10,
+              "tangential stiffness ratio",
+              tangential_ratio,
+              "in (0, 10]");
+      require(hertz_reference_velocity > 0,
+              "Hertz reference velocity",
+              hertz_reference_velocity,
+              "> 0 [m/s]");
+    }
+
+    void
+    DLVOParameters::validate() const
+    {
+      require(hamaker_constant >= 0 && hamaker_constant < 1e-17,
+              "Hamaker constant",
+              hamaker_constant,
+              "in [0, 1e-17) [J]");
+      require(std::abs(zeta_potential) < 1.0,
+              "zeta potential",
+              zeta_potential,
+              "in (-1, 1) [V]");
+      require(relative_permittivity >= 1,
+              "relative permittivity",
+              relative_permittivity,
+              ">= 1");
+      require(valency > 0, "electrolyte ionic valency", valency, "> 0");
+      require(temperature > 0, "temperature", temperature, "> 0 [K]");
+      require(electrolyte_concentration > 0 && electrolyte_concentration <= 10,
+              "electrolyte concentration",
+              electrolyte_concentration,
+              "in (0, 10] [mol/L]");
+      require(minimum_separation > 0 && minimum_separation < 1e-7,
+              "minimum separation",
+              minimum_separation,
+              "in (0, 1e-7) [m]");
+      require(cutoff > minimum_separation,
+              "DLVO cutoff",
+              cutoff,
+              "> minimum separation [m]");
+      require(taper_fraction >= 0 && taper_fraction < 1,
+              "taper fraction",
+              taper_fraction,
+              "in [0, 1)");
+    }
+
+    double
+    DLVOParameters::debye_kappa() const
+    {
+      using namespace constants;
+      const double n = electrolyte_concentration * 1000.0 * avogadro;
+      return std::sqrt(2.0 * n * valency * valency * elementary_charge
+                       * elementary_charge
+                       / (relative_permittivity * vacuum_permittivity
+                          * boltzmann * temperature));
+    }
+
+    void
+    GravityParameters::validate() const
+    {
+      for (const double g : gravity)
+        require(std::isfinite(g), "gravity", g, "finite [m/s^2]");
+      require(fluid_density >= 0,
+              "fluid density",
+              fluid_density,
+              ">= 0 [kg/m^3]");
+    }
+
+    void
+    IntegratorParameters::validate() const
+    {
+      require(contact_time_fraction > 0 && contact_time_fraction <= 0.5,
+              "contact time fraction",
+              contact_time_fraction,
+              "in (0, 0.5]");
+      require(max_displacement_fraction > 0 && max_displacement_fraction <= 0.5,
+              "maximum displacement fraction",
+              max_displacement_fraction,
+              "in (0, 0.5]");
+      require(neighbour_skin > 0, "neighbour skin", neighbour_skin, "> 0 [m]");
+      require(max_substeps > 0,
+              "maximum sub-steps",
+              static_cast<double>(max_substeps),
+              ">= 1");
+    }
+
+    void
+    FeedParameters::validate() const
+    {
+      require(volume_fraction >= 0 && volume_fraction < 0.9,
+              "feed volume fraction",
+              volume_fraction,
+              "in [0, 0.9)");
+      require(std::isfinite(inflow_velocity),
+              "inflow velocity",
+              inflow_velocity,
+              "finite [m/s]");
+      require(!enabled || inflow_velocity > 0,
+              "inflow velocity",
+              inflow_velocity,
+              "> 0 [m/s] when the feed is enabled");
+      require(minimum_gap >= 0, "feed minimum gap", minimum_gap, ">= 0 [m]");
+      require(attempts >= 1, "feed attempts", attempts, ">= 1");
+    }
+
+    void
+    Parameters::validate() const
+    {
+      material.validate();
+      contact.validate();
+      dlvo.validate();
+      gravity.validate();
+      integrator.validate();
+      feed.validate();
+    }
+  } // namespace dem
+} // namespace permeate
