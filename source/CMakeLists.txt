@@ -12,5 +12,7 @@ target_include_directories(permeate_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
 deal_ii_setup_target(permeate_lib)
 
 add_executable(permeate main.cc)
+# build/permeate, where the README says it is.
+set_target_properties(permeate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_link_libraries(permeate permeate_lib)
 deal_ii_setup_target(permeate)

@@ -3,3 +3,33 @@
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dem/CMakeLists.txt)
   add_subdirectory(dem)
 endif()
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# A scene test: a Python driver (tests/<area>/<script>.py) that runs permeate
+# on .prm scenes in its own working directory and checks the output with
+# stated tolerances.
+function(permeate_scene_test name script label)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  file(MAKE_DIRECTORY ${dir})
+  add_test(NAME ${name}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${script}
+            ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR} ${ARGN}
+    WORKING_DIRECTORY ${dir})
+  set_tests_properties(${name} PROPERTIES
+    LABELS "${label}"
+    ENVIRONMENT "${PERMEATE_TEST_ENVIRONMENT};PERMEATE=$<TARGET_FILE:permeate>;PERMEATE_MPIEXEC=${PERMEATE_MPIEXEC}"
+    TIMEOUT 1800)
+endfunction()
+
+permeate_scene_test(program.cli program/cli.py quick)
+permeate_scene_test(program.bad_input program/bad_input.py quick)
+permeate_scene_test(fluid.poiseuille fluid/poiseuille.py quick)
+permeate_scene_test(fluid.manufactured fluid/manufactured.py quick)
+permeate_scene_test(fluid.bdf_order fluid/bdf_order.py quick)
+permeate_scene_test(fluid.dfg_2d1 fluid/dfg_2d1.py quick quick)
+permeate_scene_test(fluid.dfg_2d1_fine fluid/dfg_2d1.py long long)
+permeate_scene_test(fluid.pore_convergence fluid/pore.py quick)
+permeate_scene_test(fluid.solver_variants fluid/solver_variants.py quick)
+permeate_scene_test(fluid.mpi_consistency fluid/mpi_consistency.py quick)
+set_tests_properties(fluid.mpi_consistency PROPERTIES PROCESSORS 2)

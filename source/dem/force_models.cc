@@ -447,13 +447,13 @@ namespace permeate
           throw std::invalid_argument("DEM force model '" + raw
                                       + "' is named twice.");
         seen.push_back(name);
-        if (name == ContactModel<dim>::name())
+        if (name == normalise(ContactModel<dim>::name()))
           models.push_back(std::make_unique<ContactModel<dim>>(parameters));
-        else if (name == VanDerWaalsModel<dim>::name())
+        else if (name == normalise(VanDerWaalsModel<dim>::name()))
           models.push_back(std::make_unique<VanDerWaalsModel<dim>>(parameters));
-        else if (name == DoubleLayerModel<dim>::name())
+        else if (name == normalise(DoubleLayerModel<dim>::name()))
           models.push_back(std::make_unique<DoubleLayerModel<dim>>(parameters));
-        else if (name == GravityModel<dim>::name())
+        else if (name == normalise(GravityModel<dim>::name()))
           models.push_back(std::make_unique<GravityModel<dim>>(parameters));
         else
         {

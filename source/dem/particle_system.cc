@@ -111,13 +111,17 @@ namespace permeate
         s.id_i = particle_list[c.i].id;
         s.id_j = particle_list[c.j].id;
         s.spring.setZero();
+        s.touching = false;
         while (old < pairs.size()
                && (pairs[old].id_i < s.id_i
                    || (pairs[old].id_i == s.id_i && pairs[old].id_j < s.id_j)))
           ++old;
         if (old < pairs.size() && pairs[old].id_i == s.id_i
             && pairs[old].id_j == s.id_j)
-          s.spring = pairs[old].spring;
+        {
+          s.spring   = pairs[old].spring;
+          s.touching = pairs[old].touching;
+        }
         new_pairs.push_back(s);
       }
       pairs.swap(new_pairs);
@@ -169,6 +173,7 @@ namespace permeate
         if (dist2 >= reach * reach)
         {
           s.spring.setZero();
+          s.touching = false;
           continue;
         }
         const double dist  = std::sqrt(dist2);
@@ -188,8 +193,13 @@ namespace permeate
             - (Pj.velocity
                + rotation_velocity(Pj.angular_velocity, -Pj.radius * I.normal));
         if (I.gap < 0)
+        {
           max_overlap
             = std::max(max_overlap, -I.gap / std::min(Pi.radius, Pj.radius));
+          if (!s.touching && h > 0)
+            ++contact_onsets;
+        }
+        s.touching = I.gap < 0;
         for (unsigned int m = 0; m < pair_models.size(); ++m)
         {
           pair_models[m]->pair_force(I, s.spring, h, result);
@@ -216,6 +226,13 @@ namespace permeate
           const WallDistance<dim> w      = wall_list.distance(b, P.position);
           const double            gap    = w.distance - P.radius;
           Vector<dim>            &spring = P.wall_springs[b];
+          const std::uint32_t bit = 1u << b;
+          if (gap < 0 && !(P.wall_contacts & bit) && h > 0)
+            ++contact_onsets;
+          if (gap < 0)
+            P.wall_contacts |= bit;
+          else
+            P.wall_contacts &= ~bit;
           if (gap >= pair_range)
           {
             spring.setZero();

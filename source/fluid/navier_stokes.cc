@@ -401,11 +401,22 @@ namespace permeate
   }
 
   template <int dim>
+  ConvectionTreatment
+  NavierStokesSolver<dim>::effective_convection() const
+  {
+    // A steady problem with convection is solved by Newton's method,
+    // whatever treatment the time stepping will use.
+    if (steady && prm.convection != ConvectionTreatment::off)
+      return ConvectionTreatment::implicit;
+    return prm.convection;
+  }
+
+  template <int dim>
   bool
   NavierStokesSolver<dim>::jacobian_is_constant() const
   {
-    return prm.convection == ConvectionTreatment::off ||
-           (!steady && prm.convection == ConvectionTreatment::explicit_);
+    const ConvectionTreatment c = effective_convection();
+    return c == ConvectionTreatment::off || c == ConvectionTreatment::explicit_;
   }
 
   template <int dim>
@@ -437,7 +448,7 @@ namespace permeate
     fv[velocities].get_function_gradients(solution, s.grad_u);
     fv[velocities].get_function_divergences(solution, s.div_u);
     fv[pressure].get_function_values(solution, s.p);
-    const ConvectionTreatment conv = prm.convection;
+    const ConvectionTreatment conv = effective_convection();
     if (!steady)
       {
         fv[velocities].get_function_values(old_solution, s.u_old);
@@ -697,8 +708,7 @@ namespace permeate
                                          constant_modes);
         TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
         amg_data.constant_modes        = constant_modes;
-        amg_data.elliptic              = prm.convection == ConvectionTreatment::off ||
-                            prm.convection == ConvectionTreatment::explicit_;
+        amg_data.elliptic              = jacobian_is_constant();
         amg_data.higher_order_elements = true;
         amg_data.smoother_sweeps       = 2;
         amg_data.aggregation_threshold = 0.02;
@@ -767,8 +777,8 @@ namespace permeate
     const double time_coefficient = steady ? 0. : bdf_a[0] / dt;
     // With implicit convection the problem is nonlinear; otherwise one
     // iteration solves it (to the accuracy of the linear solver).
-    const bool nonlinear = prm.convection == ConvectionTreatment::implicit ||
-                           (steady && prm.convection != ConvectionTreatment::off);
+    const bool nonlinear =
+      effective_convection() == ConvectionTreatment::implicit;
     double     residual  = 0;
     for (unsigned int it = 0; it <= prm.nonlinear_max_iterations; ++it)
       {

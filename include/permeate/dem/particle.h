@@ -59,6 +59,9 @@ namespace permeate
       std::array<Vector<dim>, max_wall_bodies<dim>> wall_springs
         = zero_springs();
 
+      /// Bit b set: in contact with wall body b at the last evaluation.
+      std::uint32_t wall_contacts = 0;
+
       static std::array<Vector<dim>, max_wall_bodies<dim>>
       zero_springs()
       {

@@ -180,6 +180,13 @@ namespace permeate
         return pairs.size();
       }
 
+      /// Contacts (particle-particle and particle-wall) that began so far.
+      std::uint64_t
+      n_contact_onsets() const
+      {
+        return contact_onsets;
+      }
+
       /// Neighbour-list rebuilds so far.
       std::uint64_t
       n_rebuilds() const
@@ -204,6 +211,7 @@ namespace permeate
         ParticleId    id_i;
         ParticleId    id_j;
         Vector<dim>   spring;
+        bool          touching;
       };
 
       void
@@ -245,6 +253,7 @@ namespace permeate
       std::vector<std::vector<Vector<dim>>> model_force;
       bool                                  forces_valid  = false;
       std::uint64_t                         rebuild_count = 0;
+      std::uint64_t                         contact_onsets = 0;
       ParticleId                            next_id       = 1;
       double                                max_overlap   = 0.0;
       double                                max_speed     = 0.0;

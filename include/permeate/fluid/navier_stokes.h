@@ -184,6 +184,8 @@ namespace permeate
     newton();
     bool
     jacobian_is_constant() const;
+    ConvectionTreatment
+    effective_convection() const;
     /// -R_K, the cell residual of the momentum and mass equations at the
     /// current solution, and optionally the cell Jacobian and the pressure
     /// matrices of the preconditioner. Shared by the assembly and the force

@@ -1,0 +1,81 @@
+"""Helpers for permeate's scene tests: run the program on a .prm file (with
+overrides), read its CSV output, and check values with stated tolerances.
+
+A check prints what it compared; a failed check makes the test exit 1."""
+import csv
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+PERMEATE = os.environ.get("PERMEATE")
+MPIEXEC = os.environ.get("PERMEATE_MPIEXEC", "mpirun")
+failures = []
+
+
+def scene(base, overrides, name):
+    """Write NAME.prm: the lines of BASE (a path, or None) with `set` lines
+    of OVERRIDES appended in their subsections. OVERRIDES maps
+    'Subsection/Entry' (or 'Entry' at top level) to a value. Returns the
+    path; the run's output directory is NAME/."""
+    text = open(base).read() if base else ""
+    out = [text, "\n# test overrides\n"]
+    for key, value in overrides.items():
+        parts = key.split("/")
+        for s in parts[:-1]:
+            out.append(f"subsection {s}\n")
+        out.append(f"  set {parts[-1]} = {value}\n")
+        out.append("end\n" * (len(parts) - 1))
+    out.append(f"subsection Simulation control\n  set Output directory = {name}\n"
+               "  set Progress = off\nend\n")
+    path = name + ".prm"
+    with open(path, "w") as f:
+        f.write("".join(out))
+    if os.path.isdir(name):
+        shutil.rmtree(name)
+    return path
+
+
+def run(prm, ranks=1, expect_success=True):
+    cmd = [PERMEATE, prm]
+    if ranks > 1:
+        cmd = [MPIEXEC, "-np", str(ranks)] + cmd
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    sys.stdout.write(p.stdout)
+    sys.stdout.write(p.stderr)
+    if expect_success and p.returncode != 0:
+        print(f"FAIL: {' '.join(cmd)} exited with {p.returncode}")
+        sys.exit(1)
+    return p
+
+
+def read_csv(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return [{k: float(v) for k, v in r.items()} for r in rows]
+
+
+def check(name, value, reference, rel=None, abs_tol=None):
+    err = abs(value - reference)
+    relerr = err / abs(reference) if reference != 0 else float("inf")
+    ok = math.isfinite(value) and (
+        (rel is not None and relerr <= rel) or (abs_tol is not None and err <= abs_tol))
+    tol = f"rel {rel:g}" if rel is not None else f"abs {abs_tol:g}"
+    print(f"{'ok  ' if ok else 'FAIL'} {name}: {value:.10g} vs {reference:.10g} "
+          f"(rel. error {relerr:.3g}, tolerance {tol})")
+    if not ok:
+        failures.append(name)
+
+
+def check_true(name, condition, detail=""):
+    print(f"{'ok  ' if condition else 'FAIL'} {name} {detail}")
+    if not condition:
+        failures.append(name)
+
+
+def finish():
+    if failures:
+        print(f"{len(failures)} check(s) failed: {', '.join(failures)}")
+        sys.exit(1)
+    print("all checks passed")

@@ -1,0 +1,31 @@
+"""Each class of bad input stops permeate before any work, with a message
+that names the entry and what is allowed, a non-zero exit code, and no
+output directory."""
+import os
+import sys
+sys.path.insert(0, sys.argv[1])
+from permeate_test import *
+
+cases = [
+    ("unknown entry", {"Geometry/Pore diameter": 2e-6}, "Pore diameter"),
+    ("malformed value", {"Geometry/Membrane/Pore width": "two"}, "Pore width"),
+    ("negative viscosity", {"Physical properties/Kinematic viscosity": -1e-6},
+     "Kinematic viscosity"),
+    ("pore wider than the channel", {"Geometry/Membrane/Pore width": 8e-6}, "Pore width"),
+    ("membrane outside the domain", {"Geometry/Membrane/Position": 20e-6}, "Position"),
+    ("pore outside the channel", {"Geometry/Membrane/Pore centre": 0.5e-6}, "Pore centre"),
+    ("unknown selection", {"Fluid solver/Convection": "sideways"}, "Convection"),
+    ("steady run with explicit convection", {"Fluid solver/Convection": "explicit"},
+     "Convection"),
+    ("3D not yet available", {"Dimension": 3}, "Dimension"),
+]
+for i, (what, over, entry) in enumerate(cases):
+    out = f"bad_{i}"
+    p = run(scene(None, over, out), expect_success=False)
+    msg = p.stderr
+    check_true(f"{what}: non-zero exit", p.returncode != 0, f"(exit {p.returncode})")
+    check_true(f"{what}: message names `{entry}'", entry in msg, f"({msg.strip()[:160]})")
+    check_true(f"{what}: no output directory", not os.path.exists(out))
+p = run("does-not-exist.prm", expect_success=False)
+check_true("missing file: non-zero exit", p.returncode != 0)
+finish()
