@@ -1,4 +1,18 @@
 # permeate_dem: the DEM core. Pure C++17 + Eigen, no deal.II header.
+#
+# deal_ii_initialize_cached_variables() empties CMAKE_CXX_FLAGS_RELEASE (the
+# deal.II targets get their flags from deal_ii_setup_target), so the DEM
+# targets set their own optimisation flags: -O3 -DNDEBUG in Release, -O0 -g
+# in Debug. permeate_dem_optimise() is reused by tests/dem and benchmarks/dem.
+function(permeate_dem_optimise target)
+  target_compile_options(${target} PRIVATE
+    $<$<CONFIG:Release>:-O3 -DNDEBUG>
+    $<$<CONFIG:Debug>:-O0 -g>)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE -Wall -Wextra)
+  endif()
+endfunction()
+
 add_library(permeate_dem STATIC
   force_models.cc
   neighbour_search.cc
@@ -10,6 +24,4 @@ target_include_directories(permeate_dem PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_compile_features(permeate_dem PUBLIC cxx_std_17)
 target_link_libraries(permeate_dem PUBLIC Eigen3::Eigen)
 set_target_properties(permeate_dem PROPERTIES POSITION_INDEPENDENT_CODE ON)
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(permeate_dem PRIVATE -Wall -Wextra)
-endif()
+permeate_dem_optimise(permeate_dem)

@@ -226,7 +226,7 @@ namespace permeate
           const WallDistance<dim> w      = wall_list.distance(b, P.position);
           const double            gap    = w.distance - P.radius;
           Vector<dim>            &spring = P.wall_springs[b];
-          const std::uint32_t bit = 1u << b;
+          const std::uint32_t     bit    = 1u << b;
           if (gap < 0 && !(P.wall_contacts & bit) && h > 0)
             ++contact_onsets;
           if (gap < 0)

@@ -3,6 +3,7 @@
 function(permeate_dem_test name source label)
   add_executable(test_dem_${name} ${source})
   target_link_libraries(test_dem_${name} PRIVATE permeate_dem)
+  permeate_dem_optimise(test_dem_${name})
   add_test(NAME dem.${name} COMMAND test_dem_${name})
   set_tests_properties(dem.${name} PROPERTIES
     LABELS "${label}"
@@ -11,3 +12,8 @@ function(permeate_dem_test name source label)
 endfunction()
 
 permeate_dem_test(restitution test_restitution.cc quick)
+permeate_dem_test(dlvo test_dlvo.cc quick)
+permeate_dem_test(wall_distance test_wall_distance.cc quick)
+permeate_dem_test(neighbour_search test_neighbour_search.cc quick)
+permeate_dem_test(energy test_energy.cc quick)
+permeate_dem_test(friction test_friction.cc quick)

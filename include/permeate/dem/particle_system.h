@@ -251,13 +251,13 @@ namespace permeate
       std::vector<NeighbourPair>            candidate_pairs;
       CellList<dim>                         cell_list;
       std::vector<std::vector<Vector<dim>>> model_force;
-      bool                                  forces_valid  = false;
-      std::uint64_t                         rebuild_count = 0;
+      bool                                  forces_valid   = false;
+      std::uint64_t                         rebuild_count  = 0;
       std::uint64_t                         contact_onsets = 0;
-      ParticleId                            next_id       = 1;
-      double                                max_overlap   = 0.0;
-      double                                max_speed     = 0.0;
-      double                                max_accel     = 0.0;
+      ParticleId                            next_id        = 1;
+      double                                max_overlap    = 0.0;
+      double                                max_speed      = 0.0;
+      double                                max_accel      = 0.0;
       SubstepInfo                           substep;
 
       std::mt19937_64 rng;
