@@ -284,8 +284,10 @@ namespace permeate
       prm.declare_entry("Mapping degree",
                         "0",
                         Integer(0, 6),
-                        "Polynomial degree of the geometry mapping (curved "
-                        "boundaries), 0..6. 0: the velocity degree k+1.");
+                        "Polynomial degree of the geometry mapping, 0..6. "
+                        "0: automatic, the velocity degree k+1 where the "
+                        "boundary is curved (cylinder), 1 (exact) for "
+                        "straight-sided meshes.");
       prm.declare_entry(
         "Convection",
         "implicit",
@@ -310,6 +312,19 @@ namespace permeate
                         "block-triangular preconditioner (AMG on the "
                         "velocity block, pressure mass matrix for the Schur "
                         "complement).");
+      prm.declare_entry("Velocity preconditioner",
+                        "auto",
+                        Selection("auto|AMG|ILU"),
+                        "Iterative solver: approximate inverse of the "
+                        "velocity block. AMG (Trilinos ML, one V-cycle), ILU "
+                        "(incomplete LU with the fill below), or auto: AMG "
+                        "for constant symmetric operators (Stokes, explicit "
+                        "convection), ILU for Newton/Oseen Jacobians.");
+      prm.declare_entry("ILU fill",
+                        "1",
+                        Integer(0, 10),
+                        "Fill level of the ILU velocity preconditioner, "
+                        "0..10.");
       prm.declare_entry("Direct solver package",
                         "Amesos_Mumps",
                         Selection("Amesos_Mumps|Amesos_Klu"),
@@ -334,6 +349,14 @@ namespace permeate
                         Integer(1),
                         "Newton: maximum iterations per solve, >= 1; "
                         "exceeding them stops the run with an error.");
+      prm.declare_entry("Jacobian reuse",
+                        "true",
+                        Bool(),
+                        "Implicit convection: keep the factorised Jacobian "
+                        "of an earlier Newton iteration or time step while "
+                        "the residual falls by a factor 4 or more per "
+                        "iteration (modified Newton); false rebuilds it "
+                        "every iteration (full Newton).");
     }
     prm.leave_subsection();
 
@@ -518,10 +541,13 @@ namespace permeate
                         LinearSolverType::direct :
                         LinearSolverType::iterative;
       direct_solver_package    = prm.get("Direct solver package");
+      velocity_preconditioner  = prm.get("Velocity preconditioner");
+      ilu_fill                 = prm.get_integer("ILU fill");
       linear_tolerance         = prm.get_double("Linear tolerance");
       linear_max_iterations    = prm.get_integer("Linear max iterations");
       nonlinear_tolerance      = prm.get_double("Nonlinear tolerance");
       nonlinear_max_iterations = prm.get_integer("Nonlinear max iterations");
+      jacobian_reuse           = prm.get_bool("Jacobian reuse");
     }
     prm.leave_subsection();
 

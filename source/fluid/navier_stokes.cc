@@ -23,6 +23,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace permeate
@@ -116,7 +117,7 @@ namespace permeate
     public:
       BlockSchurPreconditioner(
         const TrilinosWrappers::BlockSparseMatrix &jacobian,
-        const TrilinosWrappers::PreconditionAMG &  velocity_amg,
+        const TrilinosWrappers::PreconditionBase & velocity_amg,
         const TrilinosWrappers::PreconditionILU &  mass_ilu,
         const TrilinosWrappers::PreconditionAMG *  laplace_amg,
         const double                               viscous_coefficient,
@@ -148,7 +149,7 @@ namespace permeate
 
     private:
       const TrilinosWrappers::BlockSparseMatrix &jacobian;
-      const TrilinosWrappers::PreconditionAMG &  velocity_amg;
+      const TrilinosWrappers::PreconditionBase & velocity_amg;
       const TrilinosWrappers::PreconditionILU &  mass_ilu;
       const TrilinosWrappers::PreconditionAMG *  laplace_amg;
       const double                               viscous_coefficient;
@@ -182,11 +183,11 @@ namespace permeate
       grad_u_older.resize(nq);
       div_u.resize(nq);
       p.resize(nq);
-      phi_u.resize(nd);
-      grad_phi_u.resize(nd);
-      div_phi_u.resize(nd);
-      phi_p.resize(nd);
-      grad_phi_p.resize(nd);
+      phi.resize(nd);
+      grad_phi.resize(nd);
+      component.resize(nd);
+      for (unsigned int i = 0; i < nd; ++i)
+        component[i] = fe.system_to_component_index(i).first;
     }
     ScratchData(const ScratchData &) = delete;
 
@@ -195,10 +196,9 @@ namespace permeate
     std::vector<Tensor<1, dim>>     u, u_old, u_older;
     std::vector<Tensor<2, dim>>     grad_u, grad_u_old, grad_u_older;
     std::vector<double>             div_u, p;
-    std::vector<Tensor<1, dim>>     phi_u;
-    std::vector<Tensor<2, dim>>     grad_phi_u;
-    std::vector<double>             div_phi_u, phi_p;
-    std::vector<Tensor<1, dim>>     grad_phi_p;
+    std::vector<double>             phi;
+    std::vector<Tensor<1, dim>>     grad_phi;
+    std::vector<unsigned int>       component;
   };
 
   template <int dim>
@@ -250,8 +250,12 @@ namespace permeate
     TimerOutput::Scope t(timer, "setup");
     const unsigned int k = prm.pressure_degree;
     fe = std::make_unique<FESystem<dim>>(FE_Q<dim>(k + 1), dim, FE_Q<dim>(k), 1);
-    mapping = std::make_unique<MappingQ<dim>>(
-      prm.mapping_degree == 0 ? k + 1 : prm.mapping_degree);
+    // Curved boundaries (the cylinder) need a mapping of the velocity
+    // degree to keep the element's order; straight-sided meshes are
+    // represented exactly by the cheaper bilinear mapping.
+    const bool curved = prm.geometry_type == GeometryType::cylinder_in_channel;
+    mapping           = std::make_unique<MappingQ<dim>>(
+      prm.mapping_degree != 0 ? prm.mapping_degree : (curved ? k + 1 : 1));
 
     triangulation.clear();
     domain.create_coarse_mesh(triangulation);
@@ -466,17 +470,23 @@ namespace permeate
     const double e1 = current_order == 2 ? -1. : 0.;
     const double a0 = steady ? 0. : bdf_a[0] / dt;
 
+    // The Taylor-Hood element is primitive: every shape function has one
+    // non-zero component, component[i], with scalar value phi[i] and
+    // gradient grad_phi[i]. Working with these skips the many zero
+    // products of the vector-valued form.
+    const std::vector<unsigned int> &component = s.component;
+    const bool implicit_jacobian = conv == ConvectionTreatment::implicit;
+    const bool advective_jacobian =
+      implicit_jacobian || conv == ConvectionTreatment::semi_implicit;
+    const double gamma = prm.grad_div;
+
     for (unsigned int q = 0; q < nq; ++q)
       {
         const double JxW = fv.JxW(q);
         for (unsigned int i = 0; i < nd; ++i)
           {
-            s.phi_u[i]      = fv[velocities].value(i, q);
-            s.grad_phi_u[i] = fv[velocities].gradient(i, q);
-            s.div_phi_u[i]  = fv[velocities].divergence(i, q);
-            s.phi_p[i]      = fv[pressure].value(i, q);
-            if (local_laplace)
-              s.grad_phi_p[i] = fv[pressure].gradient(i, q);
+            s.phi[i]      = fv.shape_value(i, q);
+            s.grad_phi[i] = fv.shape_grad(i, q);
           }
 
         // Momentum residual terms tested with phi_u, apart from the
@@ -490,19 +500,18 @@ namespace permeate
                  dt;
             u_star = e0 * s.u_old[q] + e1 * s.u_older[q];
           }
+        // The convecting velocity of the (linearised) advection operator.
+        const Tensor<1, dim> w =
+          conv == ConvectionTreatment::semi_implicit && !steady ? u_star :
+                                                                  s.u[q];
         switch (conv)
           {
             case ConvectionTreatment::implicit:
-              r += s.grad_u[q] * s.u[q];
-              break;
             case ConvectionTreatment::semi_implicit:
-              r += s.grad_u[q] * (steady ? s.u[q] : u_star);
+              r += s.grad_u[q] * w;
               break;
             case ConvectionTreatment::explicit_:
-              if (steady)
-                r += s.grad_u[q] * s.u[q];
-              else
-                r += (e0 * s.grad_u_old[q] + e1 * s.grad_u_older[q]) * u_star;
+              r += (e0 * s.grad_u_old[q] + e1 * s.grad_u_older[q]) * u_star;
               break;
             case ConvectionTreatment::off:
               break;
@@ -513,38 +522,59 @@ namespace permeate
                                  nu,
                                  conv != ConvectionTreatment::off);
 
-        const double gd = prm.grad_div * s.div_u[q];
+        const double gd = gamma * s.div_u[q] - s.p[q];
         for (unsigned int i = 0; i < nd; ++i)
           {
-            local_rhs(i) -=
-              (r * s.phi_u[i] + nu * scalar_product(s.grad_u[q], s.grad_phi_u[i]) -
-               s.p[q] * s.div_phi_u[i] + gd * s.div_phi_u[i] -
-               s.phi_p[i] * s.div_u[q]) *
-              JxW;
+            const unsigned int ci = component[i];
+            if (ci < dim)
+              local_rhs(i) -= (r[ci] * s.phi[i] +
+                               nu * (s.grad_u[q][ci] * s.grad_phi[i]) +
+                               gd * s.grad_phi[i][ci]) *
+                              JxW;
+            else
+              local_rhs(i) += s.phi[i] * s.div_u[q] * JxW;
 
             if (local_matrix)
+              {
+                for (unsigned int j = 0; j < nd; ++j)
+                  {
+                    const unsigned int cj = component[j];
+                    double             a  = 0;
+                    if (ci < dim)
+                      {
+                        if (cj < dim)
+                          {
+                            a = gamma * s.grad_phi[i][ci] * s.grad_phi[j][cj];
+                            if (ci == cj)
+                              {
+                                a += nu * (s.grad_phi[i] * s.grad_phi[j]) +
+                                     a0 * s.phi[i] * s.phi[j];
+                                if (advective_jacobian)
+                                  a += s.phi[i] * (w * s.grad_phi[j]);
+                              }
+                            if (implicit_jacobian)
+                              a += s.grad_u[q][ci][cj] * s.phi[j] * s.phi[i];
+                          }
+                        else
+                          a = -s.grad_phi[i][ci] * s.phi[j];
+                      }
+                    else if (cj < dim)
+                      a = -s.phi[i] * s.grad_phi[j][cj];
+                    else
+                      continue;
+                    (*local_matrix)(i, j) += a * JxW;
+                  }
+              }
+            if (ci == dim && (local_mass || local_laplace))
               for (unsigned int j = 0; j < nd; ++j)
-                {
-                  double a = nu * scalar_product(s.grad_phi_u[j], s.grad_phi_u[i]) -
-                             s.div_phi_u[i] * s.phi_p[j] -
-                             s.phi_p[i] * s.div_phi_u[j] +
-                             prm.grad_div * s.div_phi_u[j] * s.div_phi_u[i];
-                  if (!steady)
-                    a += a0 * s.phi_u[j] * s.phi_u[i];
-                  if (conv == ConvectionTreatment::implicit)
-                    a += (s.grad_phi_u[j] * s.u[q] + s.grad_u[q] * s.phi_u[j]) *
-                         s.phi_u[i];
-                  else if (conv == ConvectionTreatment::semi_implicit)
-                    a += (s.grad_phi_u[j] * (steady ? s.u[q] : u_star)) *
-                         s.phi_u[i];
-                  (*local_matrix)(i, j) += a * JxW;
-                }
-            if (local_mass)
-              for (unsigned int j = 0; j < nd; ++j)
-                (*local_mass)(i, j) += s.phi_p[i] * s.phi_p[j] * JxW;
-            if (local_laplace)
-              for (unsigned int j = 0; j < nd; ++j)
-                (*local_laplace)(i, j) += s.grad_phi_p[i] * s.grad_phi_p[j] * JxW;
+                if (component[j] == dim)
+                  {
+                    if (local_mass)
+                      (*local_mass)(i, j) += s.phi[i] * s.phi[j] * JxW;
+                    if (local_laplace)
+                      (*local_laplace)(i, j) +=
+                        s.grad_phi[i] * s.grad_phi[j] * JxW;
+                  }
           }
       }
 
@@ -712,8 +742,28 @@ namespace permeate
         amg_data.higher_order_elements = true;
         amg_data.smoother_sweeps       = 2;
         amg_data.aggregation_threshold = 0.02;
-        velocity_amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
-        velocity_amg->initialize(block_matrix.block(0, 0), amg_data);
+        // AMG suits the (symmetric, elliptic) velocity block of Stokes or
+        // explicit convection; the non-symmetric Newton/Oseen block, in
+        // particular with grad-div, defeats ML's smoothers (measured: see
+        // doc/fluid.md), and an incomplete LU factorisation is the robust
+        // choice there for 2D problems.
+        const bool use_ilu =
+          prm.velocity_preconditioner == "ILU" ||
+          (prm.velocity_preconditioner == "auto" && !jacobian_is_constant());
+        if (use_ilu)
+          {
+            auto ilu = std::make_unique<TrilinosWrappers::PreconditionILU>();
+            ilu->initialize(block_matrix.block(0, 0),
+                            TrilinosWrappers::PreconditionILU::AdditionalData(
+                              prm.ilu_fill));
+            velocity_amg = std::move(ilu);
+          }
+        else
+          {
+            auto amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+            amg->initialize(block_matrix.block(0, 0), amg_data);
+            velocity_amg = std::move(amg);
+          }
         pressure_mass_ilu = std::make_unique<TrilinosWrappers::PreconditionILU>();
         pressure_mass_ilu->initialize(pressure_mass_matrix.block(1, 1));
         if (!steady)
@@ -779,14 +829,23 @@ namespace permeate
     // iteration solves it (to the accuracy of the linear solver).
     const bool nonlinear =
       effective_convection() == ConvectionTreatment::implicit;
+    // Modified Newton: with `Jacobian reuse', the factorised (or
+    // preconditioned) Jacobian of an earlier iteration -- or time step --
+    // is kept while the residual falls by at least a factor 4 per
+    // iteration; a slower reduction rebuilds it. At the low Reynolds
+    // numbers of microfiltration this replaces most factorisations by
+    // back-substitutions.
+    const bool may_reuse = nonlinear && prm.jacobian_reuse;
     double     residual  = 0;
+    double     previous  = std::numeric_limits<double>::max();
     for (unsigned int it = 0; it <= prm.nonlinear_max_iterations; ++it)
       {
-        const bool rebuild =
-          !matrix_valid || !jacobian_is_constant() ||
+        const bool time_coefficient_changed =
           std::abs(matrix_time_coeff - time_coefficient) >
-            1e-14 * std::abs(time_coefficient);
-        assemble(rebuild && it < prm.nonlinear_max_iterations);
+          1e-14 * std::abs(time_coefficient);
+        bool rebuild = !matrix_valid || time_coefficient_changed ||
+                       (!jacobian_is_constant() && !may_reuse);
+        assemble(rebuild);
         residual = system_rhs.l2_norm();
         if (!std::isfinite(residual))
           throw std::runtime_error(
@@ -800,6 +859,12 @@ namespace permeate
           }
         if (it == prm.nonlinear_max_iterations)
           break;
+        if (may_reuse && !rebuild && it > 0 && residual > 0.25 * previous)
+          {
+            assemble(true);
+            rebuild = true;
+          }
+        previous = residual;
         if (rebuild)
           {
             matrix_valid      = true;

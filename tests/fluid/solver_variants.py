@@ -1,7 +1,8 @@
-"""Every convection treatment and both linear solvers solve the same
-discrete problem: a time-stepping run started from the steady flow with
-steady boundary data must stay at the steady state (to 1e-7 relative), and
-the iterative solver must reproduce the direct solver's steady DFG drag."""
+"""Both linear solvers solve the same discrete problem, for every convection
+treatment: runs started from rest (the inflow switched on at t = 0) give the
+same time series with the direct and the iterative solver (to 1e-7
+relative), and a run started from the steady flow stays there. The
+iterative solver also reproduces the direct solver's steady DFG drag."""
 import sys
 sys.path.insert(0, sys.argv[1])
 from permeate_test import *
@@ -12,21 +13,35 @@ run(scene(base, {"Mesh/Global refinements": 0, "Simulation control/Run mode": "s
                  "Output/Field format": "none"}, "steady"))
 ref = read_csv("steady/time_series.csv")[-1]
 for conv in ["implicit", "semi-implicit", "explicit", "off"]:
+    series = {}
     for solver in ["direct", "iterative"]:
-        out = f"unsteady_{conv}_{solver}"
+        out = f"rest_{conv}_{solver}"
         run(scene(base, {"Mesh/Global refinements": 0, "Fluid solver/Convection": conv,
                          "Fluid solver/Linear solver": solver,
+                         "Time stepping/Initial condition": "rest",
+                         "Time stepping/End time": 9.4e-8, "Output/Field format": "none"}, out))
+        series[solver] = read_csv(out + "/time_series.csv")
+    for q in ["tmp_corner", "tmp_plane", "dp_total", "flux"]:
+        check(f"{conv}, from rest, iterative = direct: {q}", series["iterative"][-1][q],
+              series["direct"][-1][q], rel=1e-7)
+    check_true(f"{conv}, from rest: the flow evolves",
+               abs(series["direct"][-1]["tmp_plane"] - series["direct"][1]["tmp_plane"]) >
+               1e-4 * abs(series["direct"][-1]["tmp_plane"]))
+    if conv != "off":
+        out = f"steady_{conv}"
+        run(scene(base, {"Mesh/Global refinements": 0, "Fluid solver/Convection": conv,
                          "Time stepping/End time": 9.4e-8, "Output/Field format": "none"}, out))
         row = read_csv(out + "/time_series.csv")[-1]
-        # Stokes has a different steady state; compare it with the first row.
-        r0 = ref if conv != "off" else read_csv(out + "/time_series.csv")[1]
         for q in ["tmp_corner", "tmp_plane", "dp_total", "flux"]:
-            check(f"{conv}, {solver}: {q}", row[q], r0[q], rel=1e-7)
+            check(f"{conv}, from the steady flow, stays: {q}", row[q], ref[q], rel=1e-7)
 
 dfg = sys.argv[2] + "/parameters/dfg-2d-1.prm"
 cd = {}
 for solver in ["direct", "iterative"]:
+    # grad-div makes the mass-matrix Schur complement approximation work at
+    # Re = 20 (doc/fluid.md); both solvers solve the same discrete problem.
     run(scene(dfg, {"Mesh/Global refinements": 1, "Fluid solver/Linear solver": solver,
+                    "Fluid solver/Grad-div stabilization": 0.05,
                     "Output/Field format": "none"}, "dfg_" + solver))
     cd[solver] = read_csv(f"dfg_{solver}/time_series.csv")[-1]["drag_coefficient"]
 check("DFG 2D-1 drag: iterative = direct", cd["iterative"], cd["direct"], rel=1e-8)

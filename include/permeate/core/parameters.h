@@ -125,6 +125,9 @@ namespace permeate
     unsigned int        linear_max_iterations;
     double              nonlinear_tolerance;
     unsigned int        nonlinear_max_iterations;
+    bool                jacobian_reuse = true;
+    std::string         velocity_preconditioner; // auto | AMG | ILU
+    unsigned int        ilu_fill = 1;
 
     // Time stepping
     unsigned int bdf_order = 2;

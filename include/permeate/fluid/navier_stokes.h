@@ -232,7 +232,7 @@ namespace permeate
 
     std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> direct_solver;
     std::unique_ptr<dealii::SolverControl>                  direct_control;
-    std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> velocity_amg;
+    std::unique_ptr<dealii::TrilinosWrappers::PreconditionBase> velocity_amg;
     std::unique_ptr<dealii::TrilinosWrappers::PreconditionILU> pressure_mass_ilu;
     std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> pressure_laplace_amg;
 
