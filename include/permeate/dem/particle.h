@@ -33,25 +33,28 @@ namespace permeate
     template <int dim>
     struct Particle
     {
+      // Members used in the pair loop come first, so that they share the
+      // first two cache lines (the 1e4-particle sub-step is memory bound).
       ParticleId         id               = 0;
+      double             radius           = 0.5e-6;
       Vector<dim>        position         = Vector<dim>::Zero();
       Vector<dim>        velocity         = Vector<dim>::Zero();
       AngularVector<dim> angular_velocity = AngularVector<dim>::Zero();
-      double             radius           = 0.5e-6;
-      double             density          = 1050.0;
       /// Mass and moment of inertia; set by set_mass_from_density().
-      double     mass    = 0.0;
-      double     inertia = 0.0;
-      MotionType motion  = MotionType::free;
+      double     mass   = 0.0;
+      MotionType motion = MotionType::free;
+
+      /// Sum of all active DEM force models at the last evaluation (output).
+      Vector<dim>        dem_force  = Vector<dim>::Zero();
+      AngularVector<dim> dem_torque = AngularVector<dim>::Zero();
+
+      double inertia = 0.0;
+      double density = 1050.0;
 
       /// Hydrodynamic force and torque handed in by the flow coupling, held
       /// constant over one advance() call.
       Vector<dim>        hydrodynamic_force  = Vector<dim>::Zero();
       AngularVector<dim> hydrodynamic_torque = AngularVector<dim>::Zero();
-
-      /// Sum of all active DEM force models at the last evaluation (output).
-      Vector<dim>        dem_force  = Vector<dim>::Zero();
-      AngularVector<dim> dem_torque = AngularVector<dim>::Zero();
 
       /// Accumulated tangential spring displacement of the contact with each
       /// wall body [m] (contact history; particle-particle history is kept
