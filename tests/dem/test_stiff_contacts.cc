@@ -166,5 +166,37 @@ main()
     check.truth("fixed particle reports the contact force",
                 max_fixed_force > 0);
   }
+  // Displacement limit: with the coarsest contact sub-step allowed
+  // (t_c / 2) a 100 m/s particle would move 0.12 r per sub-step; the limit
+  // (0.05 r) must shorten the sub-steps, and the particle must stop at the
+  // membrane face, not pass into it.
+  {
+    Parameters q;
+    q.integrator.contact_time_fraction = 0.5;
+    ParticleSystem<2> one(q, g);
+    Particle<2>       fast;
+    fast.radius   = r;
+    fast.position = Vector<2>(3e-6, 1e-6);
+    fast.velocity = Vector<2>(100.0, 0);
+    one.add_particle(fast);
+    std::uint64_t limited = 0;
+    bool          inside  = false;
+    for (int step = 0; step < 5; ++step)
+    {
+      one.advance(dt);
+      limited += one.substep_info().n_displacement_limited;
+      inside
+        = inside || one.walls().min_distance(one.particles()[0].position) < 0;
+    }
+    std::printf("100 m/s at the face, h_c = t_c/2: %llu displacement-limited "
+                "sub-steps, max overlap %.4f r, final x %.4g um\n",
+                static_cast<unsigned long long>(limited),
+                one.max_overlap_fraction(),
+                one.particles()[0].position(0) * 1e6);
+    check.truth("displacement limit shortened sub-steps", limited > 0);
+    check.truth("stopped at the membrane face, centre never in the solid",
+                !inside && one.particles()[0].position(0) < 5.5e-6 - 0.9 * r);
+    check.less("max overlap / r", one.max_overlap_fraction(), 0.1);
+  }
   return check.result();
 }
