@@ -103,6 +103,42 @@ main()
     check.truth(what + ": no overlaps", f.min_gap >= 0);
     check.truth(what + ": particles leave at the outlet", f.removed > 0);
   }
+  // 3D: volume fraction in a 21 x 6 x 6 um channel (walls in y and z).
+  {
+    Parameters p;
+    p.forces               = {};
+    p.feed.enabled         = true;
+    p.feed.volume_fraction = 0.10;
+    MembraneGeometry<3> g;
+    g.has_membrane = false;
+    ParticleSystem<3> system(p, g);
+    const double      dt = 1.88e-8, r = 0.5e-6, x0 = 3e-6, x1 = 18e-6;
+    double            volume  = 0;
+    long              samples = 0;
+    const int         fill    = static_cast<int>(20e-6 / dt);
+    for (int step = 0; step < fill + static_cast<int>(50e-6 / dt); ++step)
+    {
+      system.advance(dt);
+      if (step < fill)
+        continue;
+      for (const auto &q : system.particles())
+        if (q.position(0) >= x0 && q.position(0) < x1)
+          volume += 4.0 / 3.0 * 3.14159265358979323846 * r * r * r;
+      ++samples;
+    }
+    const double window
+      = volume / samples / ((x1 - x0) * g.lengths(1) * g.lengths(2));
+    std::printf("3D phi = 0.1: window fraction %.5f, realised %.5f, fed %llu\n",
+                window,
+                system.feed_statistics().realised_fraction,
+                static_cast<unsigned long long>(
+                  system.feed_statistics().n_fed));
+    check.close("3D phi = 0.1: window volume fraction", window, 0.10, 0.03);
+    check.close("3D phi = 0.1: realised feed fraction",
+                system.feed_statistics().realised_fraction,
+                0.10,
+                0.03);
+  }
   const FeedRun a = run(0.05, 1), b = run(0.05, 1), c = run(0.05, 2);
   check.truth("same seed, same feed", a.first_y == b.first_y && a.fed == b.fed);
   check.truth("other seed, other positions", a.first_y != c.first_y);
