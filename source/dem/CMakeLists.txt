@@ -6,8 +6,10 @@
 # in Debug. permeate_dem_optimise() is reused by tests/dem and benchmarks/dem.
 function(permeate_dem_optimise target)
   target_compile_options(${target} PRIVATE
-    $<$<CONFIG:Release>:-O3 -DNDEBUG>
-    $<$<CONFIG:Debug>:-O0 -g>)
+    $<$<CONFIG:Release>:-O3>
+    $<$<CONFIG:Release>:-DNDEBUG>
+    $<$<CONFIG:Debug>:-O0>
+    $<$<CONFIG:Debug>:-g>)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(${target} PRIVATE -Wall -Wextra)
   endif()
