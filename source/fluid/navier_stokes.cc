@@ -301,19 +301,20 @@ namespace permeate
     const auto rank = Utilities::MPI::this_mpi_process(comm);
 
     monolithic_matrix.clear();
+    projection_matrix.clear();
+    projection_solver.reset();
+    monolithic_pattern.reset();
     block_matrix.clear();
     pressure_mass_matrix.clear();
     pressure_laplace_matrix.clear();
     if (prm.linear_solver == LinearSolverType::direct)
       {
-        TrilinosWrappers::SparsityPattern sp(locally_owned_dofs,
-                                             locally_owned_dofs,
-                                             locally_relevant_dofs,
-                                             comm);
+        monolithic_pattern = std::make_unique<TrilinosWrappers::SparsityPattern>(
+          locally_owned_dofs, locally_owned_dofs, locally_relevant_dofs, comm);
         DoFTools::make_sparsity_pattern(
-          dof_handler, coupling, sp, zero_constraints, false, rank);
-        sp.compress();
-        monolithic_matrix.reinit(sp);
+          dof_handler, coupling, *monolithic_pattern, zero_constraints, false, rank);
+        monolithic_pattern->compress();
+        monolithic_matrix.reinit(*monolithic_pattern);
       }
     else
       {
@@ -972,6 +973,141 @@ namespace permeate
     BlockVector owned(owned_partitioning, comm);
     transfer.interpolate(owned);
     nonzero_constraints.distribute(owned);
+    solution = owned;
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::apply_forcing(const VelocityForcing<dim> &forcing)
+  {
+    TimerOutput::Scope t(timer, "forcing projection");
+    const unsigned int nd = fe->n_dofs_per_cell();
+    const QGauss<dim>  quadrature(fe->degree + 2);
+    FEValues<dim>      fv(*mapping,
+                     *fe,
+                     quadrature,
+                     update_values | update_gradients |
+                       update_quadrature_points | update_JxW_values);
+    std::vector<types::global_dof_index> indices(nd);
+    std::vector<unsigned int>            component(nd);
+    for (unsigned int i = 0; i < nd; ++i)
+      component[i] = fe->system_to_component_index(i).first;
+
+    if (!projection_solver)
+      {
+        // [M B^T; B 0]: velocity mass matrix and the divergence constraint,
+        // on the sparsity pattern of the flow operator.
+        if (!monolithic_pattern)
+          {
+            Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1);
+            for (unsigned int c = 0; c < dim + 1; ++c)
+              for (unsigned int d = 0; d < dim + 1; ++d)
+                coupling[c][d] = (c == dim && d == dim) ? DoFTools::none :
+                                                          DoFTools::always;
+            monolithic_pattern =
+              std::make_unique<TrilinosWrappers::SparsityPattern>(
+                locally_owned_dofs, locally_owned_dofs, locally_relevant_dofs, comm);
+            DoFTools::make_sparsity_pattern(dof_handler,
+                                            coupling,
+                                            *monolithic_pattern,
+                                            zero_constraints,
+                                            false,
+                                            Utilities::MPI::this_mpi_process(comm));
+            monolithic_pattern->compress();
+          }
+        projection_matrix.reinit(*monolithic_pattern);
+        FullMatrix<double> local(nd, nd);
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          if (cell->is_locally_owned())
+            {
+              fv.reinit(cell);
+              local = 0;
+              for (unsigned int q = 0; q < fv.n_quadrature_points; ++q)
+                for (unsigned int i = 0; i < nd; ++i)
+                  for (unsigned int j = 0; j < nd; ++j)
+                    {
+                      const unsigned int ci = component[i], cj = component[j];
+                      double             a  = 0;
+                      if (ci < dim && cj < dim)
+                        a = ci == cj ? fv.shape_value(i, q) * fv.shape_value(j, q) :
+                                       0.;
+                      else if (ci < dim && cj == dim)
+                        a = -fv.shape_grad(i, q)[ci] * fv.shape_value(j, q);
+                      else if (ci == dim && cj < dim)
+                        a = -fv.shape_value(i, q) * fv.shape_grad(j, q)[cj];
+                      local(i, j) += a * fv.JxW(q);
+                    }
+              cell->get_dof_indices(indices);
+              zero_constraints.distribute_local_to_global(local,
+                                                          indices,
+                                                          projection_matrix);
+            }
+        projection_matrix.compress(VectorOperation::add);
+        projection_control = std::make_unique<SolverControl>(1, 0);
+        projection_solver  = std::make_unique<TrilinosWrappers::SolverDirect>(
+          *projection_control,
+          TrilinosWrappers::SolverDirect::AdditionalData(
+            false, prm.direct_solver_package));
+        projection_solver->initialize(projection_matrix);
+        ++stats.preconditioner_builds;
+      }
+
+    // Right-hand side (g (w - u), v) on the cells the forcing touches; the
+    // divergence row is zero because u is already discretely div-free.
+    TrilinosWrappers::MPI::Vector b(locally_owned_dofs, comm),
+      x(locally_owned_dofs, comm);
+    Vector<double>              local_rhs(nd);
+    std::vector<Tensor<1, dim>> u(fv.n_quadrature_points);
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          Point<dim> lo = cell->vertex(0), hi = cell->vertex(0);
+          for (const unsigned int v : cell->vertex_indices())
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                lo[d] = std::min(lo[d], cell->vertex(v)[d]);
+                hi[d] = std::max(hi[d], cell->vertex(v)[d]);
+              }
+          if (!forcing.touches(BoundingBox<dim>(std::make_pair(lo, hi))))
+            continue;
+          fv.reinit(cell);
+          fv[FEValuesExtractors::Vector(0)].get_function_values(solution, u);
+          local_rhs = 0;
+          bool any  = false;
+          for (unsigned int q = 0; q < fv.n_quadrature_points; ++q)
+            {
+              Tensor<1, dim> w;
+              const double   g = forcing.weight(fv.quadrature_point(q), w);
+              if (g == 0)
+                continue;
+              any                    = true;
+              const Tensor<1, dim> f = g * (w - u[q]);
+              for (unsigned int i = 0; i < nd; ++i)
+                if (component[i] < dim)
+                  local_rhs(i) +=
+                    f[component[i]] * fv.shape_value(i, q) * fv.JxW(q);
+            }
+          if (!any)
+            continue;
+          cell->get_dof_indices(indices);
+          zero_constraints.distribute_local_to_global(local_rhs, indices, b);
+        }
+    b.compress(VectorOperation::add);
+    projection_solver->solve(x, b);
+
+    // u += delta, p += lambda / dt (delta and lambda satisfy the
+    // homogeneous constraints).
+    BlockVector  delta(owned_partitioning, comm);
+    const double pressure_scale = dt > 0 ? 1. / dt : 0.;
+    for (const auto i : owned_partitioning[0])
+      delta.block(0)[i] = x[i];
+    for (const auto i : owned_partitioning[1])
+      delta.block(1)[i] = pressure_scale * x[n_velocity_dofs + i];
+    delta.compress(VectorOperation::insert);
+    zero_constraints.distribute(delta);
+    BlockVector owned(owned_partitioning, comm);
+    owned = solution;
+    owned += delta;
     solution = owned;
   }
 

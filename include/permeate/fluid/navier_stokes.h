@@ -29,6 +29,7 @@
 #include <permeate/geometry/domain.h>
 
 #include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/bounding_box.h>
 #include <deal.II/base/function.h>
 #include <deal.II/base/index_set.h>
 #include <deal.II/base/timer.h>
@@ -65,6 +66,23 @@ namespace permeate
     unsigned int preconditioner_builds = 0; // or factorisations
   };
 
+  /// A velocity forcing inside immersed bodies, for
+  /// NavierStokesSolver::apply_forcing(): the velocity is driven toward
+  /// target(x) with weight g(x) in [0, 1].
+  template <int dim>
+  class VelocityForcing
+  {
+  public:
+    virtual ~VelocityForcing() = default;
+    /// Whether the box (a cell's bounding box, non-dimensional) may meet
+    /// the forcing region; cells for which this is false are skipped.
+    virtual bool
+    touches(const dealii::BoundingBox<dim> &box) const = 0;
+    /// g(x), and the target velocity at x (non-dimensional).
+    virtual double
+    weight(const dealii::Point<dim> &x, dealii::Tensor<1, dim> &target) const = 0;
+  };
+
   template <int dim>
   class NavierStokesSolver
   {
@@ -92,6 +110,26 @@ namespace permeate
     /// Advance the solution by one time step.
     void
     advance();
+
+    /// The fractional direct-forcing step of the immersed-boundary coupling:
+    /// replaces the velocity u by the discretely divergence-free L2
+    /// projection of u + g (w - u), and adds the pressure that this
+    /// projection implies (lambda / dt). Its operator [M B^T; B 0] does not
+    /// depend on the bodies' positions: it is factorised once per mesh.
+    void
+    apply_forcing(const VelocityForcing<dim> &forcing);
+
+    /// The solution before the last time step, with ghost entries.
+    const BlockVector &
+    get_old_solution() const
+    {
+      return old_solution;
+    }
+    double
+    get_time_step() const
+    {
+      return dt;
+    }
 
     /// Adaptive refinement by the Kelly indicator of the velocity; the
     /// solution is transferred to the new mesh (steady runs).
@@ -230,6 +268,10 @@ namespace permeate
     BlockVector solution, old_solution, older_solution; // ghosted
     BlockVector newton_update, system_rhs;              // owned
 
+    dealii::TrilinosWrappers::SparseMatrix                  projection_matrix;
+    std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> projection_solver;
+    std::unique_ptr<dealii::SolverControl>                  projection_control;
+    std::unique_ptr<dealii::TrilinosWrappers::SparsityPattern> monolithic_pattern;
     std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> direct_solver;
     std::unique_ptr<dealii::SolverControl>                  direct_control;
     std::unique_ptr<dealii::TrilinosWrappers::PreconditionBase> velocity_amg;
