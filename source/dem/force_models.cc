@@ -166,7 +166,9 @@ namespace permeate
 
     template <int dim>
     double
-    ContactModel<dim>::contact_duration(const double m, const double R) const
+    ContactModel<dim>::contact_duration(const double m,
+                                        const double R,
+                                        const double impact_speed) const
     {
       const double pi = constants::pi;
       if (contact.law == ContactLaw::linear)
@@ -177,7 +179,9 @@ namespace permeate
       return 2.87
              * std::pow(m3 * m3
                           / (R * hertz_modulus * hertz_modulus
-                             * contact.hertz_reference_velocity),
+                             * (impact_speed > 0
+                                  ? impact_speed
+                                  : contact.hertz_reference_velocity)),
                         0.2);
     }
 

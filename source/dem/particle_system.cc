@@ -322,9 +322,20 @@ namespace permeate
               ? 0.5 * m_min
               : m_min;
         const auto *cm = static_cast<const ContactModel<dim> *>(contact_model);
-        substep.contact_duration = cm->contact_duration(m_star, 0.5 * r_min);
+        // Hertz contacts shorten with the impact speed: use the larger of
+        // the reference speed and twice the fastest particle (head-on).
+        double v_max = 0.0;
+        for (const auto &p : particle_list)
+          v_max = std::max(v_max, p.velocity.norm());
+        const double v_impact
+          = std::max(parameters.contact.hertz_reference_velocity, 2 * v_max);
+        substep.contact_duration
+          = cm->contact_duration(m_star, 0.5 * r_min, v_impact);
+        // critical_time() divides by the tangential-rotational factor.
         const double t_crit
-          = cm->critical_time(m_star, 0.5 * r_min, rotational_factor);
+          = substep.contact_duration
+            * cm->critical_time(m_star, 0.5 * r_min, rotational_factor)
+            / cm->contact_duration(m_star, 0.5 * r_min);
         substep.contact_substep
           = parameters.integrator.contact_time_fraction * t_crit;
         why << "sub-step " << substep.contact_substep
@@ -419,6 +430,12 @@ namespace permeate
         // State may have been changed since the last call (coupling,
         // removal, feed): rebuild and re-evaluate without advancing the
         // contact history.
+        for (auto &P : particle_list)
+          if (P.motion == MotionType::fixed)
+          {
+            P.velocity.setZero();
+            P.angular_velocity.setZero();
+          }
         rebuild_neighbours();
         compute_forces(0.0, false);
         double v2 = 0.0, a2 = 0.0;

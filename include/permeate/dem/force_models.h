@@ -82,10 +82,13 @@ namespace permeate
       normal_elastic_force(double delta, double effective_radius) const;
 
       /// Undamped contact duration pi sqrt(m*/K_n) for the linear law; the
-      /// Hertz estimate 2.87 (m*^2 / (R* E*^2 v))^(1/5) at the reference
-      /// speed otherwise (m* per unit depth times b in 2D).
+      /// Hertz estimate 2.87 (m*^2 / (R* E*^2 v))^(1/5) otherwise (m* per
+      /// unit depth times b in 2D), at the impact speed v, or at the
+      /// reference speed of the parameters if v <= 0.
       double
-      contact_duration(double effective_mass, double effective_radius) const;
+      contact_duration(double effective_mass,
+                       double effective_radius,
+                       double impact_speed = 0.0) const;
 
     private:
       ContactParameters contact;
