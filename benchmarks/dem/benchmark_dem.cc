@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <random>
 #include <string>
 #include <vector>
@@ -23,7 +24,8 @@ namespace
   struct Result
   {
     std::size_t n;
-    double      seconds_per_substep;
+    double      seconds_per_substep;      // CPU time of this thread
+    double      wall_seconds_per_substep; // wall-clock time
     std::size_t pairs;
     double      rebuilds;
   };
@@ -65,13 +67,23 @@ namespace
     const std::uint64_t rebuilds0 = system.n_rebuilds();
     const std::uint64_t k
       = std::max<std::uint64_t>(20, static_cast<std::uint64_t>(4e6 / n));
-    const auto start = std::chrono::steady_clock::now();
+    // CPU time of this thread (insensitive to other processes sharing the
+    // core) and wall-clock time.
+    auto cpu_now = []()
+    {
+      timespec t;
+      clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+      return t.tv_sec + 1e-9 * t.tv_nsec;
+    };
+    const double cpu_start = cpu_now();
+    const auto   start     = std::chrono::steady_clock::now();
     system.substeps(h, k);
     const auto   stop = std::chrono::steady_clock::now();
-    const double seconds
-      = std::chrono::duration<double>(stop - start).count() / k;
+    const double cpu  = (cpu_now() - cpu_start) / k;
+    const double wall = std::chrono::duration<double>(stop - start).count() / k;
     return {n,
-            seconds,
+            cpu,
+            wall,
             system.n_listed_pairs(),
             static_cast<double>(system.n_rebuilds() - rebuilds0) / k};
   }
@@ -85,31 +97,33 @@ main(int argc, char **argv)
   const std::vector<std::vector<std::string>> model_sets
     = {{"contact"}, {"contact", "van der Waals", "double layer"}};
   std::printf("DEM benchmark: dense hexagonal packing (6 contacts per "
-              "particle), 2D, one core\n");
+              "particle), 2D, one core; per-particle cost from CPU time\n");
   for (const auto &forces : model_sets)
   {
     std::string names;
     for (const auto &f : forces)
       names += (names.empty() ? "" : ", ") + f;
     std::printf("\nforces: %s\n", names.c_str());
-    std::printf("%10s %14s %18s %12s %14s\n",
+    std::printf("%10s %14s %14s %18s %12s %14s\n",
                 "particles",
-                "ms/sub-step",
+                "CPU ms/step",
+                "wall ms/step",
                 "ns/particle/step",
                 "listed pairs",
                 "rebuilds/step");
     for (std::size_t n = 100; n <= max_n; n *= 10)
     {
       const Result r = run(n, forces);
-      std::printf("%10zu %14.4f %18.1f %12zu %14.4f\n",
+      std::printf("%10zu %14.4f %14.4f %18.1f %12zu %14.4f\n",
                   r.n,
                   1e3 * r.seconds_per_substep,
+                  1e3 * r.wall_seconds_per_substep,
                   1e9 * r.seconds_per_substep / r.n,
                   r.pairs,
                   r.rebuilds);
       if (forces.size() == 1 && n == 10000)
-        std::printf("           target: 1e4 particles < 5 ms per sub-step: "
-                    "%s\n",
+        std::printf("           target: 1e4 particles < 5 ms (CPU) per "
+                    "sub-step: %s\n",
                     r.seconds_per_substep < 5e-3 ? "met" : "NOT met");
     }
   }

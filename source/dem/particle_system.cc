@@ -223,10 +223,18 @@ namespace permeate
         Particle<dim> &P = particle_list[p];
         for (unsigned int b = 0; b < wall_list.n_bodies(); ++b)
         {
-          const WallDistance<dim> w      = wall_list.distance(b, P.position);
-          const double            gap    = w.distance - P.radius;
-          Vector<dim>            &spring = P.wall_springs[b];
-          const std::uint32_t     bit    = 1u << b;
+          Vector<dim>        &spring = P.wall_springs[b];
+          const std::uint32_t bit    = 1u << b;
+          // Cheap exit for the many particles far from this body.
+          if (wall_list.distance_lower_bound(b, P.position) - P.radius
+              >= pair_range)
+          {
+            P.wall_contacts &= ~bit;
+            spring.setZero();
+            continue;
+          }
+          const WallDistance<dim> w   = wall_list.distance(b, P.position);
+          const double            gap = w.distance - P.radius;
           if (gap < 0 && !(P.wall_contacts & bit) && h > 0)
             ++contact_onsets;
           if (gap < 0)

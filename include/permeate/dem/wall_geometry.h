@@ -16,6 +16,7 @@
 
 #include <permeate/dem/particle.h>
 
+#include <algorithm>
 #include <limits>
 #include <string>
 #include <vector>
@@ -120,6 +121,21 @@ namespace permeate
       /// Exact signed distance and normal from @p x to body @p b.
       WallDistance<dim>
       distance(const unsigned int b, const Vector<dim> &x) const;
+
+      /// A lower bound of distance(b, x) (exact outside the body's slab in
+      /// the farthest direction), cheap enough for every particle and
+      /// sub-step: the largest distance outside the box along one axis.
+      double
+      distance_lower_bound(const unsigned int b, const Vector<dim> &x) const
+      {
+        const WallBody<dim> &body  = bodies[b];
+        double               bound = -std::numeric_limits<double>::infinity();
+        for (int k = 0; k < dim; ++k)
+          bound
+            = std::max(bound,
+                       std::max(body.lower(k) - x(k), x(k) - body.upper(k)));
+        return bound;
+      }
 
       /// Smallest signed distance from @p x to any body (+inf if none).
       double
