@@ -18,6 +18,7 @@ endfunction()
 add_library(permeate_dem STATIC
   force_models.cc
   neighbour_search.cc
+  parameter_entries.cc
   parameters.cc
   particle_system.cc
   wall_geometry.cc

@@ -2,8 +2,10 @@
 // and its range; the registry builds only the models named (case and blanks
 // ignored), rejects unknown names listing the known ones, and rejects
 // duplicates; gravity with buoyancy; motion types; particles from a
-// parameter string and from a CSV file; a basic 3D run.
+// parameter string and from a CSV file; a basic 3D run; the text table of
+// parameter entries for the ParameterHandler glue.
 #include <permeate/dem/force_models.h>
+#include <permeate/dem/parameter_entries.h>
 #include <permeate/dem/particle_system.h>
 
 #include "check.h"
@@ -197,6 +199,53 @@ main()
       finite = finite && q.position.allFinite() && q.velocity.allFinite();
     check.truth("3D run finite", finite);
     check.less("3D run: max overlap / r", s.max_overlap_fraction(), 0.01);
+  }
+  // Parameter entries: unique names, defaults round-trip, text parsing
+  // errors name the entry, range errors come from validate().
+  {
+    const auto entries = parameter_entries();
+    std::printf("  %zu parameter entries\n", entries.size());
+    bool unique = true, round_trip = true;
+    for (std::size_t a = 0; a < entries.size(); ++a)
+    {
+      for (std::size_t b = a + 1; b < entries.size(); ++b)
+        unique = unique
+                 && !(entries[a].subsection == entries[b].subsection
+                      && entries[a].name == entries[b].name);
+      Parameters p;
+      entries[a].set(p, entries[a].default_value);
+      round_trip = round_trip && entries[a].get(p) == entries[a].default_value
+                   && error_of([&] { p.validate(); }).empty();
+    }
+    check.truth("entries: unique (subsection, name)", unique);
+    check.truth("entries: every default parses back to itself and validates",
+                round_trip && entries.size() > 30);
+    Parameters p;
+    for (const auto &e : entries)
+    {
+      if (e.name == "Young's modulus")
+      {
+        const std::string m = error_of([&] { e.set(p, "stiff"); });
+        check.truth("entries: 'stiff' for Young's modulus rejected, named",
+                    m.find("Young's modulus") != std::string::npos);
+        e.set(p, "1e6");
+      }
+      if (e.name == "Forces")
+        e.set(p, "contact, double layer");
+      if (e.name == "contact law")
+        e.set(p, "Hertz");
+      if (e.name == "seed")
+        e.set(p, "18446744073709551615");
+      if (e.name == "feed volume fraction")
+        e.set(p, "1.5");
+    }
+    check.truth("entries: values set from text",
+                p.material.youngs_modulus == 1e6 && p.forces.size() == 2
+                  && p.contact.law == ContactLaw::hertz
+                  && p.feed.seed == 18446744073709551615ull);
+    check.truth("entries: out-of-range text value caught by validate()",
+                error_of([&] { p.validate(); }).find("feed volume fraction")
+                  != std::string::npos);
   }
   return check.result();
 }
