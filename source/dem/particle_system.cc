@@ -75,6 +75,9 @@ namespace permeate
       if (!(p.mass > 0))
         p.set_mass_from_density();
       period.wrap(p.position);
+      for (auto &f : model_force)
+        if (f.size() == particle_list.size())
+          f.push_back(Vector<dim>::Zero());
       particle_list.push_back(p);
       forces_valid = false;
       return p.id;
@@ -536,23 +539,35 @@ namespace permeate
       const double outlet = parameters.feed.outlet_x >= 0
                               ? parameters.feed.outlet_x
                               : membrane.lengths(0);
-      const auto   first_removed
-        = std::stable_partition(particle_list.begin(),
-                                particle_list.end(),
-                                [&](const Particle<dim> &p) {
-                                  return p.position(0) <= outlet
-                                         && p.position(0) >= 0.0;
-                                });
-      for (auto it = first_removed; it != particle_list.end(); ++it)
+      // Remove in place, keeping the order of the others and the per-model
+      // force budget aligned with the particles.
+      const std::size_t n_old = particle_list.size();
+      std::size_t       kept  = 0;
+      for (std::size_t i = 0; i < n_old; ++i)
       {
-        if (it->position(0) > outlet)
+        const double x = particle_list[i].position(0);
+        if (x <= outlet && x >= 0.0)
+        {
+          if (kept != i)
+          {
+            particle_list[kept] = particle_list[i];
+            for (auto &f : model_force)
+              if (f.size() == n_old)
+                f[kept] = f[i];
+          }
+          ++kept;
+        }
+        else if (x > outlet)
           ++feed.n_removed_outlet;
         else
           ++feed.n_removed_inlet;
       }
-      if (first_removed != particle_list.end())
+      if (kept != n_old)
       {
-        particle_list.erase(first_removed, particle_list.end());
+        particle_list.resize(kept);
+        for (auto &f : model_force)
+          if (f.size() == n_old)
+            f.resize(kept);
         forces_valid = false;
       }
 

@@ -152,6 +152,44 @@ main()
     check.close("fixed particle held", s.particles()[1].position(0), 4e-6, 0);
   }
 
+  // The force budget stays aligned with the particles when some leave at
+  // the outlet and others are fed.
+  {
+    Parameters p           = defaults;
+    p.forces               = {"gravity", "contact"};
+    p.feed.enabled         = true;
+    p.feed.volume_fraction = 0.15;
+    MembraneGeometry<2> c;
+    c.has_membrane = false;
+    ParticleSystem<2> s(p, c);
+    for (const double x : {10e-6, 20.9e-6, 12e-6, 20.95e-6, 14e-6})
+    {
+      Particle<2> q;
+      q.position = Vector<2>(x, 3e-6);
+      q.velocity = Vector<2>(1.0, 0.0);
+      q.radius   = x > 20e-6 ? 0.4e-6 : 0.5e-6; // different gravity
+      s.add_particle(q);
+    }
+    bool aligned = true, removed = false;
+    for (int step = 0; step < 300; ++step)
+    {
+      s.advance(1.88e-8);
+      removed = removed || s.feed_statistics().n_removed_outlet > 0;
+      for (std::size_t k = 0; k < s.particles().size(); ++k)
+        aligned = aligned && s.model_forces(0).size() == s.particles().size()
+                  && (s.model_forces(0)[k] + s.model_forces(1)[k]
+                      - s.particles()[k].dem_force)
+                         .norm()
+                       <= 1e-12 * s.particles()[k].dem_force.norm();
+    }
+    std::printf("  budget: aligned %d, removed %d, fed %llu\n",
+                aligned,
+                removed,
+                static_cast<unsigned long long>(s.feed_statistics().n_fed));
+    check.truth("budget aligned with particles after removal and feed",
+                aligned && removed && s.feed_statistics().n_fed > 0);
+  }
+
   // Particles from a parameter string and a CSV file.
   {
     const auto list
