@@ -114,7 +114,10 @@ namespace permeate
       const double delta = -I.gap;
       const double K_n   = normal_stiffness(delta, I.effective_radius);
       const double eta_n
-        = 2.0 * contact.damping_ratio * std::sqrt(I.effective_mass * K_n);
+        = 2.0 * contact.damping_ratio
+          * std::sqrt(
+            (contact.paper_pair_damping && !I.rigid_partner ? 2.0 : 1.0)
+            * I.effective_mass * K_n);
       const double v_n = I.relative_velocity.dot(I.normal);
       const double F_n
         = normal_elastic_force(delta, I.effective_radius) + eta_n * v_n;
@@ -213,6 +216,8 @@ namespace permeate
       else
         s << ", E* = " << hertz_modulus << " Pa";
       s << ", zeta = " << contact.damping_ratio
+        << (contact.paper_pair_damping ? " (pairs: particle mass, eq 18)"
+                                       : " (effective mass)")
         << ", c = K_s/K_n = " << contact.tangential_ratio
         << ", mu = " << contact.friction_coefficient;
       return s.str();

@@ -238,6 +238,13 @@ namespace permeate
                              &ContactParameters::damping_ratio,
                              "zeta in eta_n = 2 zeta sqrt(m* K_n); the "
                              "paper's eq 18 is zeta = 1 at a wall."));
+      e.push_back(bool_entry(C,
+                             "paper pair damping",
+                             &P::contact,
+                             &ContactParameters::paper_pair_damping,
+                             "true: the dashpot of a particle pair uses the "
+                             "particle mass as eq 18 is written (2 m*); "
+                             "false: the effective mass m*."));
       e.push_back(real_entry(C,
                              "tangential stiffness ratio",
                              &P::contact,

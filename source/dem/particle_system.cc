@@ -187,6 +187,7 @@ namespace permeate
         I.effective_radius = Pi.radius * Pj.radius / r_sum;
         const bool free_i  = Pi.motion == MotionType::free;
         const bool free_j  = Pj.motion == MotionType::free;
+        I.rigid_partner    = free_i != free_j;
         I.effective_mass   = (free_i == free_j)
                                ? Pi.mass * Pj.mass / (Pi.mass + Pj.mass)
                                : (free_i ? Pi.mass : Pj.mass);
@@ -254,6 +255,7 @@ namespace permeate
           I.radius_i         = P.radius;
           I.effective_radius = P.radius;
           I.effective_mass   = P.mass;
+          I.rigid_partner    = true;
           I.membrane         = wall_list.body(b).is_membrane;
           I.relative_velocity
             = P.velocity

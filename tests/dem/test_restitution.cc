@@ -33,9 +33,11 @@ namespace
   impact(const double zeta,
          const bool   wall,
          const double fraction,
-         const double phase)
+         const double phase,
+         const bool   paper_pair_damping = false)
   {
     Parameters p;
+    p.contact.paper_pair_damping       = paper_pair_damping;
     p.contact.damping_ratio            = zeta;
     p.contact.friction_coefficient     = 0.0;
     p.integrator.contact_time_fraction = fraction;
@@ -200,6 +202,25 @@ main()
                     finest.duration < fine.duration
                       && fine.duration < coarse.duration);
       }
+  }
+  // Eq 18 with the particle mass (paper_pair_damping): a pair with
+  // zeta / sqrt(2) behaves as zeta with the effective mass; walls are
+  // unchanged.
+  for (const double zeta : {0.2, 0.5})
+  {
+    const double e_exact = std::exp(-pi * zeta / std::sqrt(1 - zeta * zeta));
+    const double e_pair
+      = impact<2>(zeta / std::sqrt(2.0), false, 0.01, 0.5, true).restitution;
+    const double e_wall = impact<2>(zeta, true, 0.01, 0.5, true).restitution;
+    check.near("paper pair damping, pair with zeta/sqrt(2) = "
+                 + std::to_string(zeta / std::sqrt(2.0)),
+               e_pair,
+               e_exact,
+               0.006);
+    check.near("paper pair damping, wall with zeta = " + std::to_string(zeta),
+               e_wall,
+               e_exact,
+               0.006);
   }
   return check.result();
 }

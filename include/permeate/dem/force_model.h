@@ -39,6 +39,9 @@ namespace permeate
       /// Velocity of i's surface point relative to j's at the contact point.
       Vector<dim> relative_velocity;
       bool        with_wall;
+      /// The partner does not move with the forces (a wall, a fixed or a
+      /// prescribed particle): m* is then the mass of i.
+      bool rigid_partner;
       /// At a wall: whether it is a membrane surface (DLVO acts).
       bool membrane;
     };

@@ -62,6 +62,12 @@ namespace permeate
       /// effective mass of the contact. The paper's eta_n = 2 sqrt(m K_n)
       /// (eq 18) is zeta = 1 at a wall (m* = m), critical damping.
       double damping_ratio = 1.0;
+      /// Mass in the dashpot of a particle-particle contact: false: the
+      /// effective mass m* (zeta is the damping ratio of every contact);
+      /// true: the particle mass as eq 18 is written (2 m*, i.e. m for equal
+      /// particles: zeta = 1 gives sqrt(2) times critical damping for a
+      /// pair). Wall contacts use m* = m either way.
+      bool paper_pair_damping = false;
       /// c = K_s / K_n = eta_s / eta_n (eqs 19-20). Not given in the paper;
       /// 0.25 is a common DEM choice (documented in doc/dem.md).
       double tangential_ratio = 0.25;
