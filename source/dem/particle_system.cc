@@ -15,6 +15,7 @@
 #include <permeate/dem/particle_system.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -26,6 +27,17 @@ namespace permeate
 {
   namespace dem
   {
+    namespace
+    {
+      double
+      seconds_now()
+      {
+        return std::chrono::duration<double>(
+                 std::chrono::steady_clock::now().time_since_epoch())
+          .count();
+      }
+    } // namespace
+
     template <int dim>
     ParticleSystem<dim>::ParticleSystem(const Parameters            &p,
                                         const MembraneGeometry<dim> &g)
@@ -97,6 +109,7 @@ namespace permeate
     void
     ParticleSystem<dim>::rebuild_neighbours()
     {
+      const double start = seconds_now();
       ++rebuild_count;
       const double range = pair_range + parameters.integrator.neighbour_skin;
       cell_list.find_pairs(particle_list, period, range, candidate_pairs);
@@ -132,13 +145,15 @@ namespace permeate
       reference_positions.resize(particle_list.size());
       for (std::size_t p = 0; p < particle_list.size(); ++p)
         reference_positions[p] = particle_list[p].position;
+      timing_stats.neighbour_search += seconds_now() - start;
     }
 
     template <int dim>
     void
     ParticleSystem<dim>::compute_forces(const double h, const bool record)
     {
-      const std::size_t n = particle_list.size();
+      double            clock = seconds_now();
+      const std::size_t n     = particle_list.size();
       if (record)
         for (auto &f : model_force)
           f.assign(n, Vector<dim>::Zero());
@@ -157,6 +172,11 @@ namespace permeate
         }
       }
 
+      {
+        const double now = seconds_now();
+        timing_stats.body_forces += now - clock;
+        clock = now;
+      }
       if (pair_models.empty())
         return;
 
@@ -219,6 +239,12 @@ namespace permeate
         }
       }
 
+      {
+        const double now = seconds_now();
+        timing_stats.pair_forces += now - clock;
+        clock = now;
+      }
+
       // Particle-wall, each particle against each wall body in turn.
       I.with_wall = true;
       I.radius_j  = 0.0;
@@ -272,6 +298,7 @@ namespace permeate
           }
         }
       }
+      timing_stats.wall_forces += seconds_now() - clock;
     }
 
     template <int dim>
@@ -374,7 +401,8 @@ namespace permeate
       const double half  = 0.5 * h;
       const double skin2 = 0.25 * parameters.integrator.neighbour_skin
                            * parameters.integrator.neighbour_skin;
-      bool rebuild = false;
+      bool   rebuild = false;
+      double clock   = seconds_now();
       for (std::size_t p = 0; p < particle_list.size(); ++p)
       {
         Particle<dim> &P = particle_list[p];
@@ -396,9 +424,11 @@ namespace permeate
             > skin2)
           rebuild = true;
       }
+      timing_stats.integration += seconds_now() - clock;
       if (rebuild)
         rebuild_neighbours();
       compute_forces(h, record);
+      clock     = seconds_now();
       double v2 = 0.0, a2 = 0.0;
       for (auto &P : particle_list)
       {
@@ -414,6 +444,7 @@ namespace permeate
       }
       max_speed = std::sqrt(v2);
       max_accel = std::sqrt(a2);
+      timing_stats.integration += seconds_now() - clock;
     }
 
     template <int dim>
@@ -706,6 +737,14 @@ namespace permeate
       for (const auto &m : models)
         s << "    " << m->description() << "\n";
       s << "  " << substep.justification << "\n";
+      const TimingStatistics &t = timing_stats;
+      const double total = t.neighbour_search + t.body_forces + t.pair_forces
+                           + t.wall_forces + t.integration;
+      s << "  DEM time " << total << " s: neighbour search "
+        << t.neighbour_search << " s, body forces " << t.body_forces
+        << " s, particle-particle forces " << t.pair_forces
+        << " s, particle-wall forces " << t.wall_forces << " s, integration "
+        << t.integration << " s\n";
       s << "  last fluid step: " << substep.n_substeps << " sub-steps ("
         << substep.n_displacement_limited << " limited by displacement)\n";
       if (parameters.feed.enabled)

@@ -51,6 +51,16 @@ namespace permeate
       std::string   justification;
     };
 
+    /// Wall-clock time spent in each phase of the DEM so far [s].
+    struct TimingStatistics
+    {
+      double neighbour_search = 0.0;
+      double body_forces      = 0.0;
+      double pair_forces      = 0.0; ///< particle-particle, all pair models
+      double wall_forces      = 0.0; ///< particle-wall, all pair models
+      double integration      = 0.0;
+    };
+
     struct FeedStatistics
     {
       std::uint64_t n_fed              = 0;
@@ -154,6 +164,12 @@ namespace permeate
 
       FeedStatistics
       feed_statistics() const;
+
+      const TimingStatistics &
+      timing() const
+      {
+        return timing_stats;
+      }
 
       const MembraneGeometry<dim> &
       geometry() const
@@ -260,9 +276,10 @@ namespace permeate
       double                                max_accel      = 0.0;
       SubstepInfo                           substep;
 
-      std::mt19937_64 rng;
-      double          owed_volume = 0.0;
-      FeedStatistics  feed;
+      std::mt19937_64  rng;
+      double           owed_volume = 0.0;
+      FeedStatistics   feed;
+      TimingStatistics timing_stats;
     };
 
     /// Particles from a CSV file with a header line naming the columns:
