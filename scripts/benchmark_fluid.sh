@@ -13,4 +13,4 @@ for scene in dfg-2d-1-study dfg-2d-1-q3-study pore-study; do
   echo "== $scene on $NP rank(s)"
   mpirun -np "$NP" build/permeate "benchmarks/fluid/$scene.prm" | sed -n '/^Convergence study/,$p' | grep -v '^$'
 done
-python3 scripts/plot_validation.py
+/usr/bin/python3 scripts/plot_validation.py

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Figures and tables of doc/validation.md from the benchmark CSV files
 (benchmarks/results/*/convergence.csv, written by scripts/benchmark_fluid.sh).
 

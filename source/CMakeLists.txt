@@ -7,8 +7,11 @@ add_library(permeate_lib STATIC
   fluid/navier_stokes.cc
   postprocess/flow_diagnostics.cc
   io/output.cc
+  coupling/particle_parameters.cc
+  coupling/particle_coupling.cc
 )
 target_include_directories(permeate_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(permeate_lib permeate_dem)
 deal_ii_setup_target(permeate_lib)
 
 add_executable(permeate main.cc)

@@ -223,6 +223,17 @@ namespace permeate
                         Integer(0, 10),
                         "Cylinder scene: extra refinements, 0..10, of the "
                         "cells within one diameter of the cylinder.");
+      prm.declare_entry("Particle refinements",
+                        "0",
+                        Integer(0, 10),
+                        "Extra refinements, 0..10, of the cells within the "
+                        "margin below of the initial particles (a static "
+                        "fine region, e.g. around a fixed particle).");
+      prm.declare_entry("Particle refinement margin",
+                        "1e-6",
+                        Double(0),
+                        "Distance [m] from the initial particles' surfaces "
+                        "within which the particle refinements apply.");
       prm.enter_subsection("Adaptive refinement");
       {
         prm.declare_entry("Cycles",
@@ -456,6 +467,8 @@ namespace permeate
         "non-dimensional (reference length and velocity 1 m, 1 m/s).");
     }
     prm.leave_subsection();
+
+    ParticleParameters::declare(prm);
   }
 
   void
@@ -510,6 +523,9 @@ namespace permeate
       pore_refinements         = prm.get_integer("Pore refinements");
       pore_refinement_margin   = prm.get_double("Pore refinement margin");
       obstacle_refinements     = prm.get_integer("Obstacle refinements");
+      particle_refinements     = prm.get_integer("Particle refinements");
+      particle_refinement_margin =
+        prm.get_double("Particle refinement margin");
       prm.enter_subsection("Adaptive refinement");
       adaptive_cycles           = prm.get_integer("Cycles");
       adaptive_refine_fraction  = prm.get_double("Refine fraction");
@@ -589,12 +605,47 @@ namespace permeate
     manufactured_solution = prm.get("Name");
     prm.leave_subsection();
 
+    particles.parse(prm, fluid_density, mean_inflow_velocity);
+
     validate();
   }
 
   void
   Parameters::validate() const
   {
+    if (particles.active())
+      {
+        if (run_mode != RunMode::unsteady)
+          fail("Simulation control/Run mode",
+               "particles move in time: a scene with particles needs "
+               "`unsteady'");
+        if (geometry_type == GeometryType::cylinder_in_channel)
+          fail("Geometry/Type",
+               "particles are available in the membrane pore and channel "
+               "scenes");
+        const double r  = particles.dem.material.particle_diameter / 2;
+        const double x0 = membrane_position - membrane_thickness / 2;
+        const double x1 = membrane_position + membrane_thickness / 2;
+        for (const auto &p : particles.initial)
+          {
+            bool inside = p[0] - r > 0 && p[0] + r < length &&
+                          p[1] - r >= 0 && p[1] + r <= height;
+            if (has_membrane() && p[0] + r > x0 && p[0] - r < x1 &&
+                (p[1] - r < pore_centre - pore_width / 2 ||
+                 p[1] + r > pore_centre + pore_width / 2))
+              inside = false;
+            if (!inside)
+              {
+                std::ostringstream s;
+                s << "the particle at (" << p[0] << ", " << p[1]
+                  << ") m with diameter " << 2 * r
+                  << " m does not lie in the fluid (it overlaps a boundary "
+                     "or the membrane)";
+                fail("Particles/Initial particles", s.str());
+              }
+          }
+      }
+
     if (dimension != 2)
       fail("Dimension",
            "only 2 is available in this version (3D is planned); got " +

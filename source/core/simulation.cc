@@ -1,5 +1,6 @@
 // The run modes; see include/permeate/core/simulation.h.
 #include <permeate/core/simulation.h>
+#include <permeate/coupling/particle_coupling.h>
 #include <permeate/fluid/navier_stokes.h>
 #include <permeate/io/output.h>
 #include <permeate/postprocess/flow_diagnostics.h>
@@ -89,6 +90,10 @@ namespace permeate
         , diagnostics(prm, domain, solver)
       {
         solver.setup(prm.global_refinements);
+        // Particle code exists only when the scene has particles.
+        if (prm.particles.active())
+          coupling =
+            std::make_unique<ParticleCoupling<dim>>(prm, domain, solver, timer);
       }
 
       /// Steady solve, with adaptive refinement cycles if asked for.
@@ -115,6 +120,8 @@ namespace permeate
         if (prm.start_from_steady_state)
           solve_steady();
         solver.start_time_stepping(0, dt_si / sc.time());
+        if (coupling)
+          coupling->initialize();
         on_start();
         const unsigned int n_steps =
           static_cast<unsigned int>(std::llround(prm.end_time / dt_si));
@@ -122,7 +129,11 @@ namespace permeate
                               Utilities::MPI::this_mpi_process(comm) == 0);
         for (unsigned int step = 1; step <= n_steps; ++step)
           {
+            // One step of the coupled problem: the flow with the particles'
+            // rigid motion imposed, then hydrodynamic forces, DEM, forcing.
             solver.advance();
+            if (coupling)
+              coupling->step(dt_si);
             on_step(step, n_steps);
             progress.update(step, n_steps, solver.get_time() * sc.time());
           }
@@ -134,7 +145,44 @@ namespace permeate
       Domain<dim>                   domain;
       NavierStokesSolver<dim>       solver;
       FlowDiagnostics<dim>          diagnostics;
+      std::unique_ptr<ParticleCoupling<dim>> coupling;
     };
+
+    template <int dim>
+    std::string
+    particle_summary(const FlowRun<dim> &run)
+    {
+      std::ostringstream s;
+      if (!run.coupling)
+        {
+          s << "  particles: none (no particle code constructed)\n";
+          return s.str();
+        }
+      const auto &ps = run.coupling->particles();
+      s << "  particles: " << ps.particles().size()
+        << " at the end; immersed-boundary coupling ("
+        << (run.prm.particles.indicator == IndicatorType::sampled ?
+              "sampled" :
+              "smoothed")
+        << " indicator, eps/dt = " << run.prm.particles.penalty_time_ratio
+        << ")\n  DEM force models:";
+      for (const auto &n : ps.active_model_names())
+        s << " " << n;
+      if (ps.active_model_names().empty())
+        s << " none";
+      const auto &sub = ps.substep_info();
+      s << "\n  DEM sub-steps: " << sub.justification << "\n";
+      const auto feed = ps.feed_statistics();
+      if (run.prm.particles.dem.feed.enabled)
+        s << "  feed: " << feed.n_fed << " fed, " << feed.n_removed_outlet
+          << " left through the outlet, realised fraction "
+          << feed.realised_fraction << " (requested "
+          << feed.requested_fraction << ")\n";
+      s << "  force budget (largest magnitude over the run, N/m):\n";
+      for (const auto &[name, value] : run.coupling->force_budget())
+        s << "    " << name << ": " << value << "\n";
+      return s.str();
+    }
 
     template <int dim>
     void
@@ -168,7 +216,7 @@ namespace permeate
                                std::string())
         << "\n"
         << "  manufactured solution: " << prm.manufactured_solution << "\n"
-        << "  particles: none (no particle code constructed)\n"
+        << particle_summary(run)
         << "mesh and solver:  " << run.solver.description() << "\n"
         << "work:             " << st.nonlinear_solves << " nonlinear solves, "
         << st.nonlinear_iterations << " Newton iterations, "
@@ -362,6 +410,11 @@ namespace permeate
     std::vector<std::string> columns = {"time"};
     for (const auto &n : run.diagnostics.names())
       columns.push_back(n);
+    if (run.coupling)
+      columns.push_back("n_particles");
+    std::ofstream particles_csv;
+    if (run.coupling && root)
+      particles_csv.open(prm.output_directory + "/particles.csv");
     CsvWriter   series(prm.output_directory + "/time_series.csv", columns, comm);
     NamedValues last;
     const auto  record = [&](const double time_si) {
@@ -370,11 +423,24 @@ namespace permeate
       std::vector<double> row = {time_si};
       for (const double v : values_of(last))
         row.push_back(v);
+      if (run.coupling)
+        {
+          row.push_back(run.coupling->particles().particles().size());
+          if (root)
+            run.coupling->write_particles(particles_csv,
+                                          time_si,
+                                          time_si == 0);
+        }
       series.write_row(row);
     };
     const auto write_fields = [&](const double time_si) {
       TimerOutput::Scope t(timer, "field output");
-      fields.write(run.solver, time_si);
+      if (run.coupling)
+        fields.write(run.solver,
+                     time_si,
+                     {{"particle_fraction", run.coupling->cell_fraction()}});
+      else
+        fields.write(run.solver, time_si);
     };
 
     if (prm.run_mode == RunMode::steady)

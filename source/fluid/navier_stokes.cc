@@ -480,6 +480,18 @@ namespace permeate
     const bool advective_jacobian =
       implicit_jacobian || conv == ConvectionTreatment::semi_implicit;
     const double gamma = prm.grad_div;
+    bool         forced = false;
+    if (body_force)
+      {
+        Point<dim> lo = cell->vertex(0), hi = cell->vertex(0);
+        for (const unsigned int v : cell->vertex_indices())
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              lo[d] = std::min(lo[d], cell->vertex(v)[d]);
+              hi[d] = std::max(hi[d], cell->vertex(v)[d]);
+            }
+        forced = body_force->touches(BoundingBox<dim>(std::make_pair(lo, hi)));
+      }
 
     for (unsigned int q = 0; q < nq; ++q)
       {
@@ -522,6 +534,8 @@ namespace permeate
                                  time,
                                  nu,
                                  conv != ConvectionTreatment::off);
+        if (forced)
+          r -= body_force->value(fv.quadrature_point(q));
 
         const double gd = gamma * s.div_u[q] - s.p[q];
         for (unsigned int i = 0; i < nd; ++i)

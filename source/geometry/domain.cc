@@ -288,6 +288,20 @@ namespace permeate
           }
       }
 
+    // A static fine region around the initial particles.
+    const double r_p =
+      prm.particles.dem.material.particle_diameter / 2 / scales.length;
+    const double m_p = prm.particle_refinement_margin / scales.length;
+    for (unsigned int i = 0; i < prm.particle_refinements; ++i)
+      refine_where(tria, [&](const auto &cell) {
+        for (const auto &p : prm.particles.initial)
+          if (distance_to_cell(Point<dim>(p[0] / scales.length,
+                                          p[1] / scales.length),
+                               cell) < r_p + m_p)
+            return true;
+        return false;
+      });
+
     if (prm.geometry_type == GeometryType::cylinder_in_channel)
       for (unsigned int i = 0; i < prm.obstacle_refinements; ++i)
         refine_where(tria, [&](const auto &cell) {

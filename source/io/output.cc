@@ -85,8 +85,10 @@ namespace permeate
 
   template <int dim>
   void
-  FieldWriter<dim>::write(const NavierStokesSolver<dim> &solver,
-                          const double                   time_si)
+  FieldWriter<dim>::write(
+    const NavierStokesSolver<dim> &solver,
+    const double                   time_si,
+    const std::vector<std::pair<std::string, Vector<float>>> &cell_fields)
   {
     if (format == "none")
       return;
@@ -115,6 +117,8 @@ namespace permeate
     for (auto &s : subdomain)
       s = solver.get_triangulation().locally_owned_subdomain();
     data_out.add_data_vector(subdomain, "subdomain");
+    for (const auto &[name, values] : cell_fields)
+      data_out.add_data_vector(values, name);
     const unsigned int degree = dh.get_fe().degree;
     data_out.build_patches(solver.get_mapping(),
                            degree,

@@ -7,6 +7,8 @@
 // Parameters::validate(), which runs before any work or output starts.
 #pragma once
 
+#include <permeate/coupling/particle_parameters.h>
+
 #include <deal.II/base/parameter_handler.h>
 
 #include <map>
@@ -103,6 +105,8 @@ namespace permeate
     unsigned int pore_refinements;
     double       pore_refinement_margin;
     unsigned int obstacle_refinements;
+    unsigned int particle_refinements;
+    double       particle_refinement_margin;
     unsigned int adaptive_cycles;
     double       adaptive_refine_fraction;
     double       adaptive_coarsen_fraction;
@@ -149,6 +153,10 @@ namespace permeate
 
     // Manufactured solution (replaces boundary data and body force)
     std::string manufactured_solution; // none | ...
+
+    // Particles (subsection `Particles'); inactive unless the scene names
+    // particles or a feed.
+    ParticleParameters particles;
 
     /// Declare every entry, with its documentation, unit and allowed range.
     static void

@@ -83,6 +83,20 @@ namespace permeate
     weight(const dealii::Point<dim> &x, dealii::Tensor<1, dim> &target) const = 0;
   };
 
+  /// A body force density f(x) (non-dimensional acceleration) added to the
+  /// momentum equation's right-hand side; known at the start of a step, so
+  /// the flow operator does not change.
+  template <int dim>
+  class BodyForce
+  {
+  public:
+    virtual ~BodyForce() = default;
+    virtual bool
+    touches(const dealii::BoundingBox<dim> &box) const = 0;
+    virtual dealii::Tensor<1, dim>
+    value(const dealii::Point<dim> &x) const = 0;
+  };
+
   template <int dim>
   class NavierStokesSolver
   {
@@ -118,6 +132,13 @@ namespace permeate
     /// depend on the bodies' positions: it is factorised once per mesh.
     void
     apply_forcing(const VelocityForcing<dim> &forcing);
+
+    /// An additional body force of the following steps (nullptr: none).
+    void
+    set_body_force(const BodyForce<dim> *f)
+    {
+      body_force = f;
+    }
 
     /// The solution before the last time step, with ghost entries.
     const BlockVector &
@@ -290,6 +311,7 @@ namespace permeate
     bool   matrix_valid      = false;
     double matrix_time_coeff = -1;
 
-    SolverStatistics stats;
+    SolverStatistics     stats;
+    const BodyForce<dim> *body_force = nullptr;
   };
 } // namespace permeate

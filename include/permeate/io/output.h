@@ -7,6 +7,8 @@
 
 #include <deal.II/base/data_out_base.h>
 
+#include <deal.II/lac/vector.h>
+
 #include <fstream>
 #include <string>
 #include <utility>
@@ -39,8 +41,12 @@ namespace permeate
                 const std::string &format,
                 const Scaling &    scaling);
 
+    /// Write the fields, with optional cell-wise fields (name, values).
     void
-    write(const NavierStokesSolver<dim> &solver, double time_si);
+    write(const NavierStokesSolver<dim> &solver,
+          double                         time_si,
+          const std::vector<std::pair<std::string, dealii::Vector<float>>>
+            &cell_fields = {});
 
   private:
     std::string                                 directory, format;

@@ -1,0 +1,51 @@
+// Parameters of the particles of a scene (subsection `Particles'): the
+// initial particles or the feed, the immersed-boundary coupling, and the DEM
+// (force models, material, integrator), all SI. A scene that names no
+// particle and no feed constructs no particle code at all.
+#pragma once
+
+#include <permeate/dem/parameters.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace permeate
+{
+  enum class IndicatorType
+  {
+    sampled, ///< chi = 1 inside the disk, 0 outside, at quadrature points
+    smoothed ///< chi ramps from 1 to 0 over a width tied to the mesh size
+  };
+
+  struct ParticleParameters
+  {
+    /// Initial particles: x, y, vx, vy [m, m/s].
+    std::vector<std::array<double, 4>> initial;
+    std::string                        initial_file;
+    bool                               fixed = false;
+
+    IndicatorType indicator          = IndicatorType::smoothed;
+    double        smoothing_width    = 1.5; ///< in units of the smallest cell
+    double        penalty_time_ratio = 0;   ///< epsilon / dt
+
+    dem::Parameters dem;
+
+    bool
+    active() const
+    {
+      return !initial.empty() || !initial_file.empty() || dem.feed.enabled;
+    }
+
+    static void
+    declare(dealii::ParameterHandler &prm);
+    /// Reads the entries; @p fluid_density and @p inflow_velocity come from
+    /// the scene's fluid parameters (buoyancy and feed velocity).
+    void
+    parse(dealii::ParameterHandler &prm,
+          double                    fluid_density,
+          double                    inflow_velocity);
+  };
+} // namespace permeate
