@@ -29,16 +29,16 @@ namespace permeate
   to_string(ConvectionTreatment c)
   {
     switch (c)
-      {
-        case ConvectionTreatment::implicit:
-          return "implicit";
-        case ConvectionTreatment::semi_implicit:
-          return "semi-implicit";
-        case ConvectionTreatment::explicit_:
-          return "explicit";
-        case ConvectionTreatment::off:
-          return "off";
-      }
+    {
+      case ConvectionTreatment::implicit:
+        return "implicit";
+      case ConvectionTreatment::semi_implicit:
+        return "semi-implicit";
+      case ConvectionTreatment::explicit_:
+        return "explicit";
+      case ConvectionTreatment::off:
+        return "off";
+    }
     return "?";
   }
 
@@ -46,14 +46,14 @@ namespace permeate
   to_string(GeometryType g)
   {
     switch (g)
-      {
-        case GeometryType::membrane_pore:
-          return "membrane pore";
-        case GeometryType::channel:
-          return "channel";
-        case GeometryType::cylinder_in_channel:
-          return "cylinder in channel";
-      }
+    {
+      case GeometryType::membrane_pore:
+        return "membrane pore";
+      case GeometryType::channel:
+        return "channel";
+      case GeometryType::cylinder_in_channel:
+        return "cylinder in channel";
+    }
     return "?";
   }
 
@@ -61,14 +61,14 @@ namespace permeate
   to_string(RunMode m)
   {
     switch (m)
-      {
-        case RunMode::steady:
-          return "steady";
-        case RunMode::unsteady:
-          return "unsteady";
-        case RunMode::convergence_study:
-          return "convergence study";
-      }
+    {
+      case RunMode::steady:
+        return "steady";
+      case RunMode::unsteady:
+        return "unsteady";
+      case RunMode::convergence_study:
+        return "convergence study";
+    }
     return "?";
   }
 
@@ -479,9 +479,9 @@ namespace permeate
     prm.enter_subsection("Simulation control");
     {
       const std::string m = prm.get("Run mode");
-      run_mode            = m == "steady"   ? RunMode::steady :
-                            m == "unsteady" ? RunMode::unsteady :
-                                              RunMode::convergence_study;
+      run_mode            = m == "steady"     ? RunMode::steady
+                            : m == "unsteady" ? RunMode::unsteady
+                                              : RunMode::convergence_study;
       output_directory    = prm.get("Output directory");
       progress            = prm.get("Progress");
     }
@@ -495,15 +495,15 @@ namespace permeate
     prm.enter_subsection("Geometry");
     {
       const std::string t = prm.get("Type");
-      geometry_type       = t == "membrane pore" ? GeometryType::membrane_pore :
-                            t == "channel"       ? GeometryType::channel :
-                                           GeometryType::cylinder_in_channel;
+      geometry_type       = t == "membrane pore" ? GeometryType::membrane_pore
+                            : t == "channel"     ? GeometryType::channel
+                                             : GeometryType::cylinder_in_channel;
       length              = prm.get_double("Length");
       height              = prm.get_double("Height");
       const std::string l = prm.get("Lateral boundary");
-      lateral_boundary    = l == "slip"    ? LateralBoundary::slip :
-                            l == "no-slip" ? LateralBoundary::no_slip :
-                                             LateralBoundary::periodic;
+      lateral_boundary    = l == "slip"      ? LateralBoundary::slip
+                            : l == "no-slip" ? LateralBoundary::no_slip
+                                             : LateralBoundary::periodic;
       reference_length    = prm.get_double("Reference length");
       prm.enter_subsection("Membrane");
       membrane_position  = prm.get_double("Position");
@@ -516,16 +516,15 @@ namespace permeate
 
     prm.enter_subsection("Mesh");
     {
-      coarse_cell_size         = prm.get_double("Coarse cell size");
-      global_refinements       = prm.get_integer("Global refinements");
-      corner_refinements       = prm.get_integer("Corner refinements");
-      corner_refinement_radius = prm.get_double("Corner refinement radius");
-      pore_refinements         = prm.get_integer("Pore refinements");
-      pore_refinement_margin   = prm.get_double("Pore refinement margin");
-      obstacle_refinements     = prm.get_integer("Obstacle refinements");
-      particle_refinements     = prm.get_integer("Particle refinements");
-      particle_refinement_margin =
-        prm.get_double("Particle refinement margin");
+      coarse_cell_size           = prm.get_double("Coarse cell size");
+      global_refinements         = prm.get_integer("Global refinements");
+      corner_refinements         = prm.get_integer("Corner refinements");
+      corner_refinement_radius   = prm.get_double("Corner refinement radius");
+      pore_refinements           = prm.get_integer("Pore refinements");
+      pore_refinement_margin     = prm.get_double("Pore refinement margin");
+      obstacle_refinements       = prm.get_integer("Obstacle refinements");
+      particle_refinements       = prm.get_integer("Particle refinements");
+      particle_refinement_margin = prm.get_double("Particle refinement margin");
       prm.enter_subsection("Adaptive refinement");
       adaptive_cycles           = prm.get_integer("Cycles");
       adaptive_refine_fraction  = prm.get_double("Refine fraction");
@@ -536,8 +535,8 @@ namespace permeate
     prm.leave_subsection();
 
     prm.enter_subsection("Inflow");
-    inflow_profile = prm.get("Profile") == "uniform" ? InflowProfile::uniform :
-                                                       InflowProfile::parabolic;
+    inflow_profile = prm.get("Profile") == "uniform" ? InflowProfile::uniform
+                                                     : InflowProfile::parabolic;
     mean_inflow_velocity   = prm.get_double("Mean velocity");
     inflow_time_dependence = prm.get("Time dependence");
     inflow_period          = prm.get_double("Period");
@@ -545,17 +544,17 @@ namespace permeate
 
     prm.enter_subsection("Fluid solver");
     {
-      pressure_degree     = prm.get_integer("Pressure degree");
-      mapping_degree      = prm.get_integer("Mapping degree");
-      const std::string c = prm.get("Convection");
-      convection          = c == "implicit"      ? ConvectionTreatment::implicit :
-                            c == "semi-implicit" ? ConvectionTreatment::semi_implicit :
-                            c == "explicit"      ? ConvectionTreatment::explicit_ :
-                                                   ConvectionTreatment::off;
-      grad_div            = prm.get_double("Grad-div stabilization");
-      linear_solver = prm.get("Linear solver") == "direct" ?
-                        LinearSolverType::direct :
-                        LinearSolverType::iterative;
+      pressure_degree          = prm.get_integer("Pressure degree");
+      mapping_degree           = prm.get_integer("Mapping degree");
+      const std::string c      = prm.get("Convection");
+      convection               = c == "implicit" ? ConvectionTreatment::implicit
+                                 : c == "semi-implicit" ? ConvectionTreatment::semi_implicit
+                                 : c == "explicit" ? ConvectionTreatment::explicit_
+                                                   : ConvectionTreatment::off;
+      grad_div                 = prm.get_double("Grad-div stabilization");
+      linear_solver            = prm.get("Linear solver") == "direct"
+                                   ? LinearSolverType::direct
+                                   : LinearSolverType::iterative;
       direct_solver_package    = prm.get("Direct solver package");
       velocity_preconditioner  = prm.get("Velocity preconditioner");
       ilu_fill                 = prm.get_integer("ILU fill");
@@ -584,20 +583,20 @@ namespace permeate
     prm.enter_subsection("Convergence study");
     {
       const std::string p   = prm.get("Parameter");
-      convergence_parameter = p == "refinement" ?
-                                ConvergenceParameter::refinement :
-                              p == "degree" ? ConvergenceParameter::degree :
-                                              ConvergenceParameter::time_step;
+      convergence_parameter = p == "refinement"
+                                ? ConvergenceParameter::refinement
+                              : p == "degree" ? ConvergenceParameter::degree
+                                              : ConvergenceParameter::time_step;
       convergence_first     = prm.get_integer("First level");
       convergence_last      = prm.get_integer("Last level");
       reference_values.clear();
       const std::string refs = prm.get("Reference values");
       for (const auto &pair : dealii::Utilities::split_string_list(refs, ','))
-        {
-          const auto kv = dealii::Utilities::split_string_list(pair, ':');
-          if (kv.size() == 2)
-            reference_values[kv[0]] = dealii::Utilities::string_to_double(kv[1]);
-        }
+      {
+        const auto kv = dealii::Utilities::split_string_list(pair, ':');
+        if (kv.size() == 2)
+          reference_values[kv[0]] = dealii::Utilities::string_to_double(kv[1]);
+      }
     }
     prm.leave_subsection();
 
@@ -614,42 +613,42 @@ namespace permeate
   Parameters::validate() const
   {
     if (particles.active())
+    {
+      if (run_mode != RunMode::unsteady)
+        fail("Simulation control/Run mode",
+             "particles move in time: a scene with particles needs "
+             "`unsteady'");
+      if (geometry_type == GeometryType::cylinder_in_channel)
+        fail("Geometry/Type",
+             "particles are available in the membrane pore and channel "
+             "scenes");
+      const double r  = particles.dem.material.particle_diameter / 2;
+      const double x0 = membrane_position - membrane_thickness / 2;
+      const double x1 = membrane_position + membrane_thickness / 2;
+      for (const auto &p : particles.initial)
       {
-        if (run_mode != RunMode::unsteady)
-          fail("Simulation control/Run mode",
-               "particles move in time: a scene with particles needs "
-               "`unsteady'");
-        if (geometry_type == GeometryType::cylinder_in_channel)
-          fail("Geometry/Type",
-               "particles are available in the membrane pore and channel "
-               "scenes");
-        const double r  = particles.dem.material.particle_diameter / 2;
-        const double x0 = membrane_position - membrane_thickness / 2;
-        const double x1 = membrane_position + membrane_thickness / 2;
-        for (const auto &p : particles.initial)
-          {
-            bool inside = p[0] - r > 0 && p[0] + r < length &&
-                          p[1] - r >= 0 && p[1] + r <= height;
-            if (has_membrane() && p[0] + r > x0 && p[0] - r < x1 &&
-                (p[1] - r < pore_centre - pore_width / 2 ||
-                 p[1] + r > pore_centre + pore_width / 2))
-              inside = false;
-            if (!inside)
-              {
-                std::ostringstream s;
-                s << "the particle at (" << p[0] << ", " << p[1]
-                  << ") m with diameter " << 2 * r
-                  << " m does not lie in the fluid (it overlaps a boundary "
-                     "or the membrane)";
-                fail("Particles/Initial particles", s.str());
-              }
-          }
+        bool inside = p[0] - r > 0 && p[0] + r < length && p[1] - r >= 0
+                      && p[1] + r <= height;
+        if (has_membrane() && p[0] + r > x0 && p[0] - r < x1
+            && (p[1] - r < pore_centre - pore_width / 2
+                || p[1] + r > pore_centre + pore_width / 2))
+          inside = false;
+        if (!inside)
+        {
+          std::ostringstream s;
+          s << "the particle at (" << p[0] << ", " << p[1]
+            << ") m with diameter " << 2 * r
+            << " m does not lie in the fluid (it overlaps a boundary "
+               "or the membrane)";
+          fail("Particles/Initial particles", s.str());
+        }
       }
+    }
 
     if (dimension != 2)
       fail("Dimension",
-           "only 2 is available in this version (3D is planned); got " +
-             std::to_string(dimension));
+           "only 2 is available in this version (3D is planned); got "
+             + std::to_string(dimension));
 
     if (!(fluid_density > 0))
       fail("Physical properties/Fluid density", "must be > 0 kg/m^3");
@@ -659,116 +658,117 @@ namespace permeate
       fail("Inflow/Mean velocity", "must be > 0 m/s");
 
     if (geometry_type != GeometryType::cylinder_in_channel)
-      {
-        if (!(length > 0))
-          fail("Geometry/Length", "must be > 0 m");
-        if (!(height > 0))
-          fail("Geometry/Height", "must be > 0 m");
-      }
+    {
+      if (!(length > 0))
+        fail("Geometry/Length", "must be > 0 m");
+      if (!(height > 0))
+        fail("Geometry/Height", "must be > 0 m");
+    }
 
     if (has_membrane())
+    {
+      const double x0 = membrane_position - membrane_thickness / 2;
+      const double x1 = membrane_position + membrane_thickness / 2;
+      if (!(membrane_thickness > 0))
+        fail("Geometry/Membrane/Thickness", "must be > 0 m");
+      if (!(x0 > 0 && x1 < length))
       {
-        const double x0 = membrane_position - membrane_thickness / 2;
-        const double x1 = membrane_position + membrane_thickness / 2;
-        if (!(membrane_thickness > 0))
-          fail("Geometry/Membrane/Thickness", "must be > 0 m");
-        if (!(x0 > 0 && x1 < length))
-          {
-            std::ostringstream s;
-            s << "the membrane [" << x0 << ", " << x1
-              << "] m (Position -+ Thickness/2) must lie strictly inside the "
-                 "domain (0, Length = "
-              << length << ") m";
-            fail("Geometry/Membrane/Position", s.str());
-          }
-        if (!(pore_width > 0))
-          fail("Geometry/Membrane/Pore width", "must be > 0 m");
-        if (!(pore_width < height))
-          {
-            std::ostringstream s;
-            s << "the pore (" << pore_width
-              << " m) must be narrower than the channel (Geometry/Height = "
-              << height << " m)";
-            fail("Geometry/Membrane/Pore width", s.str());
-          }
-        const double y0 = pore_centre - pore_width / 2;
-        const double y1 = pore_centre + pore_width / 2;
-        if (!(y0 > 0 && y1 < height))
-          {
-            std::ostringstream s;
-            s << "the pore [" << y0 << ", " << y1
-              << "] m (Pore centre -+ Pore width/2) must lie strictly inside "
-                 "(0, Height = "
-              << height << ") m";
-            fail("Geometry/Membrane/Pore centre", s.str());
-          }
-        if (!(corner_probe_distance < 0.5 * std::min(pore_width, x0)))
-          fail("Output/Corner probe distance",
-               "must be > 0 and below half the pore width and the membrane's "
-               "distance from the inlet");
+        std::ostringstream s;
+        s << "the membrane [" << x0 << ", " << x1
+          << "] m (Position -+ Thickness/2) must lie strictly inside the "
+             "domain (0, Length = "
+          << length << ") m";
+        fail("Geometry/Membrane/Position", s.str());
       }
+      if (!(pore_width > 0))
+        fail("Geometry/Membrane/Pore width", "must be > 0 m");
+      if (!(pore_width < height))
+      {
+        std::ostringstream s;
+        s << "the pore (" << pore_width
+          << " m) must be narrower than the channel (Geometry/Height = "
+          << height << " m)";
+        fail("Geometry/Membrane/Pore width", s.str());
+      }
+      const double y0 = pore_centre - pore_width / 2;
+      const double y1 = pore_centre + pore_width / 2;
+      if (!(y0 > 0 && y1 < height))
+      {
+        std::ostringstream s;
+        s << "the pore [" << y0 << ", " << y1
+          << "] m (Pore centre -+ Pore width/2) must lie strictly inside "
+             "(0, Height = "
+          << height << ") m";
+        fail("Geometry/Membrane/Pore centre", s.str());
+      }
+      if (!(corner_probe_distance < 0.5 * std::min(pore_width, x0)))
+        fail("Output/Corner probe distance",
+             "must be > 0 and below half the pore width and the membrane's "
+             "distance from the inlet");
+    }
 
-    if (geometry_type == GeometryType::cylinder_in_channel &&
-        lateral_boundary != LateralBoundary::no_slip)
+    if (geometry_type == GeometryType::cylinder_in_channel
+        && lateral_boundary != LateralBoundary::no_slip)
       fail("Geometry/Lateral boundary",
            "the cylinder-in-channel (DFG) scene has channel walls: use "
            "no-slip");
 
-    if (coarse_cell_size > 0 && geometry_type != GeometryType::cylinder_in_channel)
-      {
-        const double n = std::max(length, height) / coarse_cell_size;
-        if (n > 4000)
-          fail("Mesh/Coarse cell size",
-               "gives more than 4000 coarse cells along the domain; use a "
-               "larger value and Global refinements");
-      }
+    if (coarse_cell_size > 0
+        && geometry_type != GeometryType::cylinder_in_channel)
+    {
+      const double n = std::max(length, height) / coarse_cell_size;
+      if (n > 4000)
+        fail("Mesh/Coarse cell size",
+             "gives more than 4000 coarse cells along the domain; use a "
+             "larger value and Global refinements");
+    }
 
-    if (run_mode == RunMode::steady &&
-        !(convection == ConvectionTreatment::implicit ||
-          convection == ConvectionTreatment::off))
+    if (run_mode == RunMode::steady
+        && !(convection == ConvectionTreatment::implicit
+             || convection == ConvectionTreatment::off))
       fail("Fluid solver/Convection",
-           "a steady run needs implicit (Newton) or off (Stokes); " +
-             to_string(convection) + " is a time-stepping choice");
+           "a steady run needs implicit (Newton) or off (Stokes); "
+             + to_string(convection) + " is a time-stepping choice");
 
-    if (run_mode == RunMode::unsteady || (run_mode == RunMode::convergence_study &&
-                                          convergence_parameter ==
-                                            ConvergenceParameter::time_step))
-      {
-        if (!(time_step > 0))
-          fail("Time stepping/Time step", "must be > 0 s");
-        if (!(end_time >= time_step))
-          fail("Time stepping/End time", "must be >= the time step");
-        if (end_time / time_step > 1e8)
-          fail("Time stepping/End time",
-               "more than 1e8 time steps; raise the time step");
-      }
+    if (run_mode == RunMode::unsteady
+        || (run_mode == RunMode::convergence_study
+            && convergence_parameter == ConvergenceParameter::time_step))
+    {
+      if (!(time_step > 0))
+        fail("Time stepping/Time step", "must be > 0 s");
+      if (!(end_time >= time_step))
+        fail("Time stepping/End time", "must be >= the time step");
+      if (end_time / time_step > 1e8)
+        fail("Time stepping/End time",
+             "more than 1e8 time steps; raise the time step");
+    }
 
     if (convergence_last < convergence_first)
       fail("Convergence study/Last level", "must be >= First level");
-    if (run_mode == RunMode::convergence_study &&
-        convergence_parameter == ConvergenceParameter::degree &&
-        (convergence_first < 1 || convergence_last > 4))
+    if (run_mode == RunMode::convergence_study
+        && convergence_parameter == ConvergenceParameter::degree
+        && (convergence_first < 1 || convergence_last > 4))
       fail("Convergence study/First level",
            "a degree study needs levels (pressure degrees) in 1..4");
 
     if (manufactured_solution != "none")
-      {
-        if (geometry_type != GeometryType::channel)
-          fail("Manufactured solution/Name",
-               "manufactured solutions are defined on the channel geometry "
-               "(Geometry/Type = channel)");
-        if (lateral_boundary == LateralBoundary::periodic)
-          fail("Geometry/Lateral boundary",
-               "manufactured solutions need slip or no-slip lateral sides "
-               "(their exact values are imposed there)");
-        if (manufactured_solution == "stokes trig" &&
-            convection != ConvectionTreatment::off)
-          fail("Fluid solver/Convection",
-               "the `stokes trig' solution needs Convection = off");
-        if (manufactured_solution == "navier-stokes trig" &&
-            convection == ConvectionTreatment::off)
-          fail("Fluid solver/Convection",
-               "the `navier-stokes trig' solution needs convection on");
-      }
+    {
+      if (geometry_type != GeometryType::channel)
+        fail("Manufactured solution/Name",
+             "manufactured solutions are defined on the channel geometry "
+             "(Geometry/Type = channel)");
+      if (lateral_boundary == LateralBoundary::periodic)
+        fail("Geometry/Lateral boundary",
+             "manufactured solutions need slip or no-slip lateral sides "
+             "(their exact values are imposed there)");
+      if (manufactured_solution == "stokes trig"
+          && convection != ConvectionTreatment::off)
+        fail("Fluid solver/Convection",
+             "the `stokes trig' solution needs Convection = off");
+      if (manufactured_solution == "navier-stokes trig"
+          && convection == ConvectionTreatment::off)
+        fail("Fluid solver/Convection",
+             "the `navier-stokes trig' solution needs convection on");
+    }
   }
 } // namespace permeate

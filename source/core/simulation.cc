@@ -33,10 +33,11 @@ namespace permeate
     {
     public:
       ProgressLine(const std::string &mode, const bool root)
-        : enabled(root && (mode == "on" || (mode == "auto" && isatty(1))))
-        , start(std::chrono::steady_clock::now())
-        , last(start)
-      {}
+          : enabled(root && (mode == "on" || (mode == "auto" && isatty(1))))
+          , start(std::chrono::steady_clock::now())
+          , last(start)
+      {
+      }
 
       void
       update(const unsigned int step,
@@ -46,17 +47,17 @@ namespace permeate
         if (!enabled)
           return;
         const auto now = std::chrono::steady_clock::now();
-        if (step != n_steps &&
-            std::chrono::duration<double>(now - last).count() < 0.5)
+        if (step != n_steps
+            && std::chrono::duration<double>(now - last).count() < 0.5)
           return;
         last = now;
-        const double elapsed =
-          std::chrono::duration<double>(now - start).count();
+        const double elapsed
+          = std::chrono::duration<double>(now - start).count();
         const double eta = elapsed / step * (n_steps - step);
-        std::cout << "\r  step " << step << "/" << n_steps << "  t = "
-                  << std::setprecision(4) << std::scientific << time_si
-                  << " s  ETA " << std::fixed << std::setprecision(0) << eta
-                  << " s   " << std::defaultfloat << std::flush;
+        std::cout << "\r  step " << step << "/" << n_steps
+                  << "  t = " << std::setprecision(4) << std::scientific
+                  << time_si << " s  ETA " << std::fixed << std::setprecision(0)
+                  << eta << " s   " << std::defaultfloat << std::flush;
         if (step == n_steps)
           std::cout << std::endl;
       }
@@ -80,20 +81,24 @@ namespace permeate
     class FlowRun
     {
     public:
-      FlowRun(const Parameters &prm, MPI_Comm comm, TimerOutput &timer,
+      FlowRun(const Parameters   &prm,
+              MPI_Comm            comm,
+              TimerOutput        &timer,
               ConditionalOStream &pcout)
-        : prm(prm)
-        , comm(comm)
-        , pcout(pcout)
-        , domain(prm)
-        , solver(prm, domain, comm, timer, pcout)
-        , diagnostics(prm, domain, solver)
+          : prm(prm)
+          , comm(comm)
+          , pcout(pcout)
+          , domain(prm)
+          , solver(prm, domain, comm, timer, pcout)
+          , diagnostics(prm, domain, solver)
       {
         solver.setup(prm.global_refinements);
         // Particle code exists only when the scene has particles.
         if (prm.particles.active())
-          coupling =
-            std::make_unique<ParticleCoupling<dim>>(prm, domain, solver, timer);
+          coupling = std::make_unique<ParticleCoupling<dim>>(prm,
+                                                             domain,
+                                                             solver,
+                                                             timer);
       }
 
       /// Steady solve, with adaptive refinement cycles if asked for.
@@ -101,14 +106,17 @@ namespace permeate
       solve_steady()
       {
         for (unsigned int cycle = 0; cycle <= prm.adaptive_cycles; ++cycle)
-          {
-            if (cycle > 0)
-              solver.refine_adaptively();
-            const unsigned int it = solver.solve_steady();
-            pcout << "  steady solve" << (prm.adaptive_cycles ? " (cycle " + std::to_string(cycle) + ")" : std::string())
-                  << ": " << solver.description() << ", " << it
-                  << " Newton iterations" << std::endl;
-          }
+        {
+          if (cycle > 0)
+            solver.refine_adaptively();
+          const unsigned int it = solver.solve_steady();
+          pcout << "  steady solve"
+                << (prm.adaptive_cycles
+                      ? " (cycle " + std::to_string(cycle) + ")"
+                      : std::string())
+                << ": " << solver.description() << ", " << it
+                << " Newton iterations" << std::endl;
+        }
       }
 
       /// Time stepping to the end time; calls @p on_step after each step.
@@ -123,28 +131,28 @@ namespace permeate
         if (coupling)
           coupling->initialize();
         on_start();
-        const unsigned int n_steps =
-          static_cast<unsigned int>(std::llround(prm.end_time / dt_si));
+        const unsigned int n_steps
+          = static_cast<unsigned int>(std::llround(prm.end_time / dt_si));
         ProgressLine progress(prm.progress,
                               Utilities::MPI::this_mpi_process(comm) == 0);
         for (unsigned int step = 1; step <= n_steps; ++step)
-          {
-            // One step of the coupled problem: the flow with the particles'
-            // rigid motion imposed, then hydrodynamic forces, DEM, forcing.
-            solver.advance();
-            if (coupling)
-              coupling->step(dt_si);
-            on_step(step, n_steps);
-            progress.update(step, n_steps, solver.get_time() * sc.time());
-          }
+        {
+          // One step of the coupled problem: the flow with the particles'
+          // rigid motion imposed, then hydrodynamic forces, DEM, forcing.
+          solver.advance();
+          if (coupling)
+            coupling->step(dt_si);
+          on_step(step, n_steps);
+          progress.update(step, n_steps, solver.get_time() * sc.time());
+        }
       }
 
-      const Parameters &            prm;
-      MPI_Comm                      comm;
-      ConditionalOStream &          pcout;
-      Domain<dim>                   domain;
-      NavierStokesSolver<dim>       solver;
-      FlowDiagnostics<dim>          diagnostics;
+      const Parameters                      &prm;
+      MPI_Comm                               comm;
+      ConditionalOStream                    &pcout;
+      Domain<dim>                            domain;
+      NavierStokesSolver<dim>                solver;
+      FlowDiagnostics<dim>                   diagnostics;
       std::unique_ptr<ParticleCoupling<dim>> coupling;
     };
 
@@ -154,16 +162,15 @@ namespace permeate
     {
       std::ostringstream s;
       if (!run.coupling)
-        {
-          s << "  particles: none (no particle code constructed)\n";
-          return s.str();
-        }
+      {
+        s << "  particles: none (no particle code constructed)\n";
+        return s.str();
+      }
       const auto &ps = run.coupling->particles();
       s << "  particles: " << ps.particles().size()
         << " at the end; immersed-boundary coupling ("
-        << (run.prm.particles.indicator == IndicatorType::sampled ?
-              "sampled" :
-              "smoothed")
+        << (run.prm.particles.indicator == IndicatorType::sampled ? "sampled"
+                                                                  : "smoothed")
         << " indicator, eps/dt = " << run.prm.particles.penalty_time_ratio
         << ")\n  DEM force models:";
       for (const auto &n : ps.active_model_names())
@@ -176,8 +183,8 @@ namespace permeate
       if (run.prm.particles.dem.feed.enabled)
         s << "  feed: " << feed.n_fed << " fed, " << feed.n_removed_outlet
           << " left through the outlet, realised fraction "
-          << feed.realised_fraction << " (requested "
-          << feed.requested_fraction << ")\n";
+          << feed.realised_fraction << " (requested " << feed.requested_fraction
+          << ")\n";
       s << "  force budget (largest magnitude over the run, N/m):\n";
       for (const auto &[name, value] : run.coupling->force_budget())
         s << "    " << name << ": " << value << "\n";
@@ -186,44 +193,40 @@ namespace permeate
 
     template <int dim>
     void
-    write_summary(const Parameters &         prm,
-                  const std::string &        parameter_file,
-                  const FlowRun<dim> &       run,
-                  const std::string &        timer_text,
-                  const double               wall_time,
-                  MPI_Comm                   comm,
-                  const NamedValues &        final_values)
+    write_summary(const Parameters   &prm,
+                  const std::string  &parameter_file,
+                  const FlowRun<dim> &run,
+                  const std::string  &timer_text,
+                  const double        wall_time,
+                  MPI_Comm            comm,
+                  const NamedValues  &final_values)
     {
       if (Utilities::MPI::this_mpi_process(comm) != 0)
         return;
-      std::ofstream s(prm.output_directory + "/run_summary.txt");
-      const auto &  st = run.solver.statistics();
+      std::ofstream  s(prm.output_directory + "/run_summary.txt");
+      const auto    &st = run.solver.statistics();
       const Scaling &sc = run.domain.scaling();
       s << "permeate run summary\n"
         << "scene:            " << parameter_file << "\n"
         << "run mode:         " << to_string(prm.run_mode) << "\n"
         << "geometry:         " << to_string(prm.geometry_type) << "\n"
         << "dimension:        " << dim << "\n"
-        << "MPI ranks:        " << Utilities::MPI::n_mpi_processes(comm)
-        << "\n"
-        << "Reynolds number:  " << sc.reynolds_number()
-        << " (reference length " << sc.length << " m, velocity "
-        << sc.velocity << " m/s)\n"
+        << "MPI ranks:        " << Utilities::MPI::n_mpi_processes(comm) << "\n"
+        << "Reynolds number:  " << sc.reynolds_number() << " (reference length "
+        << sc.length << " m, velocity " << sc.velocity << " m/s)\n"
         << "effects active:\n"
-        << "  fluid: Navier-Stokes, convection "
-        << to_string(prm.convection)
-        << (prm.grad_div > 0 ? ", grad-div " + std::to_string(prm.grad_div) :
-                               std::string())
+        << "  fluid: Navier-Stokes, convection " << to_string(prm.convection)
+        << (prm.grad_div > 0 ? ", grad-div " + std::to_string(prm.grad_div)
+                             : std::string())
         << "\n"
         << "  manufactured solution: " << prm.manufactured_solution << "\n"
         << particle_summary(run)
         << "mesh and solver:  " << run.solver.description() << "\n"
         << "work:             " << st.nonlinear_solves << " nonlinear solves, "
-        << st.nonlinear_iterations << " Newton iterations, "
-        << st.linear_solves << " linear solves, " << st.linear_iterations
-        << " Krylov iterations, " << st.matrix_assemblies
-        << " matrix assemblies, " << st.preconditioner_builds
-        << " factorisations/preconditioner builds\n"
+        << st.nonlinear_iterations << " Newton iterations, " << st.linear_solves
+        << " linear solves, " << st.linear_iterations << " Krylov iterations, "
+        << st.matrix_assemblies << " matrix assemblies, "
+        << st.preconditioner_builds << " factorisations/preconditioner builds\n"
         << "wall time:        " << wall_time << " s\n"
         << "final values (SI):\n";
       for (const auto &[name, value] : final_values)
@@ -233,14 +236,14 @@ namespace permeate
 
     template <int dim>
     void
-    run_convergence_study(const Parameters &prm,
-                          MPI_Comm          comm,
-                          TimerOutput &     timer,
+    run_convergence_study(const Parameters   &prm,
+                          MPI_Comm            comm,
+                          TimerOutput        &timer,
                           ConditionalOStream &pcout)
     {
       struct Level
       {
-        unsigned int level;
+        unsigned int       level;
         unsigned long long cells, dofs;
         double             wall_time, resolution;
         NamedValues        values;
@@ -248,122 +251,120 @@ namespace permeate
       std::vector<Level> levels;
       for (unsigned int l = prm.convergence_first; l <= prm.convergence_last;
            ++l)
+      {
+        Parameters p     = prm;
+        double     dt_si = prm.time_step;
+        switch (prm.convergence_parameter)
         {
-          Parameters p = prm;
-          double     dt_si = prm.time_step;
-          switch (prm.convergence_parameter)
-            {
-              case ConvergenceParameter::refinement:
-                p.global_refinements = l;
-                break;
-              case ConvergenceParameter::degree:
-                p.pressure_degree = l;
-                break;
-              case ConvergenceParameter::time_step:
-                dt_si = prm.time_step / std::pow(2., l);
-                break;
-            }
-          Timer wall;
-          wall.start();
-          FlowRun<dim> run(p, comm, timer, pcout);
-          if (prm.convergence_parameter == ConvergenceParameter::time_step)
-            run.run_unsteady(
-              dt_si, []() {}, [](unsigned int, unsigned int) {});
-          else
-            run.solve_steady();
-          Level lv;
-          lv.values    = run.diagnostics.evaluate();
-          lv.wall_time = wall.wall_time();
-          lv.level     = l;
-          lv.cells     = run.solver.get_triangulation().n_global_active_cells();
-          const auto nd = run.solver.n_dofs();
-          lv.dofs       = nd[0] + nd[1];
-          lv.resolution =
-            prm.convergence_parameter == ConvergenceParameter::time_step ?
-              dt_si :
-              std::pow(static_cast<double>(lv.cells), -1. / dim);
-          levels.push_back(lv);
-          pcout << "  level " << l << ": " << lv.cells << " cells, "
-                << lv.dofs << " DOFs, " << lv.wall_time << " s" << std::endl;
+          case ConvergenceParameter::refinement:
+            p.global_refinements = l;
+            break;
+          case ConvergenceParameter::degree:
+            p.pressure_degree = l;
+            break;
+          case ConvergenceParameter::time_step:
+            dt_si = prm.time_step / std::pow(2., l);
+            break;
         }
+        Timer wall;
+        wall.start();
+        FlowRun<dim> run(p, comm, timer, pcout);
+        if (prm.convergence_parameter == ConvergenceParameter::time_step)
+          run.run_unsteady(
+            dt_si, []() {}, [](unsigned int, unsigned int) {});
+        else
+          run.solve_steady();
+        Level lv;
+        lv.values     = run.diagnostics.evaluate();
+        lv.wall_time  = wall.wall_time();
+        lv.level      = l;
+        lv.cells      = run.solver.get_triangulation().n_global_active_cells();
+        const auto nd = run.solver.n_dofs();
+        lv.dofs       = nd[0] + nd[1];
+        lv.resolution
+          = prm.convergence_parameter == ConvergenceParameter::time_step
+              ? dt_si
+              : std::pow(static_cast<double>(lv.cells), -1. / dim);
+        levels.push_back(lv);
+        pcout << "  level " << l << ": " << lv.cells << " cells, " << lv.dofs
+              << " DOFs, " << lv.wall_time << " s" << std::endl;
+      }
 
       // Errors against the reference values, or else the finest level;
       // observed order from successive levels, in terms of the time step or
       // the mesh size h ~ cells^(-1/dim).
-      const auto &names = levels.back().values;
-      ConvergenceTable table;
+      const auto              &names = levels.back().values;
+      ConvergenceTable         table;
       std::vector<std::string> header = {"level", "cells", "dofs", "wall_time"};
       for (const auto &[name, v] : names)
-        {
-          header.push_back(name);
-          header.push_back(name + "_error");
-          header.push_back(name + "_order");
-        }
+      {
+        header.push_back(name);
+        header.push_back(name + "_error");
+        header.push_back(name + "_order");
+      }
       CsvWriter csv(prm.output_directory + "/convergence.csv", header, comm);
       std::vector<double> previous_error(names.size(), 0);
       for (std::size_t i = 0; i < levels.size(); ++i)
+      {
+        const Level        &lv = levels[i];
+        std::vector<double> row
+          = {double(lv.level), double(lv.cells), double(lv.dofs), lv.wall_time};
+        table.add_value("level", lv.level);
+        table.add_value("cells", lv.cells);
+        table.add_value("dofs", lv.dofs);
+        for (std::size_t q = 0; q < names.size(); ++q)
         {
-          const Level &lv = levels[i];
-          std::vector<double> row = {double(lv.level),
-                                     double(lv.cells),
-                                     double(lv.dofs),
-                                     lv.wall_time};
-          table.add_value("level", lv.level);
-          table.add_value("cells", lv.cells);
-          table.add_value("dofs", lv.dofs);
-          for (std::size_t q = 0; q < names.size(); ++q)
-            {
-              const std::string &name  = names[q].first;
-              const double       value = lv.values[q].second;
-              const bool is_error = name.find("_error") != std::string::npos;
-              const auto ref      = prm.reference_values.find(name);
-              double     error;
-              if (is_error)
-                error = value;
-              else if (ref != prm.reference_values.end())
-                error = std::abs(value - ref->second) /
-                        (ref->second != 0 ? std::abs(ref->second) : 1.);
-              else
-                error = std::abs(value - levels.back().values[q].second) /
-                        std::max(std::abs(levels.back().values[q].second),
-                                 1e-300);
-              double order = std::numeric_limits<double>::quiet_NaN();
-              if (i > 0 && previous_error[q] > 0 && error > 0)
-                order = std::log(previous_error[q] / error) /
-                        std::log(levels[i - 1].resolution / lv.resolution);
-              previous_error[q] = error;
-              row.push_back(value);
-              row.push_back(error);
-              row.push_back(order);
-              table.add_value(name, value);
-              table.set_scientific(name, true);
-              table.set_precision(name, 8);
-              if (!is_error)
-                {
-                  table.add_value(name + " err", error);
-                  table.set_scientific(name + " err", true);
-                  table.set_precision(name + " err", 2);
-                }
-              table.add_value(name + " order", order);
-              table.set_precision(name + " order", 2);
-            }
-          table.add_value("wall time [s]", lv.wall_time);
-          table.set_precision("wall time [s]", 3);
-          csv.write_row(row);
+          const std::string &name  = names[q].first;
+          const double       value = lv.values[q].second;
+          const bool is_error      = name.find("_error") != std::string::npos;
+          const auto ref           = prm.reference_values.find(name);
+          double     error;
+          if (is_error)
+            error = value;
+          else if (ref != prm.reference_values.end())
+            error = std::abs(value - ref->second)
+                    / (ref->second != 0 ? std::abs(ref->second) : 1.);
+          else
+            error
+              = std::abs(value - levels.back().values[q].second)
+                / std::max(std::abs(levels.back().values[q].second), 1e-300);
+          double order = std::numeric_limits<double>::quiet_NaN();
+          if (i > 0 && previous_error[q] > 0 && error > 0)
+            order = std::log(previous_error[q] / error)
+                    / std::log(levels[i - 1].resolution / lv.resolution);
+          previous_error[q] = error;
+          row.push_back(value);
+          row.push_back(error);
+          row.push_back(order);
+          table.add_value(name, value);
+          table.set_scientific(name, true);
+          table.set_precision(name, 8);
+          if (!is_error)
+          {
+            table.add_value(name + " err", error);
+            table.set_scientific(name + " err", true);
+            table.set_precision(name + " err", 2);
+          }
+          table.add_value(name + " order", order);
+          table.set_precision(name + " order", 2);
         }
+        table.add_value("wall time [s]", lv.wall_time);
+        table.set_precision("wall time [s]", 3);
+        csv.write_row(row);
+      }
       if (Utilities::MPI::this_mpi_process(comm) == 0)
-        {
-          std::cout << "\nConvergence study (errors relative to the reference "
-                       "value where given, else to the finest level):\n";
-          table.write_text(std::cout,
-                           TableHandler::TextOutputFormat::org_mode_table);
-        }
+      {
+        std::cout << "\nConvergence study (errors relative to the reference "
+                     "value where given, else to the finest level):\n";
+        table.write_text(std::cout,
+                         TableHandler::TextOutputFormat::org_mode_table);
+      }
     }
   } // namespace
 
   template <int dim>
   void
-  run_simulation(const Parameters & prm,
+  run_simulation(const Parameters  &prm,
                  const std::string &parameter_file,
                  MPI_Comm           comm)
   {
@@ -385,28 +386,27 @@ namespace permeate
                       TimerOutput::wall_times);
 
     pcout << "permeate: " << to_string(prm.run_mode) << " run of "
-          << parameter_file << " on "
-          << Utilities::MPI::n_mpi_processes(comm) << " MPI rank(s)"
-          << std::endl;
+          << parameter_file << " on " << Utilities::MPI::n_mpi_processes(comm)
+          << " MPI rank(s)" << std::endl;
 
     if (prm.run_mode == RunMode::convergence_study)
+    {
+      run_convergence_study<dim>(prm, comm, timer, pcout);
+      timer.print_summary();
+      if (root)
       {
-        run_convergence_study<dim>(prm, comm, timer, pcout);
-        timer.print_summary();
-        if (root)
-          {
-            std::ofstream s(prm.output_directory + "/run_summary.txt");
-            s << "permeate convergence study of " << parameter_file << "\n"
-              << "MPI ranks: " << Utilities::MPI::n_mpi_processes(comm)
-              << "\nwall time: " << wall.wall_time() << " s\n\n"
-              << timer_text.str();
-          }
-        return;
+        std::ofstream s(prm.output_directory + "/run_summary.txt");
+        s << "permeate convergence study of " << parameter_file << "\n"
+          << "MPI ranks: " << Utilities::MPI::n_mpi_processes(comm)
+          << "\nwall time: " << wall.wall_time() << " s\n\n"
+          << timer_text.str();
       }
+      return;
+    }
 
-    FlowRun<dim> run(prm, comm, timer, pcout);
-    const Scaling &sc = run.domain.scaling();
-    FieldWriter<dim> fields(prm.output_directory, prm.field_format, sc);
+    FlowRun<dim>             run(prm, comm, timer, pcout);
+    const Scaling           &sc = run.domain.scaling();
+    FieldWriter<dim>         fields(prm.output_directory, prm.field_format, sc);
     std::vector<std::string> columns = {"time"};
     for (const auto &n : run.diagnostics.names())
       columns.push_back(n);
@@ -415,25 +415,25 @@ namespace permeate
     std::ofstream particles_csv;
     if (run.coupling && root)
       particles_csv.open(prm.output_directory + "/particles.csv");
-    CsvWriter   series(prm.output_directory + "/time_series.csv", columns, comm);
+    CsvWriter series(prm.output_directory + "/time_series.csv", columns, comm);
     NamedValues last;
-    const auto  record = [&](const double time_si) {
+    const auto  record = [&](const double time_si)
+    {
       TimerOutput::Scope t(timer, "diagnostics");
       last                    = run.diagnostics.evaluate();
       std::vector<double> row = {time_si};
       for (const double v : values_of(last))
         row.push_back(v);
       if (run.coupling)
-        {
-          row.push_back(run.coupling->particles().particles().size());
-          if (root)
-            run.coupling->write_particles(particles_csv,
-                                          time_si,
-                                          time_si == 0);
-        }
+      {
+        row.push_back(run.coupling->particles().particles().size());
+        if (root)
+          run.coupling->write_particles(particles_csv, time_si, time_si == 0);
+      }
       series.write_row(row);
     };
-    const auto write_fields = [&](const double time_si) {
+    const auto write_fields = [&](const double time_si)
+    {
       TimerOutput::Scope t(timer, "field output");
       if (run.coupling)
         fields.write(run.solver,
@@ -444,36 +444,38 @@ namespace permeate
     };
 
     if (prm.run_mode == RunMode::steady)
-      {
-        run.solve_steady();
-        record(0);
-        write_fields(0);
-      }
+    {
+      run.solve_steady();
+      record(0);
+      write_fields(0);
+    }
     else
-      {
-        run.run_unsteady(
-          prm.time_step,
-          [&]() {
-            record(0);
-            write_fields(0);
-          },
-          [&](unsigned int step, unsigned int n) {
-            const double t_si = run.solver.get_time() * sc.time();
-            if (step % prm.time_series_interval == 0 || step == n)
-              record(t_si);
-            if ((prm.field_interval > 0 && step % prm.field_interval == 0) ||
-                step == n)
-              write_fields(t_si);
-          });
-      }
+    {
+      run.run_unsteady(
+        prm.time_step,
+        [&]()
+        {
+          record(0);
+          write_fields(0);
+        },
+        [&](unsigned int step, unsigned int n)
+        {
+          const double t_si = run.solver.get_time() * sc.time();
+          if (step % prm.time_series_interval == 0 || step == n)
+            record(t_si);
+          if ((prm.field_interval > 0 && step % prm.field_interval == 0)
+              || step == n)
+            write_fields(t_si);
+        });
+    }
 
     pcout << "  final values (SI):";
     for (const auto &[name, value] : last)
       pcout << "  " << name << " = " << std::setprecision(10) << value;
     pcout << std::endl;
     timer.print_summary();
-    write_summary(prm, parameter_file, run, timer_text.str(), wall.wall_time(),
-                  comm, last);
+    write_summary(
+      prm, parameter_file, run, timer_text.str(), wall.wall_time(), comm, last);
     pcout << "  output in " << prm.output_directory << "/ (wall time "
           << std::setprecision(3) << wall.wall_time() << " s)" << std::endl;
   }

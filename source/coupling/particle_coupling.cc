@@ -26,76 +26,77 @@ namespace permeate
       g.lengths(1)               = domain.height * L;
       g.has_membrane             = prm.has_membrane();
       if (g.has_membrane)
-        {
-          g.membrane_x0 = domain.x0 * L;
-          g.membrane_x1 = domain.x1 * L;
-          g.pore_y0     = domain.y0 * L;
-          g.pore_y1     = domain.y1 * L;
-        }
-      g.lateral = prm.lateral_boundary == LateralBoundary::periodic ?
-                    dem::LateralBoundary::periodic :
-                  prm.lateral_boundary == LateralBoundary::no_slip ?
-                    dem::LateralBoundary::no_slip_wall :
-                    dem::LateralBoundary::slip_wall;
+      {
+        g.membrane_x0 = domain.x0 * L;
+        g.membrane_x1 = domain.x1 * L;
+        g.pore_y0     = domain.y0 * L;
+        g.pore_y1     = domain.y1 * L;
+      }
+      g.lateral = prm.lateral_boundary == LateralBoundary::periodic
+                    ? dem::LateralBoundary::periodic
+                  : prm.lateral_boundary == LateralBoundary::no_slip
+                    ? dem::LateralBoundary::no_slip_wall
+                    : dem::LateralBoundary::slip_wall;
       return g;
     }
   } // namespace
 
   template <int dim>
-  ParticleCoupling<dim>::ParticleCoupling(const Parameters &       prm,
-                                          const Domain<dim> &      domain,
+  ParticleCoupling<dim>::ParticleCoupling(const Parameters        &prm,
+                                          const Domain<dim>       &domain,
                                           NavierStokesSolver<dim> &flow,
-                                          TimerOutput &            timer)
-    : prm(prm)
-    , domain(domain)
-    , flow(flow)
-    , timer(timer)
+                                          TimerOutput             &timer)
+      : prm(prm)
+      , domain(domain)
+      , flow(flow)
+      , timer(timer)
   {
     const auto &pp = prm.particles;
     try
+    {
+      system = std::make_unique<dem::ParticleSystem<dim>>(
+        pp.dem, membrane_geometry(prm, domain));
+      std::vector<dem::Particle<dim>> initial;
+      if (!pp.initial_file.empty())
+        initial
+          = dem::read_particles_csv<dim>(pp.initial_file, pp.dem.material);
+      for (const auto &q : pp.initial)
       {
-        system = std::make_unique<dem::ParticleSystem<dim>>(
-          pp.dem, membrane_geometry(prm, domain));
-        std::vector<dem::Particle<dim>> initial;
-        if (!pp.initial_file.empty())
-          initial = dem::read_particles_csv<dim>(pp.initial_file,
-                                                 pp.dem.material);
-        for (const auto &q : pp.initial)
-          {
-            dem::Particle<dim> p;
-            p.radius      = pp.dem.material.particle_diameter / 2;
-            p.density     = pp.dem.material.particle_density;
-            p.position(0) = q[0];
-            p.position(1) = q[1];
-            p.velocity(0) = q[2];
-            p.velocity(1) = q[3];
-            initial.push_back(p);
-          }
-        for (auto &p : initial)
-          {
-            if (pp.fixed)
-              {
-                p.motion = dem::MotionType::fixed;
-                p.velocity.setZero();
-                p.angular_velocity.setZero();
-              }
-            system->add_particle(p);
-          }
+        dem::Particle<dim> p;
+        p.radius      = pp.dem.material.particle_diameter / 2;
+        p.density     = pp.dem.material.particle_density;
+        p.position(0) = q[0];
+        p.position(1) = q[1];
+        p.velocity(0) = q[2];
+        p.velocity(1) = q[3];
+        initial.push_back(p);
       }
+      for (auto &p : initial)
+      {
+        if (pp.fixed)
+        {
+          p.motion = dem::MotionType::fixed;
+          p.velocity.setZero();
+          p.angular_velocity.setZero();
+        }
+        system->add_particle(p);
+      }
+    }
     catch (const std::invalid_argument &e)
-      {
-        throw InputError(std::string("invalid particle input: ") + e.what());
-      }
+    {
+      throw InputError(std::string("invalid particle input: ") + e.what());
+    }
 
     // The smallest cell size sets the width of the smoothed indicator.
     double h_min = std::numeric_limits<double>::max();
     for (const auto &cell : flow.get_triangulation().active_cell_iterators())
       if (cell->is_locally_owned())
         h_min = std::min(h_min, cell->minimum_vertex_distance());
-    h_min      = Utilities::MPI::min(h_min, flow.get_dof_handler().get_communicator());
-    half_width = pp.indicator == IndicatorType::smoothed ?
-                   0.5 * pp.smoothing_width * h_min :
-                   0.;
+    h_min
+      = Utilities::MPI::min(h_min, flow.get_dof_handler().get_communicator());
+    half_width = pp.indicator == IndicatorType::smoothed
+                   ? 0.5 * pp.smoothing_width * h_min
+                   : 0.;
 
     budget.emplace_back("hydrodynamic", 0.);
     for (const auto &name : system->active_model_names())
@@ -122,26 +123,26 @@ namespace permeate
     const Scaling &sc = domain.scaling();
     disks.clear();
     for (const auto &p : system->particles())
+    {
+      Disk d;
+      for (unsigned int i = 0; i < dim; ++i)
       {
-        Disk d;
-        for (unsigned int i = 0; i < dim; ++i)
-          {
-            d.centre[i]   = p.position(i) / sc.length;
-            d.velocity[i] = p.velocity(i) / sc.velocity;
-          }
-        d.radius = p.radius / sc.length;
-        d.spin   = p.angular_velocity(0) * sc.time();
-        const auto m = memory.find(p.id);
-        const auto v = moments.find(p.id);
-        if (m != memory.end() && v != moments.end() && v->second.first > 0)
-          {
-            const double F = sc.force_per_depth(), T = F * sc.length;
-            for (unsigned int i = 0; i < dim; ++i)
-              d.force_density[i] = -m->second.first(i) / F / v->second.first;
-            d.torque_density = -m->second.second(0) / T / v->second.second;
-          }
-        disks.push_back(d);
+        d.centre[i]   = p.position(i) / sc.length;
+        d.velocity[i] = p.velocity(i) / sc.velocity;
       }
+      d.radius     = p.radius / sc.length;
+      d.spin       = p.angular_velocity(0) * sc.time();
+      const auto m = memory.find(p.id);
+      const auto v = moments.find(p.id);
+      if (m != memory.end() && v != moments.end() && v->second.first > 0)
+      {
+        const double F = sc.force_per_depth(), T = F * sc.length;
+        for (unsigned int i = 0; i < dim; ++i)
+          d.force_density[i] = -m->second.first(i) / F / v->second.first;
+        d.torque_density = -m->second.second(0) / T / v->second.second;
+      }
+      disks.push_back(d);
+    }
   }
 
   template <int dim>
@@ -149,39 +150,39 @@ namespace permeate
   ParticleCoupling<dim>::touches(const BoundingBox<dim> &box) const
   {
     for (const auto &d : disks)
+    {
+      double s = 0;
+      for (unsigned int i = 0; i < dim; ++i)
       {
-        double s = 0;
-        for (unsigned int i = 0; i < dim; ++i)
-          {
-            const double e = std::max({box.lower_bound(i) - d.centre[i],
-                                       0.,
-                                       d.centre[i] - box.upper_bound(i)});
-            s += e * e;
-          }
-        if (std::sqrt(s) < d.radius + half_width)
-          return true;
+        const double e = std::max({box.lower_bound(i) - d.centre[i],
+                                   0.,
+                                   d.centre[i] - box.upper_bound(i)});
+        s += e * e;
       }
+      if (std::sqrt(s) < d.radius + half_width)
+        return true;
+    }
     return false;
   }
 
   template <int dim>
   double
   ParticleCoupling<dim>::weight(const Point<dim> &x,
-                                Tensor<1, dim> &  target) const
+                                Tensor<1, dim>   &target) const
   {
     double chi = 0;
     for (const auto &d : disks)
+    {
+      const double c = indicator(x.distance(d.centre) - d.radius);
+      if (c > chi)
       {
-        const double c = indicator(x.distance(d.centre) - d.radius);
-        if (c > chi)
-          {
-            chi                 = c;
-            const Tensor<1, dim> r = x - d.centre;
-            target              = d.velocity;
-            target[0] -= d.spin * r[1];
-            target[1] += d.spin * r[0];
-          }
+        chi                    = c;
+        const Tensor<1, dim> r = x - d.centre;
+        target                 = d.velocity;
+        target[0] -= d.spin * r[1];
+        target[1] += d.spin * r[0];
       }
+    }
     if (chi == 0)
       return 0;
     const double eps = prm.particles.penalty_time_ratio;
@@ -195,15 +196,15 @@ namespace permeate
   {
     Tensor<1, dim> f;
     for (const auto &d : disks)
-      {
-        const double chi = indicator(x.distance(d.centre) - d.radius);
-        if (chi == 0)
-          continue;
-        const Tensor<1, dim> r = x - d.centre;
-        f += chi * d.force_density;
-        f[0] -= chi * d.torque_density * r[1];
-        f[1] += chi * d.torque_density * r[0];
-      }
+    {
+      const double chi = indicator(x.distance(d.centre) - d.radius);
+      if (chi == 0)
+        continue;
+      const Tensor<1, dim> r = x - d.centre;
+      f += chi * d.force_density;
+      f[0] -= chi * d.torque_density * r[1];
+      f[1] += chi * d.torque_density * r[0];
+    }
     return f;
   }
 
@@ -223,110 +224,110 @@ namespace permeate
   {
     TimerOutput::Scope t(timer, "particle forces");
     const unsigned int n  = disks.size();
-    const auto &       dh = flow.get_dof_handler();
+    const auto        &dh = flow.get_dof_handler();
     // Per particle: int chi, int chi u^ (dim), int chi |r|^2,
     // int chi r x u^ (non-dimensional).
-    const unsigned int  nv = dim + 3;
-    std::vector<double> sums(nv * n, 0.);
-    const QGauss<dim>   quadrature(dh.get_fe().degree + 2);
-    FEValues<dim>       fv(flow.get_mapping(),
+    const unsigned int               nv = dim + 3;
+    std::vector<double>              sums(nv * n, 0.);
+    const QGauss<dim>                quadrature(dh.get_fe().degree + 2);
+    FEValues<dim>                    fv(flow.get_mapping(),
                      dh.get_fe(),
                      quadrature,
-                     update_values | update_quadrature_points |
-                       update_JxW_values);
-    const unsigned int          nq = quadrature.size();
-    std::vector<Tensor<1, dim>> u_new(nq);
+                     update_values | update_quadrature_points
+                       | update_JxW_values);
+    const unsigned int               nq = quadrature.size();
+    std::vector<Tensor<1, dim>>      u_new(nq);
     const FEValuesExtractors::Vector velocities(0);
     for (const auto &cell : dh.active_cell_iterators())
       if (cell->is_locally_owned())
+      {
+        const Point<dim> c      = cell->center();
+        const double     rad    = cell->diameter() / 2;
+        bool             reinit = false;
+        for (unsigned int k = 0; k < n; ++k)
         {
-          const Point<dim> c      = cell->center();
-          const double     rad    = cell->diameter() / 2;
-          bool             reinit = false;
-          for (unsigned int k = 0; k < n; ++k)
-            {
-              const auto &d = disks[k];
-              if (c.distance(d.centre) > d.radius + half_width + rad)
-                continue;
-              if (!reinit)
-                {
-                  fv.reinit(cell);
-                  fv[velocities].get_function_values(flow.get_solution(), u_new);
-                  reinit = true;
-                }
-              double *s = &sums[nv * k];
-              for (unsigned int q = 0; q < nq; ++q)
-                {
-                  const Point<dim> &x = fv.quadrature_point(q);
-                  const double chi = indicator(x.distance(d.centre) - d.radius);
-                  if (chi == 0)
-                    continue;
-                  const double         w = chi * fv.JxW(q);
-                  const Tensor<1, dim> r = x - d.centre;
-                  s[0] += w;
-                  for (unsigned int i = 0; i < dim; ++i)
-                    s[1 + i] += w * u_new[q][i];
-                  s[dim + 1] += w * r.norm_square();
-                  s[dim + 2] += w * (r[0] * u_new[q][1] - r[1] * u_new[q][0]);
-                }
-            }
+          const auto &d = disks[k];
+          if (c.distance(d.centre) > d.radius + half_width + rad)
+            continue;
+          if (!reinit)
+          {
+            fv.reinit(cell);
+            fv[velocities].get_function_values(flow.get_solution(), u_new);
+            reinit = true;
+          }
+          double *s = &sums[nv * k];
+          for (unsigned int q = 0; q < nq; ++q)
+          {
+            const Point<dim> &x   = fv.quadrature_point(q);
+            const double      chi = indicator(x.distance(d.centre) - d.radius);
+            if (chi == 0)
+              continue;
+            const double         w = chi * fv.JxW(q);
+            const Tensor<1, dim> r = x - d.centre;
+            s[0] += w;
+            for (unsigned int i = 0; i < dim; ++i)
+              s[1 + i] += w * u_new[q][i];
+            s[dim + 1] += w * r.norm_square();
+            s[dim + 2] += w * (r[0] * u_new[q][1] - r[1] * u_new[q][0]);
+          }
         }
+      }
     Utilities::MPI::sum(sums, dh.get_communicator(), sums);
 
     const Scaling &sc    = domain.scaling();
     const double   rho   = sc.density;
     const double   L     = sc.length;
     const double   dt_si = dt * sc.time();
-    const auto &   ps    = system->particles();
+    const auto    &ps    = system->particles();
     for (unsigned int k = 0; k < n; ++k)
+    {
+      const double *s               = &sums[nv * k];
+      const auto   &p               = ps[k];
+      moments[p.id]                 = {s[0], s[dim + 1]};
+      dem::Vector<dim>        F_old = dem::Vector<dim>::Zero();
+      dem::AngularVector<dim> T_old = dem::AngularVector<dim>::Zero();
+      if (const auto m = memory.find(p.id); m != memory.end())
       {
-        const double *s = &sums[nv * k];
-        const auto &  p = ps[k];
-        moments[p.id]   = {s[0], s[dim + 1]};
-        dem::Vector<dim>        F_old = dem::Vector<dim>::Zero();
-        dem::AngularVector<dim> T_old = dem::AngularVector<dim>::Zero();
-        if (const auto m = memory.find(p.id); m != memory.end())
-          {
-            F_old = m->second.first;
-            T_old = m->second.second;
-          }
-        dem::Vector<dim>        F;
-        dem::AngularVector<dim> T;
-        if (s[0] <= 0)
-          {
-            F.setZero();
-            T.setZero();
-          }
-        else
-          {
-            // SI: internal fluid mass and moment of inertia (per unit
-            // depth), its mean velocity and spin after the fluid step.
-            const double     M_f = rho * s[0] * L * L;
-            const double     I_f = rho * s[dim + 1] * L * L * L * L;
-            dem::Vector<dim> U_hat;
-            for (unsigned int i = 0; i < dim; ++i)
-              U_hat(i) = s[1 + i] / s[0] * sc.velocity;
-            const double W_hat = s[dim + 2] / s[dim + 1] / sc.time();
-            if (p.motion == dem::MotionType::free)
-              {
-                const double a = p.mass / (p.mass + M_f);
-                const double b = p.inertia / (p.inertia + I_f);
-                F = a * F_old + a * M_f * (U_hat - p.velocity) / dt_si;
-                T(0) = b * T_old(0) +
-                       b * I_f * (W_hat - p.angular_velocity(0)) / dt_si;
-              }
-            else
-              {
-                // Held (or prescribed) particles: the force needed to keep
-                // the internal fluid in the prescribed motion.
-                F    = F_old + M_f * (U_hat - p.velocity) / dt_si;
-                T(0) = T_old(0) + I_f * (W_hat - p.angular_velocity(0)) / dt_si;
-              }
-          }
-        memory[p.id] = {F, T};
-        system->set_hydrodynamics(k, F, T);
-        budget[0].second = std::max(budget[0].second, F.norm());
+        F_old = m->second.first;
+        T_old = m->second.second;
       }
+      dem::Vector<dim>        F;
+      dem::AngularVector<dim> T;
+      if (s[0] <= 0)
+      {
+        F.setZero();
+        T.setZero();
+      }
+      else
+      {
+        // SI: internal fluid mass and moment of inertia (per unit
+        // depth), its mean velocity and spin after the fluid step.
+        const double     M_f = rho * s[0] * L * L;
+        const double     I_f = rho * s[dim + 1] * L * L * L * L;
+        dem::Vector<dim> U_hat;
+        for (unsigned int i = 0; i < dim; ++i)
+          U_hat(i) = s[1 + i] / s[0] * sc.velocity;
+        const double W_hat = s[dim + 2] / s[dim + 1] / sc.time();
+        if (p.motion == dem::MotionType::free)
+        {
+          const double a = p.mass / (p.mass + M_f);
+          const double b = p.inertia / (p.inertia + I_f);
+          F              = a * F_old + a * M_f * (U_hat - p.velocity) / dt_si;
+          T(0)
+            = b * T_old(0) + b * I_f * (W_hat - p.angular_velocity(0)) / dt_si;
+        }
+        else
+        {
+          // Held (or prescribed) particles: the force needed to keep
+          // the internal fluid in the prescribed motion.
+          F    = F_old + M_f * (U_hat - p.velocity) / dt_si;
+          T(0) = T_old(0) + I_f * (W_hat - p.angular_velocity(0)) / dt_si;
+        }
+      }
+      memory[p.id] = {F, T};
+      system->set_hydrodynamics(k, F, T);
+      budget[0].second = std::max(budget[0].second, F.norm());
+    }
   }
 
   template <int dim>
@@ -351,40 +352,39 @@ namespace permeate
   Vector<float>
   ParticleCoupling<dim>::cell_fraction() const
   {
-    const auto &  tria = flow.get_triangulation();
-    Vector<float> fraction(tria.n_active_cells());
+    const auto       &tria = flow.get_triangulation();
+    Vector<float>     fraction(tria.n_active_cells());
     const QGauss<dim> quadrature(3);
-    FEValues<dim> fv(flow.get_mapping(),
+    FEValues<dim>     fv(flow.get_mapping(),
                      flow.get_dof_handler().get_fe(),
                      quadrature,
                      update_quadrature_points | update_JxW_values);
     for (const auto &cell : flow.get_dof_handler().active_cell_iterators())
       if (cell->is_locally_owned())
+      {
+        Point<dim> lo = cell->vertex(0), hi = cell->vertex(0);
+        for (const unsigned int v : cell->vertex_indices())
+          for (unsigned int d = 0; d < dim; ++d)
+          {
+            lo[d] = std::min(lo[d], cell->vertex(v)[d]);
+            hi[d] = std::max(hi[d], cell->vertex(v)[d]);
+          }
+        if (!touches(BoundingBox<dim>(std::make_pair(lo, hi))))
+          continue;
+        fv.reinit(cell);
+        double s = 0, a = 0;
+        for (unsigned int q = 0; q < quadrature.size(); ++q)
         {
-          Point<dim> lo = cell->vertex(0), hi = cell->vertex(0);
-          for (const unsigned int v : cell->vertex_indices())
-            for (unsigned int d = 0; d < dim; ++d)
-              {
-                lo[d] = std::min(lo[d], cell->vertex(v)[d]);
-                hi[d] = std::max(hi[d], cell->vertex(v)[d]);
-              }
-          if (!touches(BoundingBox<dim>(std::make_pair(lo, hi))))
-            continue;
-          fv.reinit(cell);
-          double s = 0, a = 0;
-          for (unsigned int q = 0; q < quadrature.size(); ++q)
-            {
-              double chi = 0;
-              for (const auto &d : disks)
-                chi = std::max(chi,
-                               indicator(fv.quadrature_point(q).distance(
-                                           d.centre) -
-                                         d.radius));
-              s += chi * fv.JxW(q);
-              a += fv.JxW(q);
-            }
-          fraction[cell->active_cell_index()] = s / a;
+          double chi = 0;
+          for (const auto &d : disks)
+            chi = std::max(chi,
+                           indicator(fv.quadrature_point(q).distance(d.centre)
+                                     - d.radius));
+          s += chi * fv.JxW(q);
+          a += fv.JxW(q);
         }
+        fraction[cell->active_cell_index()] = s / a;
+      }
     return fraction;
   }
 
@@ -396,38 +396,37 @@ namespace permeate
   {
     const auto names = system->active_model_names();
     if (header)
+    {
+      out << "time,id,x,y,vx,vy,omega,fh_x,fh_y,th";
+      for (const auto &n : names)
       {
-        out << "time,id,x,y,vx,vy,omega,fh_x,fh_y,th";
-        for (const auto &n : names)
-          {
-            std::string c = n;
-            for (auto &ch : c)
-              if (ch == ' ')
-                ch = '_';
-            out << ",f_" << c << "_x,f_" << c << "_y";
-          }
-        out << '\n';
+        std::string c = n;
+        for (auto &ch : c)
+          if (ch == ' ')
+            ch = '_';
+        out << ",f_" << c << "_x,f_" << c << "_y";
       }
+      out << '\n';
+    }
     out << std::setprecision(10);
     const auto &ps = system->particles();
     for (std::size_t k = 0; k < ps.size(); ++k)
+    {
+      const auto &p = ps[k];
+      out << time_si << ',' << p.id << ',' << p.position(0) << ','
+          << p.position(1) << ',' << p.velocity(0) << ',' << p.velocity(1)
+          << ',' << p.angular_velocity(0) << ',' << p.hydrodynamic_force(0)
+          << ',' << p.hydrodynamic_force(1) << ',' << p.hydrodynamic_torque(0);
+      for (unsigned int m = 0; m < names.size(); ++m)
       {
-        const auto &p = ps[k];
-        out << time_si << ',' << p.id << ',' << p.position(0) << ','
-            << p.position(1) << ',' << p.velocity(0) << ',' << p.velocity(1)
-            << ',' << p.angular_velocity(0) << ',' << p.hydrodynamic_force(0)
-            << ',' << p.hydrodynamic_force(1) << ','
-            << p.hydrodynamic_torque(0);
-        for (unsigned int m = 0; m < names.size(); ++m)
-          {
-            const auto &f = system->model_forces(m);
-            if (k < f.size())
-              out << ',' << f[k](0) << ',' << f[k](1);
-            else
-              out << ",0,0";
-          }
-        out << '\n';
+        const auto &f = system->model_forces(m);
+        if (k < f.size())
+          out << ',' << f[k](0) << ',' << f[k](1);
+        else
+          out << ",0,0";
       }
+      out << '\n';
+    }
     out.flush();
   }
 

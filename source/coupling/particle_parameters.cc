@@ -170,37 +170,37 @@ namespace permeate
       initial.clear();
       for (const auto &group :
            Utilities::split_string_list(prm.get("Initial particles"), ';'))
+      {
+        if (group.empty())
+          continue;
+        const auto v = Utilities::split_string_list(group, ',');
+        if (v.size() != 2 && v.size() != 4)
+          throw InputError(
+            "invalid value of `Particles/Initial particles': each particle "
+            "is `x, y' or `x, y, vx, vy' [m, m/s]; got `"
+            + group + "'");
+        std::array<double, 4> p = {{0, 0, 0, 0}};
+        try
         {
-          if (group.empty())
-            continue;
-          const auto v = Utilities::split_string_list(group, ',');
-          if (v.size() != 2 && v.size() != 4)
-            throw InputError(
-              "invalid value of `Particles/Initial particles': each particle "
-              "is `x, y' or `x, y, vx, vy' [m, m/s]; got `" +
-              group + "'");
-          std::array<double, 4> p = {{0, 0, 0, 0}};
-          try
-            {
-              for (unsigned int i = 0; i < v.size(); ++i)
-                p[i] = Utilities::string_to_double(v[i]);
-            }
-          catch (...)
-            {
-              throw InputError("invalid value of `Particles/Initial "
-                               "particles': not a number in `" +
-                               group + "'");
-            }
-          initial.push_back(p);
+          for (unsigned int i = 0; i < v.size(); ++i)
+            p[i] = Utilities::string_to_double(v[i]);
         }
-      initial_file = prm.get("Initial particle file");
-      fixed        = prm.get("Motion") == "fixed";
+        catch (...)
+        {
+          throw InputError("invalid value of `Particles/Initial "
+                           "particles': not a number in `"
+                           + group + "'");
+        }
+        initial.push_back(p);
+      }
+      initial_file                   = prm.get("Initial particle file");
+      fixed                          = prm.get("Motion") == "fixed";
       dem.material.particle_diameter = prm.get_double("Diameter");
       dem.material.particle_density  = prm.get_double("Density");
 
       prm.enter_subsection("Coupling");
-      indicator = prm.get("Indicator") == "sampled" ? IndicatorType::sampled :
-                                                      IndicatorType::smoothed;
+      indicator = prm.get("Indicator") == "sampled" ? IndicatorType::sampled
+                                                    : IndicatorType::smoothed;
       smoothing_width    = prm.get_double("Smoothing width");
       penalty_time_ratio = prm.get_double("Penalty time ratio");
       prm.leave_subsection();
@@ -211,34 +211,35 @@ namespace permeate
         const auto known = dem::known_force_model_names();
         for (const auto &name :
              Utilities::split_string_list(prm.get("Forces"), ','))
+        {
+          if (std::find(known.begin(), known.end(), name) == known.end())
           {
-            if (std::find(known.begin(), known.end(), name) == known.end())
-              {
-                std::string list;
-                for (const auto &k : known)
-                  list += (list.empty() ? "" : ", ") + k;
-                throw InputError("invalid value of `Particles/DEM/Forces': "
-                                 "unknown force model `" +
-                                 name + "'; known: " + list);
-              }
-            dem.forces.push_back(name);
+            std::string list;
+            for (const auto &k : known)
+              list += (list.empty() ? "" : ", ") + k;
+            throw InputError("invalid value of `Particles/DEM/Forces': "
+                             "unknown force model `"
+                             + name + "'; known: " + list);
           }
-        dem.material.youngs_modulus      = prm.get_double("Young's modulus");
-        dem.material.poisson_ratio       = prm.get_double("Poisson ratio");
-        dem.material.depth               = prm.get_double("Depth");
-        dem.contact.friction_coefficient = prm.get_double("Friction coefficient");
-        dem.contact.damping_ratio        = prm.get_double("Damping ratio");
-        dem.dlvo.hamaker_constant        = prm.get_double("Hamaker constant");
-        dem.dlvo.zeta_potential          = prm.get_double("Zeta potential");
-        dem.dlvo.electrolyte_concentration =
-          prm.get_double("Electrolyte concentration");
+          dem.forces.push_back(name);
+        }
+        dem.material.youngs_modulus = prm.get_double("Young's modulus");
+        dem.material.poisson_ratio  = prm.get_double("Poisson ratio");
+        dem.material.depth          = prm.get_double("Depth");
+        dem.contact.friction_coefficient
+          = prm.get_double("Friction coefficient");
+        dem.contact.damping_ratio = prm.get_double("Damping ratio");
+        dem.dlvo.hamaker_constant = prm.get_double("Hamaker constant");
+        dem.dlvo.zeta_potential   = prm.get_double("Zeta potential");
+        dem.dlvo.electrolyte_concentration
+          = prm.get_double("Electrolyte concentration");
         const auto g = Utilities::string_to_double(
           Utilities::split_string_list(prm.get("Gravity"), ','));
         for (unsigned int i = 0; i < g.size() && i < 3; ++i)
           dem.gravity.gravity[i] = g[i];
         dem.gravity.fluid_density = fluid_density;
-        dem.integrator.contact_time_fraction =
-          prm.get_double("Contact time fraction");
+        dem.integrator.contact_time_fraction
+          = prm.get_double("Contact time fraction");
       }
       prm.leave_subsection();
 
@@ -253,12 +254,12 @@ namespace permeate
     prm.leave_subsection();
 
     try
-      {
-        dem.validate();
-      }
+    {
+      dem.validate();
+    }
     catch (const std::invalid_argument &e)
-      {
-        throw InputError(std::string("invalid DEM parameter: ") + e.what());
-      }
+    {
+      throw InputError(std::string("invalid DEM parameter: ") + e.what());
+    }
   }
 } // namespace permeate

@@ -52,15 +52,15 @@ namespace permeate
                  bool            with_convection) const override
       {
         const double a = numbers::PI * x[0], b = numbers::PI * x[1];
-        const double pi  = numbers::PI;
-        Tensor<1, 2> f   = 2 * nu * pi * pi * velocity(x, t);
+        const double pi = numbers::PI;
+        Tensor<1, 2> f  = 2 * nu * pi * pi * velocity(x, t);
         f[0] += -pi * std::sin(a) * std::sin(b); // grad p
         f[1] += pi * std::cos(a) * std::cos(b);
         if (with_convection)
-          {
-            f[0] += pi * pi * pi * std::sin(a) * std::cos(a);
-            f[1] += pi * pi * pi * std::sin(b) * std::cos(b);
-          }
+        {
+          f[0] += pi * pi * pi * std::sin(a) * std::cos(a);
+          f[1] += pi * pi * pi * std::sin(b) * std::cos(b);
+        }
         return f;
       }
     };
@@ -103,10 +103,10 @@ namespace permeate
         Tensor<1, 2> f({dg * x[1] * x[1] - 2 * nu * g + g,
                         dg * x[0] * x[0] - 2 * nu * g + g});
         if (with_convection)
-          {
-            f[0] += 2 * g * g * x[0] * x[0] * x[1];
-            f[1] += 2 * g * g * x[0] * x[1] * x[1];
-          }
+        {
+          f[0] += 2 * g * g * x[0] * x[0] * x[1];
+          f[1] += 2 * g * g * x[0] * x[1] * x[1];
+        }
         return f;
       }
     };

@@ -13,10 +13,10 @@
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
 
+#include <deal.II/lac/block_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/solver_gmres.h>
-#include <deal.II/lac/block_sparsity_pattern.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 
 #include <deal.II/numerics/error_estimator.h>
@@ -40,15 +40,16 @@ namespace permeate
     class BoundaryVelocity : public Function<dim>
     {
     public:
-      BoundaryVelocity(const Parameters &                prm,
-                       const Domain<dim> &               domain,
+      BoundaryVelocity(const Parameters                &prm,
+                       const Domain<dim>               &domain,
                        const ManufacturedSolution<dim> *exact,
-                       const double                      t)
-        : Function<dim>(dim + 1, t)
-        , prm(prm)
-        , domain(domain)
-        , exact(exact)
-      {}
+                       const double                     t)
+          : Function<dim>(dim + 1, t)
+          , prm(prm)
+          , domain(domain)
+          , exact(exact)
+      {
+      }
 
       double
       value(const Point<dim> &p, const unsigned int c) const override
@@ -62,8 +63,8 @@ namespace permeate
           return 0;
         double factor = 1;
         if (prm.inflow_time_dependence == "sine")
-          factor = std::sin(2 * numbers::PI * t * domain.scaling().time() /
-                            prm.inflow_period);
+          factor = std::sin(2 * numbers::PI * t * domain.scaling().time()
+                            / prm.inflow_period);
         if (prm.inflow_profile == InflowProfile::uniform)
           return factor;
         const double H = domain.height, y = p[1];
@@ -71,8 +72,8 @@ namespace permeate
       }
 
     private:
-      const Parameters &               prm;
-      const Domain<dim> &              domain;
+      const Parameters                &prm;
+      const Domain<dim>               &domain;
       const ManufacturedSolution<dim> *exact;
     };
 
@@ -83,14 +84,15 @@ namespace permeate
     {
     public:
       ExactSolution(const ManufacturedSolution<dim> &exact, const double t)
-        : Function<dim>(dim + 1, t)
-        , exact(exact)
-      {}
+          : Function<dim>(dim + 1, t)
+          , exact(exact)
+      {
+      }
       double
       value(const Point<dim> &p, const unsigned int c) const override
       {
-        return c < dim ? exact.velocity(p, this->get_time())[c] :
-                         exact.pressure(p, this->get_time());
+        return c < dim ? exact.velocity(p, this->get_time())[c]
+                       : exact.pressure(p, this->get_time());
       }
       Tensor<1, dim>
       gradient(const Point<dim> &p, const unsigned int c) const override
@@ -117,18 +119,19 @@ namespace permeate
     public:
       BlockSchurPreconditioner(
         const TrilinosWrappers::BlockSparseMatrix &jacobian,
-        const TrilinosWrappers::PreconditionBase & velocity_amg,
-        const TrilinosWrappers::PreconditionILU &  mass_ilu,
-        const TrilinosWrappers::PreconditionAMG *  laplace_amg,
+        const TrilinosWrappers::PreconditionBase  &velocity_amg,
+        const TrilinosWrappers::PreconditionILU   &mass_ilu,
+        const TrilinosWrappers::PreconditionAMG   *laplace_amg,
         const double                               viscous_coefficient,
         const double                               time_coefficient)
-        : jacobian(jacobian)
-        , velocity_amg(velocity_amg)
-        , mass_ilu(mass_ilu)
-        , laplace_amg(laplace_amg)
-        , viscous_coefficient(viscous_coefficient)
-        , time_coefficient(time_coefficient)
-      {}
+          : jacobian(jacobian)
+          , velocity_amg(velocity_amg)
+          , mass_ilu(mass_ilu)
+          , laplace_amg(laplace_amg)
+          , viscous_coefficient(viscous_coefficient)
+          , time_coefficient(time_coefficient)
+      {
+      }
 
       void
       vmult(BlockVector &dst, const BlockVector &src) const
@@ -136,11 +139,11 @@ namespace permeate
         mass_ilu.vmult(dst.block(1), src.block(1));
         dst.block(1) *= -viscous_coefficient;
         if (laplace_amg)
-          {
-            pressure_tmp.reinit(src.block(1), true);
-            laplace_amg->vmult(pressure_tmp, src.block(1));
-            dst.block(1).add(-time_coefficient, pressure_tmp);
-          }
+        {
+          pressure_tmp.reinit(src.block(1), true);
+          laplace_amg->vmult(pressure_tmp, src.block(1));
+          dst.block(1).add(-time_coefficient, pressure_tmp);
+        }
         velocity_tmp.reinit(src.block(0), true);
         jacobian.block(0, 1).vmult(velocity_tmp, dst.block(1));
         velocity_tmp.sadd(-1., src.block(0));
@@ -149,9 +152,9 @@ namespace permeate
 
     private:
       const TrilinosWrappers::BlockSparseMatrix &jacobian;
-      const TrilinosWrappers::PreconditionBase & velocity_amg;
-      const TrilinosWrappers::PreconditionILU &  mass_ilu;
-      const TrilinosWrappers::PreconditionAMG *  laplace_amg;
+      const TrilinosWrappers::PreconditionBase  &velocity_amg;
+      const TrilinosWrappers::PreconditionILU   &mass_ilu;
+      const TrilinosWrappers::PreconditionAMG   *laplace_amg;
       const double                               viscous_coefficient;
       const double                               time_coefficient;
       mutable TrilinosWrappers::MPI::Vector      velocity_tmp, pressure_tmp;
@@ -162,16 +165,16 @@ namespace permeate
   struct NavierStokesSolver<dim>::ScratchData
   {
     ScratchData(const Mapping<dim> &mapping, const FESystem<dim> &fe)
-      : fe_values(mapping,
-                  fe,
-                  QGauss<dim>(fe.degree + 2),
-                  update_values | update_gradients | update_quadrature_points |
-                    update_JxW_values)
-      , fe_face_values(mapping,
-                       fe,
-                       QGauss<dim - 1>(fe.degree + 2),
-                       update_values | update_quadrature_points |
-                         update_normal_vectors | update_JxW_values)
+        : fe_values(mapping,
+                    fe,
+                    QGauss<dim>(fe.degree + 2),
+                    update_values | update_gradients | update_quadrature_points
+                      | update_JxW_values)
+        , fe_face_values(mapping,
+                         fe,
+                         QGauss<dim - 1>(fe.degree + 2),
+                         update_values | update_quadrature_points
+                           | update_normal_vectors | update_JxW_values)
     {
       const unsigned int nq = fe_values.n_quadrature_points;
       const unsigned int nd = fe.n_dofs_per_cell();
@@ -191,35 +194,36 @@ namespace permeate
     }
     ScratchData(const ScratchData &) = delete;
 
-    FEValues<dim>                   fe_values;
-    FEFaceValues<dim>               fe_face_values;
-    std::vector<Tensor<1, dim>>     u, u_old, u_older;
-    std::vector<Tensor<2, dim>>     grad_u, grad_u_old, grad_u_older;
-    std::vector<double>             div_u, p;
-    std::vector<double>             phi;
-    std::vector<Tensor<1, dim>>     grad_phi;
-    std::vector<unsigned int>       component;
+    FEValues<dim>               fe_values;
+    FEFaceValues<dim>           fe_face_values;
+    std::vector<Tensor<1, dim>> u, u_old, u_older;
+    std::vector<Tensor<2, dim>> grad_u, grad_u_old, grad_u_older;
+    std::vector<double>         div_u, p;
+    std::vector<double>         phi;
+    std::vector<Tensor<1, dim>> grad_phi;
+    std::vector<unsigned int>   component;
   };
 
   template <int dim>
-  NavierStokesSolver<dim>::NavierStokesSolver(const Parameters &  prm,
-                                              const Domain<dim> & domain,
+  NavierStokesSolver<dim>::NavierStokesSolver(const Parameters   &prm,
+                                              const Domain<dim>  &domain,
                                               MPI_Comm            comm,
-                                              TimerOutput &       timer,
+                                              TimerOutput        &timer,
                                               ConditionalOStream &pcout)
-    : prm(prm)
-    , domain(domain)
-    , comm(comm)
-    , timer(timer)
-    , pcout(pcout)
-    , nu(1. / domain.scaling().reynolds_number())
-    , exact(create_manufactured_solution<dim>(prm.manufactured_solution))
-    , triangulation(comm,
-                    typename Triangulation<dim>::MeshSmoothing(
-                      Triangulation<dim>::smoothing_on_refinement |
-                      Triangulation<dim>::smoothing_on_coarsening))
-    , dof_handler(triangulation)
-  {}
+      : prm(prm)
+      , domain(domain)
+      , comm(comm)
+      , timer(timer)
+      , pcout(pcout)
+      , nu(1. / domain.scaling().reynolds_number())
+      , exact(create_manufactured_solution<dim>(prm.manufactured_solution))
+      , triangulation(comm,
+                      typename Triangulation<dim>::MeshSmoothing(
+                        Triangulation<dim>::smoothing_on_refinement
+                        | Triangulation<dim>::smoothing_on_coarsening))
+      , dof_handler(triangulation)
+  {
+  }
 
   template <int dim>
   NavierStokesSolver<dim>::~NavierStokesSolver()
@@ -237,9 +241,9 @@ namespace permeate
       << triangulation.n_global_active_cells() << " cells, "
       << dof_handler.n_dofs() << " DOFs (velocity " << n_velocity_dofs
       << ", pressure " << n_pressure_dofs << "), "
-      << (prm.linear_solver == LinearSolverType::direct ?
-            "direct solver " + prm.direct_solver_package :
-            std::string("FGMRES + block Schur preconditioner"));
+      << (prm.linear_solver == LinearSolverType::direct
+            ? "direct solver " + prm.direct_solver_package
+            : std::string("FGMRES + block Schur preconditioner"));
     return s.str();
   }
 
@@ -249,7 +253,8 @@ namespace permeate
   {
     TimerOutput::Scope t(timer, "setup");
     const unsigned int k = prm.pressure_degree;
-    fe = std::make_unique<FESystem<dim>>(FE_Q<dim>(k + 1), dim, FE_Q<dim>(k), 1);
+    fe
+      = std::make_unique<FESystem<dim>>(FE_Q<dim>(k + 1), dim, FE_Q<dim>(k), 1);
     // Curved boundaries (the cylinder) need a mapping of the velocity
     // degree to keep the element's order; straight-sided meshes are
     // represented exactly by the cheaper bilinear mapping.
@@ -276,17 +281,17 @@ namespace permeate
     std::vector<unsigned int> block_component(dim + 1, 0);
     block_component[dim] = 1;
     DoFRenumbering::component_wise(dof_handler, block_component);
-    const std::vector<types::global_dof_index> dofs_per_block =
-      DoFTools::count_dofs_per_fe_block(dof_handler, block_component);
+    const std::vector<types::global_dof_index> dofs_per_block
+      = DoFTools::count_dofs_per_fe_block(dof_handler, block_component);
     n_velocity_dofs = dofs_per_block[0];
     n_pressure_dofs = dofs_per_block[1];
 
     locally_owned_dofs = dof_handler.locally_owned_dofs();
     DoFTools::extract_locally_relevant_dofs(dof_handler, locally_relevant_dofs);
-    const auto n_u     = n_velocity_dofs;
-    const auto n_total = n_velocity_dofs + n_pressure_dofs;
-    owned_partitioning = {locally_owned_dofs.get_view(0, n_u),
-                          locally_owned_dofs.get_view(n_u, n_total)};
+    const auto n_u        = n_velocity_dofs;
+    const auto n_total    = n_velocity_dofs + n_pressure_dofs;
+    owned_partitioning    = {locally_owned_dofs.get_view(0, n_u),
+                             locally_owned_dofs.get_view(n_u, n_total)};
     relevant_partitioning = {locally_relevant_dofs.get_view(0, n_u),
                              locally_relevant_dofs.get_view(n_u, n_total)};
 
@@ -296,8 +301,8 @@ namespace permeate
     Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1);
     for (unsigned int c = 0; c < dim + 1; ++c)
       for (unsigned int d = 0; d < dim + 1; ++d)
-        coupling[c][d] = (c == dim && d == dim) ? DoFTools::none :
-                                                  DoFTools::always;
+        coupling[c][d]
+          = (c == dim && d == dim) ? DoFTools::none : DoFTools::always;
     const auto rank = Utilities::MPI::this_mpi_process(comm);
 
     monolithic_matrix.clear();
@@ -308,41 +313,44 @@ namespace permeate
     pressure_mass_matrix.clear();
     pressure_laplace_matrix.clear();
     if (prm.linear_solver == LinearSolverType::direct)
-      {
-        monolithic_pattern = std::make_unique<TrilinosWrappers::SparsityPattern>(
-          locally_owned_dofs, locally_owned_dofs, locally_relevant_dofs, comm);
-        DoFTools::make_sparsity_pattern(
-          dof_handler, coupling, *monolithic_pattern, zero_constraints, false, rank);
-        monolithic_pattern->compress();
-        monolithic_matrix.reinit(*monolithic_pattern);
-      }
+    {
+      monolithic_pattern = std::make_unique<TrilinosWrappers::SparsityPattern>(
+        locally_owned_dofs, locally_owned_dofs, locally_relevant_dofs, comm);
+      DoFTools::make_sparsity_pattern(dof_handler,
+                                      coupling,
+                                      *monolithic_pattern,
+                                      zero_constraints,
+                                      false,
+                                      rank);
+      monolithic_pattern->compress();
+      monolithic_matrix.reinit(*monolithic_pattern);
+    }
     else
-      {
-        TrilinosWrappers::BlockSparsityPattern bsp(owned_partitioning,
-                                                   owned_partitioning,
-                                                   relevant_partitioning,
-                                                   comm);
-        DoFTools::make_sparsity_pattern(
-          dof_handler, coupling, bsp, zero_constraints, false, rank);
-        bsp.compress();
-        block_matrix.reinit(bsp);
+    {
+      TrilinosWrappers::BlockSparsityPattern bsp(owned_partitioning,
+                                                 owned_partitioning,
+                                                 relevant_partitioning,
+                                                 comm);
+      DoFTools::make_sparsity_pattern(
+        dof_handler, coupling, bsp, zero_constraints, false, rank);
+      bsp.compress();
+      block_matrix.reinit(bsp);
 
-        Table<2, DoFTools::Coupling> pressure_coupling(dim + 1, dim + 1);
-        for (unsigned int c = 0; c < dim + 1; ++c)
-          for (unsigned int d = 0; d < dim + 1; ++d)
-            pressure_coupling[c][d] = (c == dim && d == dim) ?
-                                        DoFTools::always :
-                                        DoFTools::none;
-        TrilinosWrappers::BlockSparsityPattern psp(owned_partitioning,
-                                                   owned_partitioning,
-                                                   relevant_partitioning,
-                                                   comm);
-        DoFTools::make_sparsity_pattern(
-          dof_handler, pressure_coupling, psp, zero_constraints, false, rank);
-        psp.compress();
-        pressure_mass_matrix.reinit(psp);
-        pressure_laplace_matrix.reinit(psp);
-      }
+      Table<2, DoFTools::Coupling> pressure_coupling(dim + 1, dim + 1);
+      for (unsigned int c = 0; c < dim + 1; ++c)
+        for (unsigned int d = 0; d < dim + 1; ++d)
+          pressure_coupling[c][d]
+            = (c == dim && d == dim) ? DoFTools::always : DoFTools::none;
+      TrilinosWrappers::BlockSparsityPattern psp(owned_partitioning,
+                                                 owned_partitioning,
+                                                 relevant_partitioning,
+                                                 comm);
+      DoFTools::make_sparsity_pattern(
+        dof_handler, pressure_coupling, psp, zero_constraints, false, rank);
+      psp.compress();
+      pressure_mass_matrix.reinit(psp);
+      pressure_laplace_matrix.reinit(psp);
+    }
 
     solution.reinit(owned_partitioning, relevant_partitioning, comm);
     old_solution.reinit(owned_partitioning, relevant_partitioning, comm);
@@ -373,9 +381,9 @@ namespace permeate
     const FEValuesExtractors::Vector velocities(0);
     const ComponentMask velocity_mask = fe->component_mask(velocities);
     const Functions::ZeroFunction<dim> zero(dim + 1);
-    const BoundaryVelocity<dim> data(prm, domain, exact.get(), time);
-    const Function<dim> &       g = homogeneous ? static_cast<const Function<dim> &>(zero) :
-                                                  data;
+    const BoundaryVelocity<dim>        data(prm, domain, exact.get(), time);
+    const Function<dim>               &g
+      = homogeneous ? static_cast<const Function<dim> &>(zero) : data;
 
     VectorTools::interpolate_boundary_values(
       *mapping, dof_handler, BoundaryIds::inlet, g, c, velocity_mask);
@@ -384,24 +392,24 @@ namespace permeate
         *mapping, dof_handler, id, zero, c, velocity_mask);
     for (const auto id :
          {BoundaryIds::lateral_bottom, BoundaryIds::lateral_top})
-      {
-        if (exact)
-          VectorTools::interpolate_boundary_values(
-            *mapping, dof_handler, id, g, c, velocity_mask);
-        else if (prm.lateral_boundary == LateralBoundary::no_slip)
-          VectorTools::interpolate_boundary_values(
-            *mapping, dof_handler, id, zero, c, velocity_mask);
-        else if (prm.lateral_boundary == LateralBoundary::slip)
-          // The lateral sides are the lines y = const: slip means v_y = 0
-          // there, with the tangential stress free (natural).
-          VectorTools::interpolate_boundary_values(
-            *mapping,
-            dof_handler,
-            id,
-            zero,
-            c,
-            fe->component_mask(FEValuesExtractors::Scalar(1)));
-      }
+    {
+      if (exact)
+        VectorTools::interpolate_boundary_values(
+          *mapping, dof_handler, id, g, c, velocity_mask);
+      else if (prm.lateral_boundary == LateralBoundary::no_slip)
+        VectorTools::interpolate_boundary_values(
+          *mapping, dof_handler, id, zero, c, velocity_mask);
+      else if (prm.lateral_boundary == LateralBoundary::slip)
+        // The lateral sides are the lines y = const: slip means v_y = 0
+        // there, with the tangential stress free (natural).
+        VectorTools::interpolate_boundary_values(
+          *mapping,
+          dof_handler,
+          id,
+          zero,
+          c,
+          fe->component_mask(FEValuesExtractors::Scalar(1)));
+    }
     c.close();
   }
 
@@ -428,15 +436,15 @@ namespace permeate
   void
   NavierStokesSolver<dim>::local_assemble(
     const typename DoFHandler<dim>::active_cell_iterator &cell,
-    ScratchData &                                         s,
-    FullMatrix<double> *                                  local_matrix,
-    FullMatrix<double> *                                  local_mass,
-    FullMatrix<double> *                                  local_laplace,
-    Vector<double> &                                      local_rhs) const
+    ScratchData                                          &s,
+    FullMatrix<double>                                   *local_matrix,
+    FullMatrix<double>                                   *local_mass,
+    FullMatrix<double>                                   *local_laplace,
+    Vector<double>                                       &local_rhs) const
   {
     const FEValuesExtractors::Vector velocities(0);
     const FEValuesExtractors::Scalar pressure(dim);
-    auto &                           fv = s.fe_values;
+    auto                            &fv = s.fe_values;
     fv.reinit(cell);
     const unsigned int nq = fv.n_quadrature_points;
     const unsigned int nd = fv.dofs_per_cell;
@@ -455,16 +463,15 @@ namespace permeate
     fv[pressure].get_function_values(solution, s.p);
     const ConvectionTreatment conv = effective_convection();
     if (!steady)
+    {
+      fv[velocities].get_function_values(old_solution, s.u_old);
+      fv[velocities].get_function_values(older_solution, s.u_older);
+      if (conv == ConvectionTreatment::explicit_)
       {
-        fv[velocities].get_function_values(old_solution, s.u_old);
-        fv[velocities].get_function_values(older_solution, s.u_older);
-        if (conv == ConvectionTreatment::explicit_)
-          {
-            fv[velocities].get_function_gradients(old_solution, s.grad_u_old);
-            fv[velocities].get_function_gradients(older_solution,
-                                                  s.grad_u_older);
-          }
+        fv[velocities].get_function_gradients(old_solution, s.grad_u_old);
+        fv[velocities].get_function_gradients(older_solution, s.grad_u_older);
       }
+    }
     // Extrapolation of the convecting velocity u* to the new time level:
     // second order (2 u^n - u^{n-1}) for BDF2, first order (u^n) for BDF1.
     const double e0 = current_order == 2 ? 2. : 1.;
@@ -477,233 +484,234 @@ namespace permeate
     // products of the vector-valued form.
     const std::vector<unsigned int> &component = s.component;
     const bool implicit_jacobian = conv == ConvectionTreatment::implicit;
-    const bool advective_jacobian =
-      implicit_jacobian || conv == ConvectionTreatment::semi_implicit;
-    const double gamma = prm.grad_div;
+    const bool advective_jacobian
+      = implicit_jacobian || conv == ConvectionTreatment::semi_implicit;
+    const double gamma  = prm.grad_div;
     bool         forced = false;
     if (body_force)
-      {
-        Point<dim> lo = cell->vertex(0), hi = cell->vertex(0);
-        for (const unsigned int v : cell->vertex_indices())
-          for (unsigned int d = 0; d < dim; ++d)
-            {
-              lo[d] = std::min(lo[d], cell->vertex(v)[d]);
-              hi[d] = std::max(hi[d], cell->vertex(v)[d]);
-            }
-        forced = body_force->touches(BoundingBox<dim>(std::make_pair(lo, hi)));
-      }
+    {
+      Point<dim> lo = cell->vertex(0), hi = cell->vertex(0);
+      for (const unsigned int v : cell->vertex_indices())
+        for (unsigned int d = 0; d < dim; ++d)
+        {
+          lo[d] = std::min(lo[d], cell->vertex(v)[d]);
+          hi[d] = std::max(hi[d], cell->vertex(v)[d]);
+        }
+      forced = body_force->touches(BoundingBox<dim>(std::make_pair(lo, hi)));
+    }
 
     for (unsigned int q = 0; q < nq; ++q)
+    {
+      const double JxW = fv.JxW(q);
+      for (unsigned int i = 0; i < nd; ++i)
       {
-        const double JxW = fv.JxW(q);
-        for (unsigned int i = 0; i < nd; ++i)
-          {
-            s.phi[i]      = fv.shape_value(i, q);
-            s.grad_phi[i] = fv.shape_grad(i, q);
-          }
-
-        // Momentum residual terms tested with phi_u, apart from the
-        // viscous, pressure and grad-div terms.
-        Tensor<1, dim> r;
-        Tensor<1, dim> u_star;
-        if (!steady)
-          {
-            r += (bdf_a[0] * s.u[q] + bdf_a[1] * s.u_old[q] +
-                  bdf_a[2] * s.u_older[q]) /
-                 dt;
-            u_star = e0 * s.u_old[q] + e1 * s.u_older[q];
-          }
-        // The convecting velocity of the (linearised) advection operator.
-        const Tensor<1, dim> w =
-          conv == ConvectionTreatment::semi_implicit && !steady ? u_star :
-                                                                  s.u[q];
-        switch (conv)
-          {
-            case ConvectionTreatment::implicit:
-            case ConvectionTreatment::semi_implicit:
-              r += s.grad_u[q] * w;
-              break;
-            case ConvectionTreatment::explicit_:
-              r += (e0 * s.grad_u_old[q] + e1 * s.grad_u_older[q]) * u_star;
-              break;
-            case ConvectionTreatment::off:
-              break;
-          }
-        if (exact)
-          r -= exact->body_force(fv.quadrature_point(q),
-                                 time,
-                                 nu,
-                                 conv != ConvectionTreatment::off);
-        if (forced)
-          r -= body_force->value(fv.quadrature_point(q));
-
-        const double gd = gamma * s.div_u[q] - s.p[q];
-        for (unsigned int i = 0; i < nd; ++i)
-          {
-            const unsigned int ci = component[i];
-            if (ci < dim)
-              local_rhs(i) -= (r[ci] * s.phi[i] +
-                               nu * (s.grad_u[q][ci] * s.grad_phi[i]) +
-                               gd * s.grad_phi[i][ci]) *
-                              JxW;
-            else
-              local_rhs(i) += s.phi[i] * s.div_u[q] * JxW;
-
-            if (local_matrix)
-              {
-                for (unsigned int j = 0; j < nd; ++j)
-                  {
-                    const unsigned int cj = component[j];
-                    double             a  = 0;
-                    if (ci < dim)
-                      {
-                        if (cj < dim)
-                          {
-                            a = gamma * s.grad_phi[i][ci] * s.grad_phi[j][cj];
-                            if (ci == cj)
-                              {
-                                a += nu * (s.grad_phi[i] * s.grad_phi[j]) +
-                                     a0 * s.phi[i] * s.phi[j];
-                                if (advective_jacobian)
-                                  a += s.phi[i] * (w * s.grad_phi[j]);
-                              }
-                            if (implicit_jacobian)
-                              a += s.grad_u[q][ci][cj] * s.phi[j] * s.phi[i];
-                          }
-                        else
-                          a = -s.grad_phi[i][ci] * s.phi[j];
-                      }
-                    else if (cj < dim)
-                      a = -s.phi[i] * s.grad_phi[j][cj];
-                    else
-                      continue;
-                    (*local_matrix)(i, j) += a * JxW;
-                  }
-              }
-            if (ci == dim && (local_mass || local_laplace))
-              for (unsigned int j = 0; j < nd; ++j)
-                if (component[j] == dim)
-                  {
-                    if (local_mass)
-                      (*local_mass)(i, j) += s.phi[i] * s.phi[j] * JxW;
-                    if (local_laplace)
-                      (*local_laplace)(i, j) +=
-                        s.grad_phi[i] * s.grad_phi[j] * JxW;
-                  }
-          }
+        s.phi[i]      = fv.shape_value(i, q);
+        s.grad_phi[i] = fv.shape_grad(i, q);
       }
+
+      // Momentum residual terms tested with phi_u, apart from the
+      // viscous, pressure and grad-div terms.
+      Tensor<1, dim> r;
+      Tensor<1, dim> u_star;
+      if (!steady)
+      {
+        r += (bdf_a[0] * s.u[q] + bdf_a[1] * s.u_old[q]
+              + bdf_a[2] * s.u_older[q])
+             / dt;
+        u_star = e0 * s.u_old[q] + e1 * s.u_older[q];
+      }
+      // The convecting velocity of the (linearised) advection operator.
+      const Tensor<1, dim> w
+        = conv == ConvectionTreatment::semi_implicit && !steady ? u_star
+                                                                : s.u[q];
+      switch (conv)
+      {
+        case ConvectionTreatment::implicit:
+        case ConvectionTreatment::semi_implicit:
+          r += s.grad_u[q] * w;
+          break;
+        case ConvectionTreatment::explicit_:
+          r += (e0 * s.grad_u_old[q] + e1 * s.grad_u_older[q]) * u_star;
+          break;
+        case ConvectionTreatment::off:
+          break;
+      }
+      if (exact)
+        r -= exact->body_force(fv.quadrature_point(q),
+                               time,
+                               nu,
+                               conv != ConvectionTreatment::off);
+      if (forced)
+        r -= body_force->value(fv.quadrature_point(q));
+
+      const double gd = gamma * s.div_u[q] - s.p[q];
+      for (unsigned int i = 0; i < nd; ++i)
+      {
+        const unsigned int ci = component[i];
+        if (ci < dim)
+          local_rhs(i)
+            -= (r[ci] * s.phi[i] + nu * (s.grad_u[q][ci] * s.grad_phi[i])
+                + gd * s.grad_phi[i][ci])
+               * JxW;
+        else
+          local_rhs(i) += s.phi[i] * s.div_u[q] * JxW;
+
+        if (local_matrix)
+        {
+          for (unsigned int j = 0; j < nd; ++j)
+          {
+            const unsigned int cj = component[j];
+            double             a  = 0;
+            if (ci < dim)
+            {
+              if (cj < dim)
+              {
+                a = gamma * s.grad_phi[i][ci] * s.grad_phi[j][cj];
+                if (ci == cj)
+                {
+                  a += nu * (s.grad_phi[i] * s.grad_phi[j])
+                       + a0 * s.phi[i] * s.phi[j];
+                  if (advective_jacobian)
+                    a += s.phi[i] * (w * s.grad_phi[j]);
+                }
+                if (implicit_jacobian)
+                  a += s.grad_u[q][ci][cj] * s.phi[j] * s.phi[i];
+              }
+              else
+                a = -s.grad_phi[i][ci] * s.phi[j];
+            }
+            else if (cj < dim)
+              a = -s.phi[i] * s.grad_phi[j][cj];
+            else
+              continue;
+            (*local_matrix)(i, j) += a * JxW;
+          }
+        }
+        if (ci == dim && (local_mass || local_laplace))
+          for (unsigned int j = 0; j < nd; ++j)
+            if (component[j] == dim)
+            {
+              if (local_mass)
+                (*local_mass)(i, j) += s.phi[i] * s.phi[j] * JxW;
+              if (local_laplace)
+                (*local_laplace)(i, j) += s.grad_phi[i] * s.grad_phi[j] * JxW;
+            }
+      }
+    }
 
     // Outlet faces: the traction of the manufactured solution, and the
     // Dirichlet condition of the pressure Laplacian of the preconditioner
     // (the do-nothing outlet fixes the pressure there), by a penalty.
     if (cell->at_boundary() && (exact || local_laplace))
       for (const unsigned int f : cell->face_indices())
-        if (cell->face(f)->at_boundary() &&
-            cell->face(f)->boundary_id() == BoundaryIds::outlet)
+        if (cell->face(f)->at_boundary()
+            && cell->face(f)->boundary_id() == BoundaryIds::outlet)
+        {
+          auto &ff = s.fe_face_values;
+          ff.reinit(cell, f);
+          const double penalty = 10. / cell->diameter();
+          for (unsigned int q = 0; q < ff.n_quadrature_points; ++q)
           {
-            auto &ff = s.fe_face_values;
-            ff.reinit(cell, f);
-            const double penalty = 10. / cell->diameter();
-            for (unsigned int q = 0; q < ff.n_quadrature_points; ++q)
-              {
-                Tensor<1, dim> traction;
-                if (exact)
-                  {
-                    const auto &x = ff.quadrature_point(q);
-                    const auto &n = ff.normal_vector(q);
-                    traction      = nu * (exact->velocity_gradient(x, time) * n) -
-                               exact->pressure(x, time) * n;
-                  }
-                for (unsigned int i = 0; i < nd; ++i)
-                  {
-                    if (exact)
-                      local_rhs(i) += traction *
-                                      ff[velocities].value(i, q) * ff.JxW(q);
-                    if (local_laplace)
-                      for (unsigned int j = 0; j < nd; ++j)
-                        (*local_laplace)(i, j) +=
-                          penalty * ff[pressure].value(i, q) *
-                          ff[pressure].value(j, q) * ff.JxW(q);
-                  }
-              }
+            Tensor<1, dim> traction;
+            if (exact)
+            {
+              const auto &x = ff.quadrature_point(q);
+              const auto &n = ff.normal_vector(q);
+              traction      = nu * (exact->velocity_gradient(x, time) * n)
+                         - exact->pressure(x, time) * n;
+            }
+            for (unsigned int i = 0; i < nd; ++i)
+            {
+              if (exact)
+                local_rhs(i)
+                  += traction * ff[velocities].value(i, q) * ff.JxW(q);
+              if (local_laplace)
+                for (unsigned int j = 0; j < nd; ++j)
+                  (*local_laplace)(i, j) += penalty * ff[pressure].value(i, q)
+                                            * ff[pressure].value(j, q)
+                                            * ff.JxW(q);
+            }
           }
+        }
   }
 
   template <int dim>
   void
   NavierStokesSolver<dim>::assemble(const bool with_matrix)
   {
-    TimerOutput::Scope t(timer, with_matrix ? "assembly (matrix + rhs)" :
-                                              "assembly (rhs)");
-    const bool direct  = prm.linear_solver == LinearSolverType::direct;
-    const bool precond = with_matrix && !direct;
-    const bool laplace = precond && !steady;
+    TimerOutput::Scope t(timer,
+                         with_matrix ? "assembly (matrix + rhs)"
+                                     : "assembly (rhs)");
+    const bool         direct  = prm.linear_solver == LinearSolverType::direct;
+    const bool         precond = with_matrix && !direct;
+    const bool         laplace = precond && !steady;
     if (with_matrix)
+    {
+      if (direct)
+        monolithic_matrix = 0;
+      else
       {
-        if (direct)
-          monolithic_matrix = 0;
-        else
-          {
-            block_matrix            = 0;
-            pressure_mass_matrix    = 0;
-            pressure_laplace_matrix = 0;
-          }
+        block_matrix            = 0;
+        pressure_mass_matrix    = 0;
+        pressure_laplace_matrix = 0;
       }
+    }
     system_rhs = 0;
 
-    ScratchData              scratch(*mapping, *fe);
-    const unsigned int       nd = fe->n_dofs_per_cell();
-    FullMatrix<double>       local_matrix(nd, nd), local_mass(nd, nd),
+    ScratchData        scratch(*mapping, *fe);
+    const unsigned int nd = fe->n_dofs_per_cell();
+    FullMatrix<double> local_matrix(nd, nd), local_mass(nd, nd),
       local_laplace(nd, nd);
-    Vector<double>           local_rhs(nd);
+    Vector<double>                       local_rhs(nd);
     std::vector<types::global_dof_index> indices(nd);
 
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
+      {
+        local_assemble(cell,
+                       scratch,
+                       with_matrix ? &local_matrix : nullptr,
+                       precond ? &local_mass : nullptr,
+                       laplace ? &local_laplace : nullptr,
+                       local_rhs);
+        cell->get_dof_indices(indices);
+        zero_constraints.distribute_local_to_global(local_rhs,
+                                                    indices,
+                                                    system_rhs);
+        if (with_matrix)
         {
-          local_assemble(cell,
-                         scratch,
-                         with_matrix ? &local_matrix : nullptr,
-                         precond ? &local_mass : nullptr,
-                         laplace ? &local_laplace : nullptr,
-                         local_rhs);
-          cell->get_dof_indices(indices);
-          zero_constraints.distribute_local_to_global(local_rhs,
-                                                      indices,
-                                                      system_rhs);
-          if (with_matrix)
-            {
-              if (direct)
-                zero_constraints.distribute_local_to_global(local_matrix,
-                                                            indices,
-                                                            monolithic_matrix);
-              else
-                {
-                  zero_constraints.distribute_local_to_global(local_matrix,
-                                                              indices,
-                                                              block_matrix);
-                  zero_constraints.distribute_local_to_global(
-                    local_mass, indices, pressure_mass_matrix);
-                  if (laplace)
-                    zero_constraints.distribute_local_to_global(
-                      local_laplace, indices, pressure_laplace_matrix);
-                }
-            }
+          if (direct)
+            zero_constraints.distribute_local_to_global(local_matrix,
+                                                        indices,
+                                                        monolithic_matrix);
+          else
+          {
+            zero_constraints.distribute_local_to_global(local_matrix,
+                                                        indices,
+                                                        block_matrix);
+            zero_constraints.distribute_local_to_global(local_mass,
+                                                        indices,
+                                                        pressure_mass_matrix);
+            if (laplace)
+              zero_constraints.distribute_local_to_global(
+                local_laplace, indices, pressure_laplace_matrix);
+          }
         }
+      }
     system_rhs.compress(VectorOperation::add);
     if (with_matrix)
+    {
+      if (direct)
+        monolithic_matrix.compress(VectorOperation::add);
+      else
       {
-        if (direct)
-          monolithic_matrix.compress(VectorOperation::add);
-        else
-          {
-            block_matrix.compress(VectorOperation::add);
-            pressure_mass_matrix.compress(VectorOperation::add);
-            if (laplace)
-              pressure_laplace_matrix.compress(VectorOperation::add);
-          }
-        ++stats.matrix_assemblies;
+        block_matrix.compress(VectorOperation::add);
+        pressure_mass_matrix.compress(VectorOperation::add);
+        if (laplace)
+          pressure_laplace_matrix.compress(VectorOperation::add);
       }
+      ++stats.matrix_assemblies;
+    }
   }
 
   template <int dim>
@@ -713,114 +721,113 @@ namespace permeate
     TimerOutput::Scope t(timer, "linear solve");
     ++stats.linear_solves;
     if (prm.linear_solver == LinearSolverType::direct)
+    {
+      if (rebuild || !direct_solver)
       {
-        if (rebuild || !direct_solver)
-          {
-            direct_control = std::make_unique<SolverControl>(1, 0);
-            direct_solver  = std::make_unique<TrilinosWrappers::SolverDirect>(
-              *direct_control,
-              TrilinosWrappers::SolverDirect::AdditionalData(
-                false, prm.direct_solver_package));
-            direct_solver->initialize(monolithic_matrix);
-            ++stats.preconditioner_builds;
-          }
-        // The direct solver sees one vector in the numbering of the DoF
-        // handler: block 0 is [0, n_u), block 1 is [n_u, n_u + n_p).
-        TrilinosWrappers::MPI::Vector b(locally_owned_dofs, comm),
-          x(locally_owned_dofs, comm);
-        for (const auto i : owned_partitioning[0])
-          b[i] = system_rhs.block(0)[i];
-        for (const auto i : owned_partitioning[1])
-          b[n_velocity_dofs + i] = system_rhs.block(1)[i];
-        b.compress(VectorOperation::insert);
-        direct_solver->solve(x, b);
-        for (const auto i : owned_partitioning[0])
-          newton_update.block(0)[i] = x[i];
-        for (const auto i : owned_partitioning[1])
-          newton_update.block(1)[i] = x[n_velocity_dofs + i];
-        newton_update.compress(VectorOperation::insert);
-        zero_constraints.distribute(newton_update);
-        return 0;
-      }
-
-    if (rebuild || !velocity_amg)
-      {
-        TimerOutput::Scope t2(timer, "preconditioner setup");
-        std::vector<std::vector<bool>> constant_modes;
-        DoFTools::extract_constant_modes(dof_handler,
-                                         fe->component_mask(
-                                           FEValuesExtractors::Vector(0)),
-                                         constant_modes);
-        TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
-        amg_data.constant_modes        = constant_modes;
-        amg_data.elliptic              = jacobian_is_constant();
-        amg_data.higher_order_elements = true;
-        amg_data.smoother_sweeps       = 2;
-        amg_data.aggregation_threshold = 0.02;
-        // AMG suits the (symmetric, elliptic) velocity block of Stokes or
-        // explicit convection; the non-symmetric Newton/Oseen block, in
-        // particular with grad-div, defeats ML's smoothers (measured: see
-        // doc/fluid.md), and an incomplete LU factorisation is the robust
-        // choice there for 2D problems.
-        const bool use_ilu =
-          prm.velocity_preconditioner == "ILU" ||
-          (prm.velocity_preconditioner == "auto" && !jacobian_is_constant());
-        if (use_ilu)
-          {
-            auto ilu = std::make_unique<TrilinosWrappers::PreconditionILU>();
-            ilu->initialize(block_matrix.block(0, 0),
-                            TrilinosWrappers::PreconditionILU::AdditionalData(
-                              prm.ilu_fill));
-            velocity_amg = std::move(ilu);
-          }
-        else
-          {
-            auto amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
-            amg->initialize(block_matrix.block(0, 0), amg_data);
-            velocity_amg = std::move(amg);
-          }
-        pressure_mass_ilu = std::make_unique<TrilinosWrappers::PreconditionILU>();
-        pressure_mass_ilu->initialize(pressure_mass_matrix.block(1, 1));
-        if (!steady)
-          {
-            TrilinosWrappers::PreconditionAMG::AdditionalData lp_data;
-            lp_data.elliptic = true;
-            pressure_laplace_amg =
-              std::make_unique<TrilinosWrappers::PreconditionAMG>();
-            pressure_laplace_amg->initialize(pressure_laplace_matrix.block(1, 1),
-                                             lp_data);
-          }
-        else
-          pressure_laplace_amg.reset();
+        direct_control = std::make_unique<SolverControl>(1, 0);
+        direct_solver  = std::make_unique<TrilinosWrappers::SolverDirect>(
+          *direct_control,
+          TrilinosWrappers::SolverDirect::AdditionalData(
+            false, prm.direct_solver_package));
+        direct_solver->initialize(monolithic_matrix);
         ++stats.preconditioner_builds;
       }
+      // The direct solver sees one vector in the numbering of the DoF
+      // handler: block 0 is [0, n_u), block 1 is [n_u, n_u + n_p).
+      TrilinosWrappers::MPI::Vector b(locally_owned_dofs, comm),
+        x(locally_owned_dofs, comm);
+      for (const auto i : owned_partitioning[0])
+        b[i] = system_rhs.block(0)[i];
+      for (const auto i : owned_partitioning[1])
+        b[n_velocity_dofs + i] = system_rhs.block(1)[i];
+      b.compress(VectorOperation::insert);
+      direct_solver->solve(x, b);
+      for (const auto i : owned_partitioning[0])
+        newton_update.block(0)[i] = x[i];
+      for (const auto i : owned_partitioning[1])
+        newton_update.block(1)[i] = x[n_velocity_dofs + i];
+      newton_update.compress(VectorOperation::insert);
+      zero_constraints.distribute(newton_update);
+      return 0;
+    }
+
+    if (rebuild || !velocity_amg)
+    {
+      TimerOutput::Scope             t2(timer, "preconditioner setup");
+      std::vector<std::vector<bool>> constant_modes;
+      DoFTools::extract_constant_modes(dof_handler,
+                                       fe->component_mask(
+                                         FEValuesExtractors::Vector(0)),
+                                       constant_modes);
+      TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
+      amg_data.constant_modes        = constant_modes;
+      amg_data.elliptic              = jacobian_is_constant();
+      amg_data.higher_order_elements = true;
+      amg_data.smoother_sweeps       = 2;
+      amg_data.aggregation_threshold = 0.02;
+      // AMG suits the (symmetric, elliptic) velocity block of Stokes or
+      // explicit convection; the non-symmetric Newton/Oseen block, in
+      // particular with grad-div, defeats ML's smoothers (measured: see
+      // doc/fluid.md), and an incomplete LU factorisation is the robust
+      // choice there for 2D problems.
+      const bool use_ilu
+        = prm.velocity_preconditioner == "ILU"
+          || (prm.velocity_preconditioner == "auto" && !jacobian_is_constant());
+      if (use_ilu)
+      {
+        auto ilu = std::make_unique<TrilinosWrappers::PreconditionILU>();
+        ilu->initialize(block_matrix.block(0, 0),
+                        TrilinosWrappers::PreconditionILU::AdditionalData(
+                          prm.ilu_fill));
+        velocity_amg = std::move(ilu);
+      }
+      else
+      {
+        auto amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+        amg->initialize(block_matrix.block(0, 0), amg_data);
+        velocity_amg = std::move(amg);
+      }
+      pressure_mass_ilu = std::make_unique<TrilinosWrappers::PreconditionILU>();
+      pressure_mass_ilu->initialize(pressure_mass_matrix.block(1, 1));
+      if (!steady)
+      {
+        TrilinosWrappers::PreconditionAMG::AdditionalData lp_data;
+        lp_data.elliptic = true;
+        pressure_laplace_amg
+          = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+        pressure_laplace_amg->initialize(pressure_laplace_matrix.block(1, 1),
+                                         lp_data);
+      }
+      else
+        pressure_laplace_amg.reset();
+      ++stats.preconditioner_builds;
+    }
     const BlockSchurPreconditioner preconditioner(block_matrix,
                                                   *velocity_amg,
                                                   *pressure_mass_ilu,
                                                   pressure_laplace_amg.get(),
                                                   nu + prm.grad_div,
-                                                  steady ? 0. :
-                                                           bdf_a[0] / dt);
-    SolverControl control(prm.linear_max_iterations,
+                                                  steady ? 0. : bdf_a[0] / dt);
+    SolverControl                  control(prm.linear_max_iterations,
                           prm.linear_tolerance * system_rhs.l2_norm(),
                           false,
                           false);
-    SolverFGMRES<BlockVector> solver(
+    SolverFGMRES<BlockVector>      solver(
       control, SolverFGMRES<BlockVector>::AdditionalData(100));
     newton_update = 0;
     try
-      {
-        solver.solve(block_matrix, newton_update, system_rhs, preconditioner);
-      }
+    {
+      solver.solve(block_matrix, newton_update, system_rhs, preconditioner);
+    }
     catch (const SolverControl::NoConvergence &e)
-      {
-        std::ostringstream s;
-        s << "the linear solver (FGMRES) did not converge in "
-          << e.last_step << " iterations (residual " << e.last_residual
-          << "); raise `Fluid solver/Linear max iterations' or use "
-             "`Linear solver = direct'";
-        throw std::runtime_error(s.str());
-      }
+    {
+      std::ostringstream s;
+      s << "the linear solver (FGMRES) did not converge in " << e.last_step
+        << " iterations (residual " << e.last_residual
+        << "); raise `Fluid solver/Linear max iterations' or use "
+           "`Linear solver = direct'";
+      throw std::runtime_error(s.str());
+    }
     zero_constraints.distribute(newton_update);
     stats.linear_iterations += control.last_step();
     return control.last_step();
@@ -842,8 +849,8 @@ namespace permeate
     const double time_coefficient = steady ? 0. : bdf_a[0] / dt;
     // With implicit convection the problem is nonlinear; otherwise one
     // iteration solves it (to the accuracy of the linear solver).
-    const bool nonlinear =
-      effective_convection() == ConvectionTreatment::implicit;
+    const bool nonlinear
+      = effective_convection() == ConvectionTreatment::implicit;
     // Modified Newton: with `Jacobian reuse', the factorised (or
     // preconditioned) Jacobian of an earlier iteration -- or time step --
     // is kept while the residual falls by at least a factor 4 per
@@ -854,48 +861,48 @@ namespace permeate
     double     residual  = 0;
     double     previous  = std::numeric_limits<double>::max();
     for (unsigned int it = 0; it <= prm.nonlinear_max_iterations; ++it)
+    {
+      const bool time_coefficient_changed
+        = std::abs(matrix_time_coeff - time_coefficient)
+          > 1e-14 * std::abs(time_coefficient);
+      bool rebuild = !matrix_valid || time_coefficient_changed
+                     || (!jacobian_is_constant() && !may_reuse);
+      assemble(rebuild);
+      residual = system_rhs.l2_norm();
+      if (!std::isfinite(residual))
+        throw std::runtime_error(
+          "the flow residual is not finite (NaN or Inf) at t = "
+          + std::to_string(time * domain.scaling().time())
+          + " s; reduce `Time stepping/Time step' or use implicit convection");
+      if (nonlinear && residual < prm.nonlinear_tolerance)
       {
-        const bool time_coefficient_changed =
-          std::abs(matrix_time_coeff - time_coefficient) >
-          1e-14 * std::abs(time_coefficient);
-        bool rebuild = !matrix_valid || time_coefficient_changed ||
-                       (!jacobian_is_constant() && !may_reuse);
-        assemble(rebuild);
-        residual = system_rhs.l2_norm();
-        if (!std::isfinite(residual))
-          throw std::runtime_error(
-            "the flow residual is not finite (NaN or Inf) at t = " +
-            std::to_string(time * domain.scaling().time()) +
-            " s; reduce `Time stepping/Time step' or use implicit convection");
-        if (nonlinear && residual < prm.nonlinear_tolerance)
-          {
-            stats.nonlinear_iterations += it;
-            return it;
-          }
-        if (it == prm.nonlinear_max_iterations)
-          break;
-        if (may_reuse && !rebuild && it > 0 && residual > 0.25 * previous)
-          {
-            assemble(true);
-            rebuild = true;
-          }
-        previous = residual;
-        if (rebuild)
-          {
-            matrix_valid      = true;
-            matrix_time_coeff = time_coefficient;
-          }
-        solve_linear_system(rebuild);
-        BlockVector owned(owned_partitioning, comm);
-        owned = solution;
-        owned.add(1., newton_update);
-        solution = owned;
-        if (!nonlinear)
-          {
-            stats.nonlinear_iterations += 1;
-            return 1;
-          }
+        stats.nonlinear_iterations += it;
+        return it;
       }
+      if (it == prm.nonlinear_max_iterations)
+        break;
+      if (may_reuse && !rebuild && it > 0 && residual > 0.25 * previous)
+      {
+        assemble(true);
+        rebuild = true;
+      }
+      previous = residual;
+      if (rebuild)
+      {
+        matrix_valid      = true;
+        matrix_time_coeff = time_coefficient;
+      }
+      solve_linear_system(rebuild);
+      BlockVector owned(owned_partitioning, comm);
+      owned = solution;
+      owned.add(1., newton_update);
+      solution = owned;
+      if (!nonlinear)
+      {
+        stats.nonlinear_iterations += 1;
+        return 1;
+      }
+    }
     std::ostringstream s;
     s << "Newton's method did not converge in " << prm.nonlinear_max_iterations
       << " iterations (residual " << residual << " > "
@@ -919,12 +926,12 @@ namespace permeate
   NavierStokesSolver<dim>::start_time_stepping(const double t0,
                                                const double time_step)
   {
-    steady       = false;
-    time         = t0;
-    dt           = time_step;
-    step_number  = 0;
-    matrix_valid = false;
-    old_solution = solution;
+    steady         = false;
+    time           = t0;
+    dt             = time_step;
+    step_number    = 0;
+    matrix_valid   = false;
+    old_solution   = solution;
     older_solution = solution;
   }
 
@@ -936,17 +943,17 @@ namespace permeate
     // BDF2 starts with one BDF1 step.
     current_order = (prm.bdf_order == 2 && step_number >= 2) ? 2 : 1;
     if (current_order == 1)
-      {
-        bdf_a[0] = 1;
-        bdf_a[1] = -1;
-        bdf_a[2] = 0;
-      }
+    {
+      bdf_a[0] = 1;
+      bdf_a[1] = -1;
+      bdf_a[2] = 0;
+    }
     else
-      {
-        bdf_a[0] = 1.5;
-        bdf_a[1] = -2;
-        bdf_a[2] = 0.5;
-      }
+    {
+      bdf_a[0] = 1.5;
+      bdf_a[1] = -2;
+      bdf_a[2] = 0.5;
+    }
     older_solution = old_solution;
     old_solution   = solution;
     time += dt;
@@ -961,17 +968,17 @@ namespace permeate
   {
     TimerOutput::Scope t(timer, "adaptive refinement");
     Vector<float>      indicator(triangulation.n_active_cells());
-    KellyErrorEstimator<dim>::estimate(
-      *mapping,
-      dof_handler,
-      QGauss<dim - 1>(fe->degree + 1),
-      {},
-      solution,
-      indicator,
-      fe->component_mask(FEValuesExtractors::Vector(0)),
-      nullptr,
-      numbers::invalid_unsigned_int,
-      triangulation.locally_owned_subdomain());
+    KellyErrorEstimator<dim>::estimate(*mapping,
+                                       dof_handler,
+                                       QGauss<dim - 1>(fe->degree + 1),
+                                       {},
+                                       solution,
+                                       indicator,
+                                       fe->component_mask(
+                                         FEValuesExtractors::Vector(0)),
+                                       nullptr,
+                                       numbers::invalid_unsigned_int,
+                                       triangulation.locally_owned_subdomain());
     parallel::distributed::GridRefinement::refine_and_coarsen_fixed_number(
       triangulation,
       indicator,
@@ -994,77 +1001,80 @@ namespace permeate
   void
   NavierStokesSolver<dim>::apply_forcing(const VelocityForcing<dim> &forcing)
   {
-    TimerOutput::Scope t(timer, "forcing projection");
-    const unsigned int nd = fe->n_dofs_per_cell();
-    const QGauss<dim>  quadrature(fe->degree + 2);
-    FEValues<dim>      fv(*mapping,
+    TimerOutput::Scope                   t(timer, "forcing projection");
+    const unsigned int                   nd = fe->n_dofs_per_cell();
+    const QGauss<dim>                    quadrature(fe->degree + 2);
+    FEValues<dim>                        fv(*mapping,
                      *fe,
                      quadrature,
-                     update_values | update_gradients |
-                       update_quadrature_points | update_JxW_values);
+                     update_values | update_gradients | update_quadrature_points
+                       | update_JxW_values);
     std::vector<types::global_dof_index> indices(nd);
     std::vector<unsigned int>            component(nd);
     for (unsigned int i = 0; i < nd; ++i)
       component[i] = fe->system_to_component_index(i).first;
 
     if (!projection_solver)
+    {
+      // [M B^T; B 0]: velocity mass matrix and the divergence constraint,
+      // on the sparsity pattern of the flow operator.
+      if (!monolithic_pattern)
       {
-        // [M B^T; B 0]: velocity mass matrix and the divergence constraint,
-        // on the sparsity pattern of the flow operator.
-        if (!monolithic_pattern)
-          {
-            Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1);
-            for (unsigned int c = 0; c < dim + 1; ++c)
-              for (unsigned int d = 0; d < dim + 1; ++d)
-                coupling[c][d] = (c == dim && d == dim) ? DoFTools::none :
-                                                          DoFTools::always;
-            monolithic_pattern =
-              std::make_unique<TrilinosWrappers::SparsityPattern>(
-                locally_owned_dofs, locally_owned_dofs, locally_relevant_dofs, comm);
-            DoFTools::make_sparsity_pattern(dof_handler,
-                                            coupling,
-                                            *monolithic_pattern,
-                                            zero_constraints,
-                                            false,
-                                            Utilities::MPI::this_mpi_process(comm));
-            monolithic_pattern->compress();
-          }
-        projection_matrix.reinit(*monolithic_pattern);
-        FullMatrix<double> local(nd, nd);
-        for (const auto &cell : dof_handler.active_cell_iterators())
-          if (cell->is_locally_owned())
-            {
-              fv.reinit(cell);
-              local = 0;
-              for (unsigned int q = 0; q < fv.n_quadrature_points; ++q)
-                for (unsigned int i = 0; i < nd; ++i)
-                  for (unsigned int j = 0; j < nd; ++j)
-                    {
-                      const unsigned int ci = component[i], cj = component[j];
-                      double             a  = 0;
-                      if (ci < dim && cj < dim)
-                        a = ci == cj ? fv.shape_value(i, q) * fv.shape_value(j, q) :
-                                       0.;
-                      else if (ci < dim && cj == dim)
-                        a = -fv.shape_grad(i, q)[ci] * fv.shape_value(j, q);
-                      else if (ci == dim && cj < dim)
-                        a = -fv.shape_value(i, q) * fv.shape_grad(j, q)[cj];
-                      local(i, j) += a * fv.JxW(q);
-                    }
-              cell->get_dof_indices(indices);
-              zero_constraints.distribute_local_to_global(local,
-                                                          indices,
-                                                          projection_matrix);
-            }
-        projection_matrix.compress(VectorOperation::add);
-        projection_control = std::make_unique<SolverControl>(1, 0);
-        projection_solver  = std::make_unique<TrilinosWrappers::SolverDirect>(
-          *projection_control,
-          TrilinosWrappers::SolverDirect::AdditionalData(
-            false, prm.direct_solver_package));
-        projection_solver->initialize(projection_matrix);
-        ++stats.preconditioner_builds;
+        Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1);
+        for (unsigned int c = 0; c < dim + 1; ++c)
+          for (unsigned int d = 0; d < dim + 1; ++d)
+            coupling[c][d]
+              = (c == dim && d == dim) ? DoFTools::none : DoFTools::always;
+        monolithic_pattern
+          = std::make_unique<TrilinosWrappers::SparsityPattern>(
+            locally_owned_dofs,
+            locally_owned_dofs,
+            locally_relevant_dofs,
+            comm);
+        DoFTools::make_sparsity_pattern(dof_handler,
+                                        coupling,
+                                        *monolithic_pattern,
+                                        zero_constraints,
+                                        false,
+                                        Utilities::MPI::this_mpi_process(comm));
+        monolithic_pattern->compress();
       }
+      projection_matrix.reinit(*monolithic_pattern);
+      FullMatrix<double> local(nd, nd);
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+        {
+          fv.reinit(cell);
+          local = 0;
+          for (unsigned int q = 0; q < fv.n_quadrature_points; ++q)
+            for (unsigned int i = 0; i < nd; ++i)
+              for (unsigned int j = 0; j < nd; ++j)
+              {
+                const unsigned int ci = component[i], cj = component[j];
+                double             a = 0;
+                if (ci < dim && cj < dim)
+                  a = ci == cj ? fv.shape_value(i, q) * fv.shape_value(j, q)
+                               : 0.;
+                else if (ci < dim && cj == dim)
+                  a = -fv.shape_grad(i, q)[ci] * fv.shape_value(j, q);
+                else if (ci == dim && cj < dim)
+                  a = -fv.shape_value(i, q) * fv.shape_grad(j, q)[cj];
+                local(i, j) += a * fv.JxW(q);
+              }
+          cell->get_dof_indices(indices);
+          zero_constraints.distribute_local_to_global(local,
+                                                      indices,
+                                                      projection_matrix);
+        }
+      projection_matrix.compress(VectorOperation::add);
+      projection_control = std::make_unique<SolverControl>(1, 0);
+      projection_solver  = std::make_unique<TrilinosWrappers::SolverDirect>(
+        *projection_control,
+        TrilinosWrappers::SolverDirect::AdditionalData(
+          false, prm.direct_solver_package));
+      projection_solver->initialize(projection_matrix);
+      ++stats.preconditioner_builds;
+    }
 
     // Right-hand side (g (w - u), v) on the cells the forcing touches; the
     // divergence row is zero because u is already discretely div-free.
@@ -1074,38 +1084,38 @@ namespace permeate
     std::vector<Tensor<1, dim>> u(fv.n_quadrature_points);
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
+      {
+        Point<dim> lo = cell->vertex(0), hi = cell->vertex(0);
+        for (const unsigned int v : cell->vertex_indices())
+          for (unsigned int d = 0; d < dim; ++d)
+          {
+            lo[d] = std::min(lo[d], cell->vertex(v)[d]);
+            hi[d] = std::max(hi[d], cell->vertex(v)[d]);
+          }
+        if (!forcing.touches(BoundingBox<dim>(std::make_pair(lo, hi))))
+          continue;
+        fv.reinit(cell);
+        fv[FEValuesExtractors::Vector(0)].get_function_values(solution, u);
+        local_rhs = 0;
+        bool any  = false;
+        for (unsigned int q = 0; q < fv.n_quadrature_points; ++q)
         {
-          Point<dim> lo = cell->vertex(0), hi = cell->vertex(0);
-          for (const unsigned int v : cell->vertex_indices())
-            for (unsigned int d = 0; d < dim; ++d)
-              {
-                lo[d] = std::min(lo[d], cell->vertex(v)[d]);
-                hi[d] = std::max(hi[d], cell->vertex(v)[d]);
-              }
-          if (!forcing.touches(BoundingBox<dim>(std::make_pair(lo, hi))))
+          Tensor<1, dim> w;
+          const double   g = forcing.weight(fv.quadrature_point(q), w);
+          if (g == 0)
             continue;
-          fv.reinit(cell);
-          fv[FEValuesExtractors::Vector(0)].get_function_values(solution, u);
-          local_rhs = 0;
-          bool any  = false;
-          for (unsigned int q = 0; q < fv.n_quadrature_points; ++q)
-            {
-              Tensor<1, dim> w;
-              const double   g = forcing.weight(fv.quadrature_point(q), w);
-              if (g == 0)
-                continue;
-              any                    = true;
-              const Tensor<1, dim> f = g * (w - u[q]);
-              for (unsigned int i = 0; i < nd; ++i)
-                if (component[i] < dim)
-                  local_rhs(i) +=
-                    f[component[i]] * fv.shape_value(i, q) * fv.JxW(q);
-            }
-          if (!any)
-            continue;
-          cell->get_dof_indices(indices);
-          zero_constraints.distribute_local_to_global(local_rhs, indices, b);
+          any                    = true;
+          const Tensor<1, dim> f = g * (w - u[q]);
+          for (unsigned int i = 0; i < nd; ++i)
+            if (component[i] < dim)
+              local_rhs(i)
+                += f[component[i]] * fv.shape_value(i, q) * fv.JxW(q);
         }
+        if (!any)
+          continue;
+        cell->get_dof_indices(indices);
+        zero_constraints.distribute_local_to_global(local_rhs, indices, b);
+      }
     b.compress(VectorOperation::add);
     projection_solver->solve(x, b);
 
@@ -1137,26 +1147,26 @@ namespace permeate
     hanging.close();
     std::array<BlockVector, dim> w;
     for (unsigned int d = 0; d < dim; ++d)
-      {
-        std::map<types::global_dof_index, double> values;
-        Vector<double>                            e(dim + 1);
-        e[d] = 1;
-        VectorTools::interpolate_boundary_values(
-          *mapping,
-          dof_handler,
-          id,
-          Functions::ConstantFunction<dim>(e),
-          values,
-          fe->component_mask(FEValuesExtractors::Vector(0)));
-        BlockVector owned(owned_partitioning, comm);
-        for (const auto &[i, v] : values)
-          if (locally_owned_dofs.is_element(i))
-            owned(i) = v;
-        owned.compress(VectorOperation::insert);
-        hanging.distribute(owned);
-        w[d].reinit(owned_partitioning, relevant_partitioning, comm);
-        w[d] = owned;
-      }
+    {
+      std::map<types::global_dof_index, double> values;
+      Vector<double>                            e(dim + 1);
+      e[d] = 1;
+      VectorTools::interpolate_boundary_values(
+        *mapping,
+        dof_handler,
+        id,
+        Functions::ConstantFunction<dim>(e),
+        values,
+        fe->component_mask(FEValuesExtractors::Vector(0)));
+      BlockVector owned(owned_partitioning, comm);
+      for (const auto &[i, v] : values)
+        if (locally_owned_dofs.is_element(i))
+          owned(i) = v;
+      owned.compress(VectorOperation::insert);
+      hanging.distribute(owned);
+      w[d].reinit(owned_partitioning, relevant_partitioning, comm);
+      w[d] = owned;
+    }
 
     ScratchData        scratch(*mapping, *fe);
     const unsigned int nd = fe->n_dofs_per_cell();
@@ -1164,23 +1174,22 @@ namespace permeate
     Tensor<1, dim>     force;
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
+      {
+        bool assembled = false;
+        for (unsigned int d = 0; d < dim; ++d)
         {
-          bool assembled = false;
-          for (unsigned int d = 0; d < dim; ++d)
-            {
-              cell->get_dof_values(w[d], local_w);
-              if (local_w.linfty_norm() == 0)
-                continue;
-              if (!assembled)
-                {
-                  local_assemble(
-                    cell, scratch, nullptr, nullptr, nullptr, local_rhs);
-                  assembled = true;
-                }
-              // local_rhs = -R_K, and F.e_d = -R(u; w_d).
-              force[d] += local_rhs * local_w;
-            }
+          cell->get_dof_values(w[d], local_w);
+          if (local_w.linfty_norm() == 0)
+            continue;
+          if (!assembled)
+          {
+            local_assemble(cell, scratch, nullptr, nullptr, nullptr, local_rhs);
+            assembled = true;
+          }
+          // local_rhs = -R_K, and F.e_d = -R(u; w_d).
+          force[d] += local_rhs * local_w;
         }
+      }
     for (unsigned int d = 0; d < dim; ++d)
       force[d] = Utilities::MPI::sum(force[d], comm);
     return force;
@@ -1192,13 +1201,13 @@ namespace permeate
   {
     if (!exact)
       return {{0, 0, 0}};
-    const ExactSolution<dim> exact_function(*exact, time);
-    const QGauss<dim>        quadrature(fe->degree + 3);
+    const ExactSolution<dim>           exact_function(*exact, time);
+    const QGauss<dim>                  quadrature(fe->degree + 3);
     const ComponentSelectFunction<dim> velocity_mask(std::make_pair(0u, dim),
                                                      dim + 1);
     const ComponentSelectFunction<dim> pressure_mask(dim, dim + 1);
-    Vector<float> cellwise(triangulation.n_active_cells());
-    std::array<double, 3> errors;
+    Vector<float>                      cellwise(triangulation.n_active_cells());
+    std::array<double, 3>              errors;
     VectorTools::integrate_difference(*mapping,
                                       dof_handler,
                                       solution,
@@ -1247,13 +1256,13 @@ namespace permeate
     double              m = 0;
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
-        {
-          fv.reinit(cell);
-          fv[FEValuesExtractors::Vector(0)].get_function_divergences(solution,
-                                                                     div);
-          for (const double d : div)
-            m = std::max(m, std::abs(d));
-        }
+      {
+        fv.reinit(cell);
+        fv[FEValuesExtractors::Vector(0)].get_function_divergences(solution,
+                                                                   div);
+        for (const double d : div)
+          m = std::max(m, std::abs(d));
+      }
     return Utilities::MPI::max(m, comm);
   }
 

@@ -23,8 +23,8 @@ namespace permeate
     std::vector<double>
     spacing(const double a, const double b, const double h)
     {
-      const unsigned int n =
-        std::max(1u, static_cast<unsigned int>(std::lround((b - a) / h)));
+      const unsigned int n
+        = std::max(1u, static_cast<unsigned int>(std::lround((b - a) / h)));
       return std::vector<double>(n, (b - a) / n);
     }
 
@@ -36,16 +36,16 @@ namespace permeate
       Point<dim> lo = cell->vertex(0), hi = cell->vertex(0);
       for (const unsigned int v : cell->vertex_indices())
         for (unsigned int d = 0; d < dim; ++d)
-          {
-            lo[d] = std::min(lo[d], cell->vertex(v)[d]);
-            hi[d] = std::max(hi[d], cell->vertex(v)[d]);
-          }
+        {
+          lo[d] = std::min(lo[d], cell->vertex(v)[d]);
+          hi[d] = std::max(hi[d], cell->vertex(v)[d]);
+        }
       double s = 0;
       for (unsigned int d = 0; d < dim; ++d)
-        {
-          const double e = std::max({lo[d] - p[d], 0., p[d] - hi[d]});
-          s += e * e;
-        }
+      {
+        const double e = std::max({lo[d] - p[d], 0., p[d] - hi[d]});
+        s += e * e;
+      }
       return std::sqrt(s);
     }
 
@@ -53,7 +53,7 @@ namespace permeate
     template <int dim, typename Predicate>
     void
     refine_where(parallel::distributed::Triangulation<dim, dim> &tria,
-                 const Predicate &                              predicate)
+                 const Predicate                                &predicate)
     {
       for (const auto &cell : tria.active_cell_iterators())
         if (cell->is_locally_owned() && predicate(cell))
@@ -64,51 +64,51 @@ namespace permeate
 
   template <int dim>
   Domain<dim>::Domain(const Parameters &prm)
-    : prm(prm)
+      : prm(prm)
   {
     double L_ref = prm.reference_length;
     double U_ref = prm.mean_inflow_velocity;
     if (prm.manufactured_solution != "none")
-      {
-        // Manufactured solutions are written in non-dimensional variables
-        // with unit scales.
-        L_ref = 1;
-        U_ref = 1;
-      }
+    {
+      // Manufactured solutions are written in non-dimensional variables
+      // with unit scales.
+      L_ref = 1;
+      U_ref = 1;
+    }
     else if (L_ref == 0)
       switch (prm.geometry_type)
-        {
-          case GeometryType::membrane_pore:
-            L_ref = 1e-6; // the paper's particle diameter
-            break;
-          case GeometryType::channel:
-            L_ref = prm.height;
-            break;
-          case GeometryType::cylinder_in_channel:
-            L_ref = 1;
-            break;
-        }
+      {
+        case GeometryType::membrane_pore:
+          L_ref = 1e-6; // the paper's particle diameter
+          break;
+        case GeometryType::channel:
+          L_ref = prm.height;
+          break;
+        case GeometryType::cylinder_in_channel:
+          L_ref = 1;
+          break;
+      }
     scales = Scaling{L_ref, U_ref, prm.fluid_density, prm.kinematic_viscosity};
 
     if (prm.geometry_type == GeometryType::cylinder_in_channel)
-      {
-        length            = 2.2 / L_ref;
-        height            = 0.41 / L_ref;
-        obstacle_centre   = Point<dim>(0.2 / L_ref, 0.2 / L_ref);
-        obstacle_diameter = 0.1 / L_ref;
-      }
+    {
+      length            = 2.2 / L_ref;
+      height            = 0.41 / L_ref;
+      obstacle_centre   = Point<dim>(0.2 / L_ref, 0.2 / L_ref);
+      obstacle_diameter = 0.1 / L_ref;
+    }
     else
-      {
-        length = prm.length / L_ref;
-        height = prm.height / L_ref;
-      }
+    {
+      length = prm.length / L_ref;
+      height = prm.height / L_ref;
+    }
     if (prm.has_membrane())
-      {
-        x0 = (prm.membrane_position - prm.membrane_thickness / 2) / L_ref;
-        x1 = (prm.membrane_position + prm.membrane_thickness / 2) / L_ref;
-        y0 = (prm.pore_centre - prm.pore_width / 2) / L_ref;
-        y1 = (prm.pore_centre + prm.pore_width / 2) / L_ref;
-      }
+    {
+      x0 = (prm.membrane_position - prm.membrane_thickness / 2) / L_ref;
+      x1 = (prm.membrane_position + prm.membrane_thickness / 2) / L_ref;
+      y0 = (prm.pore_centre - prm.pore_width / 2) / L_ref;
+      y1 = (prm.pore_centre + prm.pore_width / 2) / L_ref;
+    }
   }
 
   template <int dim>
@@ -140,115 +140,108 @@ namespace permeate
     const double tol = 1e-10 * std::max(length, height);
 
     if (prm.geometry_type == GeometryType::cylinder_in_channel)
-      {
-        // The DFG geometry with shells around the cylinder; ids: 0 inlet,
-        // 1 outlet, 2 cylinder, 3 walls.
-        Triangulation<dim> serial;
-        GridGenerator::channel_with_cylinder(serial, 0.03, 2, 2.0, true);
-        GridTools::scale(1. / scales.length, serial);
-        tria.copy_triangulation(serial);
-        tria.set_manifold(0, PolarManifold<dim>(obstacle_centre));
-        TransfiniteInterpolationManifold<dim> tfi;
-        tfi.initialize(tria);
-        tria.set_manifold(1, tfi);
-        for (const auto &face : tria.active_face_iterators())
-          if (face->at_boundary())
-            switch (face->boundary_id())
-              {
-                case 0:
-                  face->set_boundary_id(BoundaryIds::inlet);
-                  break;
-                case 1:
-                  face->set_boundary_id(BoundaryIds::outlet);
-                  break;
-                case 2:
-                  face->set_boundary_id(BoundaryIds::obstacle);
-                  break;
-                default:
-                  face->set_boundary_id(face->center()[1] < height / 2 ?
-                                          BoundaryIds::lateral_bottom :
-                                          BoundaryIds::lateral_top);
-              }
-        return;
-      }
+    {
+      // The DFG geometry with shells around the cylinder; ids: 0 inlet,
+      // 1 outlet, 2 cylinder, 3 walls.
+      Triangulation<dim> serial;
+      GridGenerator::channel_with_cylinder(serial, 0.03, 2, 2.0, true);
+      GridTools::scale(1. / scales.length, serial);
+      tria.copy_triangulation(serial);
+      tria.set_manifold(0, PolarManifold<dim>(obstacle_centre));
+      TransfiniteInterpolationManifold<dim> tfi;
+      tfi.initialize(tria);
+      tria.set_manifold(1, tfi);
+      for (const auto &face : tria.active_face_iterators())
+        if (face->at_boundary())
+          switch (face->boundary_id())
+          {
+            case 0:
+              face->set_boundary_id(BoundaryIds::inlet);
+              break;
+            case 1:
+              face->set_boundary_id(BoundaryIds::outlet);
+              break;
+            case 2:
+              face->set_boundary_id(BoundaryIds::obstacle);
+              break;
+            default:
+              face->set_boundary_id(face->center()[1] < height / 2
+                                      ? BoundaryIds::lateral_bottom
+                                      : BoundaryIds::lateral_top);
+          }
+      return;
+    }
 
     double h = prm.coarse_cell_size / scales.length;
     if (h == 0)
       h = prm.has_membrane() ? (y1 - y0) / 2 : height / 4;
 
     if (prm.has_membrane())
-      {
-        std::vector<std::vector<double>> steps(dim);
-        for (const auto &[a, b] : {std::pair{0., x0}, {x0, x1}, {x1, length}})
-          for (const double s : spacing(a, b, h))
-            steps[0].push_back(s);
-        for (const auto &[a, b] : {std::pair{0., y0}, {y0, y1}, {y1, height}})
-          for (const double s : spacing(a, b, h))
-            steps[1].push_back(s);
+    {
+      std::vector<std::vector<double>> steps(dim);
+      for (const auto &[a, b] : {std::pair{0., x0}, {x0, x1}, {x1, length}})
+        for (const double s : spacing(a, b, h))
+          steps[0].push_back(s);
+      for (const auto &[a, b] : {std::pair{0., y0}, {y0, y1}, {y1, height}})
+        for (const double s : spacing(a, b, h))
+          steps[1].push_back(s);
 
-        // Cells of the solid membrane get an invalid material id and are
-        // removed by the generator.
-        Table<dim, types::material_id> material(steps[0].size(),
-                                                steps[1].size());
-        double xc = 0;
-        for (unsigned int i = 0; i < steps[0].size(); ++i)
-          {
-            const double xm = xc + steps[0][i] / 2;
-            xc += steps[0][i];
-            double yc = 0;
-            for (unsigned int j = 0; j < steps[1].size(); ++j)
-              {
-                const double ym = yc + steps[1][j] / 2;
-                yc += steps[1][j];
-                const bool solid = xm > x0 && xm < x1 && (ym < y0 || ym > y1);
-                material(i, j)   = solid ? numbers::invalid_material_id : 0;
-              }
-          }
-        GridGenerator::subdivided_hyper_rectangle(tria,
-                                                  steps,
-                                                  Point<dim>(),
-                                                  material,
-                                                  false);
-      }
-    else
+      // Cells of the solid membrane get an invalid material id and are
+      // removed by the generator.
+      Table<dim, types::material_id> material(steps[0].size(), steps[1].size());
+      double                         xc = 0;
+      for (unsigned int i = 0; i < steps[0].size(); ++i)
       {
-        const std::vector<unsigned int> repetitions = {
-          static_cast<unsigned int>(spacing(0, length, h).size()),
-          static_cast<unsigned int>(spacing(0, height, h).size())};
-        GridGenerator::subdivided_hyper_rectangle(tria,
-                                                  repetitions,
-                                                  Point<dim>(),
-                                                  Point<dim>(length, height));
+        const double xm = xc + steps[0][i] / 2;
+        xc += steps[0][i];
+        double yc = 0;
+        for (unsigned int j = 0; j < steps[1].size(); ++j)
+        {
+          const double ym = yc + steps[1][j] / 2;
+          yc += steps[1][j];
+          const bool solid = xm > x0 && xm < x1 && (ym < y0 || ym > y1);
+          material(i, j)   = solid ? numbers::invalid_material_id : 0;
+        }
       }
+      GridGenerator::subdivided_hyper_rectangle(
+        tria, steps, Point<dim>(), material, false);
+    }
+    else
+    {
+      const std::vector<unsigned int> repetitions
+        = {static_cast<unsigned int>(spacing(0, length, h).size()),
+           static_cast<unsigned int>(spacing(0, height, h).size())};
+      GridGenerator::subdivided_hyper_rectangle(tria,
+                                                repetitions,
+                                                Point<dim>(),
+                                                Point<dim>(length, height));
+    }
 
     for (const auto &face : tria.active_face_iterators())
       if (face->at_boundary())
-        {
-          const Point<dim> c = face->center();
-          if (std::abs(c[0]) < tol)
-            face->set_boundary_id(BoundaryIds::inlet);
-          else if (std::abs(c[0] - length) < tol)
-            face->set_boundary_id(BoundaryIds::outlet);
-          else if (std::abs(c[1]) < tol)
-            face->set_boundary_id(BoundaryIds::lateral_bottom);
-          else if (std::abs(c[1] - height) < tol)
-            face->set_boundary_id(BoundaryIds::lateral_top);
-          else
-            face->set_boundary_id(BoundaryIds::membrane);
-        }
+      {
+        const Point<dim> c = face->center();
+        if (std::abs(c[0]) < tol)
+          face->set_boundary_id(BoundaryIds::inlet);
+        else if (std::abs(c[0] - length) < tol)
+          face->set_boundary_id(BoundaryIds::outlet);
+        else if (std::abs(c[1]) < tol)
+          face->set_boundary_id(BoundaryIds::lateral_bottom);
+        else if (std::abs(c[1] - height) < tol)
+          face->set_boundary_id(BoundaryIds::lateral_top);
+        else
+          face->set_boundary_id(BoundaryIds::membrane);
+      }
 
     if (prm.lateral_boundary == LateralBoundary::periodic)
-      {
-        std::vector<GridTools::PeriodicFacePair<
-          typename parallel::distributed::Triangulation<dim>::cell_iterator>>
-          pairs;
-        GridTools::collect_periodic_faces(tria,
-                                          BoundaryIds::lateral_bottom,
-                                          BoundaryIds::lateral_top,
-                                          1,
-                                          pairs);
-        tria.add_periodicity(pairs);
-      }
+    {
+      std::vector<GridTools::PeriodicFacePair<
+        typename parallel::distributed::Triangulation<dim>::cell_iterator>>
+        pairs;
+      GridTools::collect_periodic_faces(
+        tria, BoundaryIds::lateral_bottom, BoundaryIds::lateral_top, 1, pairs);
+      tria.add_periodicity(pairs);
+    }
   }
 
   template <int dim>
@@ -260,54 +253,62 @@ namespace permeate
     tria.refine_global(global_refinements);
 
     if (prm.has_membrane())
-      {
-        // The pore channel and the regions just upstream of its inlet and
-        // downstream of its outlet, where the streamlines contract and
-        // expand.
-        const double m = prm.pore_refinement_margin / scales.length;
-        for (unsigned int i = 0; i < prm.pore_refinements; ++i)
-          refine_where(tria, [&](const auto &cell) {
-            const Point<dim> c = cell->center();
-            return c[0] > x0 - m && c[0] < x1 + m && c[1] > y0 - m &&
-                   c[1] < y1 + m;
-          });
+    {
+      // The pore channel and the regions just upstream of its inlet and
+      // downstream of its outlet, where the streamlines contract and
+      // expand.
+      const double m = prm.pore_refinement_margin / scales.length;
+      for (unsigned int i = 0; i < prm.pore_refinements; ++i)
+        refine_where(tria,
+                     [&](const auto &cell)
+                     {
+                       const Point<dim> c = cell->center();
+                       return c[0] > x0 - m && c[0] < x1 + m && c[1] > y0 - m
+                              && c[1] < y1 + m;
+                     });
 
-        // Graded refinement toward the re-entrant corners, where the
-        // pressure is singular (p ~ r^-0.4555 for Stokes flow).
-        const auto   corners = pore_corners();
-        const double R       = prm.corner_refinement_radius / scales.length;
-        for (unsigned int i = 0; i < prm.corner_refinements; ++i)
-          {
-            const double r = R / std::pow(2., i);
-            refine_where(tria, [&](const auto &cell) {
-              for (const auto &p : corners)
-                if (distance_to_cell(p, cell) < r)
-                  return true;
-              return false;
-            });
-          }
+      // Graded refinement toward the re-entrant corners, where the
+      // pressure is singular (p ~ r^-0.4555 for Stokes flow).
+      const auto   corners = pore_corners();
+      const double R       = prm.corner_refinement_radius / scales.length;
+      for (unsigned int i = 0; i < prm.corner_refinements; ++i)
+      {
+        const double r = R / std::pow(2., i);
+        refine_where(tria,
+                     [&](const auto &cell)
+                     {
+                       for (const auto &p : corners)
+                         if (distance_to_cell(p, cell) < r)
+                           return true;
+                       return false;
+                     });
       }
+    }
 
     // A static fine region around the initial particles.
-    const double r_p =
-      prm.particles.dem.material.particle_diameter / 2 / scales.length;
+    const double r_p
+      = prm.particles.dem.material.particle_diameter / 2 / scales.length;
     const double m_p = prm.particle_refinement_margin / scales.length;
     for (unsigned int i = 0; i < prm.particle_refinements; ++i)
-      refine_where(tria, [&](const auto &cell) {
-        for (const auto &p : prm.particles.initial)
-          if (distance_to_cell(Point<dim>(p[0] / scales.length,
-                                          p[1] / scales.length),
-                               cell) < r_p + m_p)
-            return true;
-        return false;
-      });
+      refine_where(tria,
+                   [&](const auto &cell)
+                   {
+                     for (const auto &p : prm.particles.initial)
+                       if (distance_to_cell(Point<dim>(p[0] / scales.length,
+                                                       p[1] / scales.length),
+                                            cell)
+                           < r_p + m_p)
+                         return true;
+                     return false;
+                   });
 
     if (prm.geometry_type == GeometryType::cylinder_in_channel)
       for (unsigned int i = 0; i < prm.obstacle_refinements; ++i)
-        refine_where(tria, [&](const auto &cell) {
-          return cell->center().distance(obstacle_centre) <
-                 1.5 * obstacle_diameter;
-        });
+        refine_where(tria,
+                     [&](const auto &cell) {
+                       return cell->center().distance(obstacle_centre)
+                              < 1.5 * obstacle_diameter;
+                     });
   }
 
   template class Domain<2>;

@@ -12,10 +12,10 @@ namespace permeate
 {
   using namespace dealii;
 
-  CsvWriter::CsvWriter(const std::string &             filename,
+  CsvWriter::CsvWriter(const std::string              &filename,
                        const std::vector<std::string> &columns,
                        MPI_Comm                        comm)
-    : n_columns(columns.size())
+      : n_columns(columns.size())
   {
     if (Utilities::MPI::this_mpi_process(comm) != 0)
       return;
@@ -53,14 +53,14 @@ namespace permeate
       {
         scaled = DataOut<dim>::get_patches();
         for (auto &patch : scaled)
-          {
-            for (auto &v : patch.vertices)
-              v *= length;
-            if (patch.points_are_available)
-              for (unsigned int r = 0; r < dim; ++r)
-                for (unsigned int c = 0; c < patch.data.n_cols(); ++c)
-                  patch.data(r, c) *= length;
-          }
+        {
+          for (auto &v : patch.vertices)
+            v *= length;
+          if (patch.points_are_available)
+            for (unsigned int r = 0; r < dim; ++r)
+              for (unsigned int c = 0; c < patch.data.n_cols(); ++c)
+                patch.data(r, c) *= length;
+        }
       }
 
       const std::vector<typename DataOut<dim>::Patch> &
@@ -77,17 +77,18 @@ namespace permeate
   template <int dim>
   FieldWriter<dim>::FieldWriter(const std::string &directory,
                                 const std::string &format,
-                                const Scaling &    scaling)
-    : directory(directory)
-    , format(format)
-    , scaling(scaling)
-  {}
+                                const Scaling     &scaling)
+      : directory(directory)
+      , format(format)
+      , scaling(scaling)
+  {
+  }
 
   template <int dim>
   void
   FieldWriter<dim>::write(
-    const NavierStokesSolver<dim> &solver,
-    const double                   time_si,
+    const NavierStokesSolver<dim>                            &solver,
+    const double                                              time_si,
     const std::vector<std::pair<std::string, Vector<float>>> &cell_fields)
   {
     if (format == "none")
@@ -131,30 +132,30 @@ namespace permeate
     data_out.set_flags(flags);
 
     if (format == "vtu")
+    {
+      const std::string pvtu = data_out.write_vtu_with_pvtu_record(
+        directory + "/", "solution", counter, comm, 4, 0);
+      pvd_records.emplace_back(time_si, pvtu);
+      if (Utilities::MPI::this_mpi_process(comm) == 0)
       {
-        const std::string pvtu = data_out.write_vtu_with_pvtu_record(
-          directory + "/", "solution", counter, comm, 4, 0);
-        pvd_records.emplace_back(time_si, pvtu);
-        if (Utilities::MPI::this_mpi_process(comm) == 0)
-          {
-            std::ofstream pvd(directory + "/solution.pvd");
-            DataOutBase::write_pvd_record(pvd, pvd_records);
-          }
+        std::ofstream pvd(directory + "/solution.pvd");
+        DataOutBase::write_pvd_record(pvd, pvd_records);
       }
+    }
     else
-      {
-        const std::string h5 =
-          "solution-" + Utilities::int_to_string(counter, 4) + ".h5";
-        DataOutBase::DataOutFilter filter(
-          DataOutBase::DataOutFilterFlags(true, true));
-        data_out.write_filtered_data(filter);
-        data_out.write_hdf5_parallel(filter, directory + "/" + h5, comm);
-        xdmf_entries.push_back(
-          data_out.create_xdmf_entry(filter, h5, time_si, comm));
-        data_out.write_xdmf_file(xdmf_entries,
-                                 directory + "/solution.xdmf",
-                                 comm);
-      }
+    {
+      const std::string h5
+        = "solution-" + Utilities::int_to_string(counter, 4) + ".h5";
+      DataOutBase::DataOutFilter filter(
+        DataOutBase::DataOutFilterFlags(true, true));
+      data_out.write_filtered_data(filter);
+      data_out.write_hdf5_parallel(filter, directory + "/" + h5, comm);
+      xdmf_entries.push_back(
+        data_out.create_xdmf_entry(filter, h5, time_si, comm));
+      data_out.write_xdmf_file(xdmf_entries,
+                               directory + "/solution.xdmf",
+                               comm);
+    }
     ++counter;
   }
 

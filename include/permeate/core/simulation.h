@@ -17,7 +17,7 @@ namespace permeate
   /// Run the scene described by @p prm (read from @p parameter_file).
   template <int dim>
   void
-  run_simulation(const Parameters &prm,
+  run_simulation(const Parameters  &prm,
                  const std::string &parameter_file,
                  MPI_Comm           comm);
 } // namespace permeate

@@ -12,7 +12,8 @@
 //      internal fluid of mass M_f = rho_f int chi has mean velocity
 //      U^ = int chi u^ / int chi, and the direct-forcing reaction (paper eq
 //      13) with u_p = V^{n+1},
-//        F^{n+1} = F^n + M_f (U^ - V^{n+1}) / dt,   M (V^{n+1} - V^n) = dt F^{n+1},
+//        F^{n+1} = F^n + M_f (U^ - V^{n+1}) / dt,   M (V^{n+1} - V^n) = dt
+//        F^{n+1},
 //      gives
 //        F^{n+1} = M/(M+M_f) F^n + M M_f/(M+M_f) (U^ - V^n) / dt
 //      (fixed particles: M -> infinity). Its weights are below 1 for every
@@ -48,10 +49,10 @@ namespace permeate
   class ParticleCoupling : public VelocityForcing<dim>, public BodyForce<dim>
   {
   public:
-    ParticleCoupling(const Parameters &       prm,
-                     const Domain<dim> &      domain,
+    ParticleCoupling(const Parameters        &prm,
+                     const Domain<dim>       &domain,
                      NavierStokesSolver<dim> &flow,
-                     dealii::TimerOutput &    timer);
+                     dealii::TimerOutput     &timer);
 
     /// Impose the initial particle motion on the (initial) flow.
     void
@@ -86,7 +87,7 @@ namespace permeate
     touches(const dealii::BoundingBox<dim> &box) const override;
     double
     weight(const dealii::Point<dim> &x,
-           dealii::Tensor<1, dim> &  target) const override;
+           dealii::Tensor<1, dim>   &target) const override;
     // BodyForce: minus the hydrodynamic force and torque of the last step,
     // spread over each particle (non-dimensional).
     dealii::Tensor<1, dim>
@@ -102,10 +103,10 @@ namespace permeate
     void
     compute_hydrodynamic_forces(double dt);
 
-    const Parameters &        prm;
-    const Domain<dim> &       domain;
-    NavierStokesSolver<dim> & flow;
-    dealii::TimerOutput &     timer;
+    const Parameters                         &prm;
+    const Domain<dim>                        &domain;
+    NavierStokesSolver<dim>                  &flow;
+    dealii::TimerOutput                      &timer;
     std::unique_ptr<dem::ParticleSystem<dim>> system;
 
     double half_width = 0; ///< half the smoothing width (non-dimensional)
@@ -120,11 +121,12 @@ namespace permeate
       double                 torque_density = 0;
     };
     /// Hydrodynamic force and torque of the last step (SI), by particle id.
-    std::map<dem::ParticleId, std::pair<dem::Vector<dim>, dem::AngularVector<dim>>>
+    std::map<dem::ParticleId,
+             std::pair<dem::Vector<dim>, dem::AngularVector<dim>>>
       memory;
     /// int chi and int chi |r|^2 (non-dimensional), by particle id.
     std::map<dem::ParticleId, std::pair<double, double>> moments;
-    std::vector<Disk> disks;
-    std::vector<std::pair<std::string, double>> budget;
+    std::vector<Disk>                                    disks;
+    std::vector<std::pair<std::string, double>>          budget;
   };
 } // namespace permeate

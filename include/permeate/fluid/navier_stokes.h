@@ -28,8 +28,8 @@
 #include <permeate/fluid/manufactured_solution.h>
 #include <permeate/geometry/domain.h>
 
-#include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/bounding_box.h>
+#include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/function.h>
 #include <deal.II/base/index_set.h>
 #include <deal.II/base/timer.h>
@@ -80,7 +80,8 @@ namespace permeate
     touches(const dealii::BoundingBox<dim> &box) const = 0;
     /// g(x), and the target velocity at x (non-dimensional).
     virtual double
-    weight(const dealii::Point<dim> &x, dealii::Tensor<1, dim> &target) const = 0;
+    weight(const dealii::Point<dim> &x,
+           dealii::Tensor<1, dim>   &target) const = 0;
   };
 
   /// A body force density f(x) (non-dimensional acceleration) added to the
@@ -101,10 +102,10 @@ namespace permeate
   class NavierStokesSolver
   {
   public:
-    NavierStokesSolver(const Parameters &        prm,
-                       const Domain<dim> &       domain,
-                       MPI_Comm                  comm,
-                       dealii::TimerOutput &     timer,
+    NavierStokesSolver(const Parameters           &prm,
+                       const Domain<dim>          &domain,
+                       MPI_Comm                    comm,
+                       dealii::TimerOutput        &timer,
                        dealii::ConditionalOStream &pcout);
     ~NavierStokesSolver();
 
@@ -253,19 +254,19 @@ namespace permeate
     void
     local_assemble(
       const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
-      ScratchData &                                                 scratch,
+      ScratchData                                                  &scratch,
       dealii::FullMatrix<double> *local_matrix,
       dealii::FullMatrix<double> *local_pressure_mass,
       dealii::FullMatrix<double> *local_pressure_laplace,
-      dealii::Vector<double> &    local_rhs) const;
+      dealii::Vector<double>     &local_rhs) const;
 
-    const Parameters &          prm;
-    const Domain<dim> &         domain;
+    const Parameters           &prm;
+    const Domain<dim>          &domain;
     MPI_Comm                    comm;
-    dealii::TimerOutput &       timer;
+    dealii::TimerOutput        &timer;
     dealii::ConditionalOStream &pcout;
 
-    const double nu; ///< 1 / Re
+    const double                               nu; ///< 1 / Re
     std::unique_ptr<ManufacturedSolution<dim>> exact;
 
     dealii::parallel::distributed::Triangulation<dim> triangulation;
@@ -273,8 +274,8 @@ namespace permeate
     std::unique_ptr<dealii::MappingQ<dim>>            mapping;
     dealii::DoFHandler<dim>                           dof_handler;
 
-    std::vector<dealii::IndexSet> owned_partitioning, relevant_partitioning;
-    dealii::IndexSet              locally_owned_dofs, locally_relevant_dofs;
+    std::vector<dealii::IndexSet>   owned_partitioning, relevant_partitioning;
+    dealii::IndexSet                locally_owned_dofs, locally_relevant_dofs;
     dealii::types::global_dof_index n_velocity_dofs = 0, n_pressure_dofs = 0;
 
     dealii::AffineConstraints<double> nonzero_constraints, zero_constraints;
@@ -292,26 +293,29 @@ namespace permeate
     dealii::TrilinosWrappers::SparseMatrix                  projection_matrix;
     std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> projection_solver;
     std::unique_ptr<dealii::SolverControl>                  projection_control;
-    std::unique_ptr<dealii::TrilinosWrappers::SparsityPattern> monolithic_pattern;
+    std::unique_ptr<dealii::TrilinosWrappers::SparsityPattern>
+                                                            monolithic_pattern;
     std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> direct_solver;
     std::unique_ptr<dealii::SolverControl>                  direct_control;
     std::unique_ptr<dealii::TrilinosWrappers::PreconditionBase> velocity_amg;
-    std::unique_ptr<dealii::TrilinosWrappers::PreconditionILU> pressure_mass_ilu;
-    std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> pressure_laplace_amg;
+    std::unique_ptr<dealii::TrilinosWrappers::PreconditionILU>
+      pressure_mass_ilu;
+    std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG>
+      pressure_laplace_amg;
 
     // Time discretisation: du/dt ~ (a0 u + a1 u_old + a2 u_older) / dt.
-    bool   steady      = true;
-    double time        = 0;
-    double dt          = 0;
-    double bdf_a[3]    = {0, 0, 0};
+    bool         steady        = true;
+    double       time          = 0;
+    double       dt            = 0;
+    double       bdf_a[3]      = {0, 0, 0};
     unsigned int current_order = 1; ///< BDF order of the current step
-    unsigned int step_number = 0;
+    unsigned int step_number   = 0;
 
     // Key of the assembled Jacobian, to reuse it when it cannot change.
     bool   matrix_valid      = false;
     double matrix_time_coeff = -1;
 
-    SolverStatistics     stats;
+    SolverStatistics      stats;
     const BodyForce<dim> *body_force = nullptr;
   };
 } // namespace permeate

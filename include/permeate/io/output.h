@@ -20,7 +20,7 @@ namespace permeate
   class CsvWriter
   {
   public:
-    CsvWriter(const std::string &             filename,
+    CsvWriter(const std::string              &filename,
               const std::vector<std::string> &columns,
               MPI_Comm                        comm);
     void
@@ -39,14 +39,15 @@ namespace permeate
   public:
     FieldWriter(const std::string &directory,
                 const std::string &format,
-                const Scaling &    scaling);
+                const Scaling     &scaling);
 
     /// Write the fields, with optional cell-wise fields (name, values).
     void
     write(const NavierStokesSolver<dim> &solver,
           double                         time_si,
           const std::vector<std::pair<std::string, dealii::Vector<float>>>
-            &cell_fields = {});
+            &cell_fields
+          = {});
 
   private:
     std::string                                 directory, format;

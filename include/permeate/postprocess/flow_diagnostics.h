@@ -39,8 +39,8 @@ namespace permeate
   class FlowDiagnostics
   {
   public:
-    FlowDiagnostics(const Parameters &               prm,
-                    const Domain<dim> &              domain,
+    FlowDiagnostics(const Parameters              &prm,
+                    const Domain<dim>             &domain,
                     const NavierStokesSolver<dim> &solver);
 
     /// Names of the quantities, in the order evaluate() returns them.
@@ -66,8 +66,8 @@ namespace permeate
     boundary_mean_pressure_and_flux(dealii::types::boundary_id id) const;
 
   private:
-    const Parameters &             prm;
-    const Domain<dim> &            domain;
+    const Parameters              &prm;
+    const Domain<dim>             &domain;
     const NavierStokesSolver<dim> &solver;
   };
 } // namespace permeate
