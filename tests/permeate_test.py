@@ -27,8 +27,9 @@ def scene(base, overrides, name):
             out.append(f"subsection {s}\n")
         out.append(f"  set {parts[-1]} = {value}\n")
         out.append("end\n" * (len(parts) - 1))
+    progress = "" if "Simulation control/Progress" in overrides else "  set Progress = off\n"
     out.append(f"subsection Simulation control\n  set Output directory = {name}\n"
-               "  set Progress = off\nend\n")
+               f"{progress}end\n")
     path = name + ".prm"
     with open(path, "w") as f:
         f.write("".join(out))
