@@ -39,3 +39,4 @@ permeate_scene_test(coupling.immersed_cylinder coupling/immersed_cylinder.py qui
 permeate_scene_test(coupling.free_particle coupling/free_particle.py quick)
 permeate_scene_test(coupling.mpi_particle coupling/mpi_particle.py quick)
 set_tests_properties(coupling.mpi_particle PROPERTIES PROCESSORS 2)
+permeate_scene_test(paper.single_particle paper/single_particle.py quick)

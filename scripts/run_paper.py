@@ -1,0 +1,184 @@
+#!/usr/bin/python3
+"""Run the scenes of Ishigami et al. 2013 (section 3) and draw the figures.
+
+  scripts/run_paper.py fig05|fig08|fig12|fig15|all [--np N] [--plot-only]
+                       [--set 'Subsection/Entry=value' ...]
+
+Each study runs parameters/paper/<scene>.prm, once per case of its sweep,
+into output/paper/<study>/<case>/, then writes doc/figures/paper_<study>*.png
+and prints the numbers doc/paper-reproduction.md quotes. --set overrides
+entries of every case (e.g. a coarser mesh for a quick look)."""
+import argparse
+import csv
+import math
+import os
+import subprocess
+import sys
+import time
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+root = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+figures = os.path.join(root, "doc", "figures")
+STUDIES = {
+    "fig05": ("fig05-drag.prm", "Re",
+              {f"Re{re:g}": {"Physical properties/Kinematic viscosity": 1e-6 / re}
+               for re in [0.5, 1, 2, 5, 10, 20, 40]}),
+    "fig08": ("fig08-single-particle.prm", "case", {"single": {}}),
+    "fig12": ("fig12-volume-fraction.prm", "phi",
+              {f"phi{p:g}": {"Particles/Feed/Volume fraction": p} for p in [0.05, 0.10, 0.15]}),
+    "fig15": ("fig15-pore-size.prm", "D",
+              {f"D{d:g}um": {"Geometry/Membrane/Pore width": d * 1e-6,
+                             "Geometry/Membrane/Pore centre": 3e-6} for d in [2, 3, 5]}),
+}
+
+
+def write_scene(base, overrides, outdir, path):
+    lines = [open(base).read(), "\n# run_paper.py overrides\n"]
+    for key, value in overrides.items():
+        parts = key.split("/")
+        lines += [f"subsection {s}\n" for s in parts[:-1]]
+        lines.append(f"  set {parts[-1]} = {value}\n")
+        lines.append("end\n" * (len(parts) - 1))
+    lines.append(f"subsection Simulation control\n  set Output directory = {outdir}\n"
+                 "  set Progress = off\nend\n")
+    open(path, "w").write("".join(lines))
+
+
+def read(path):
+    with open(path) as f:
+        return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+
+
+def run(study, np_, extra, plot_only):
+    scene, _, cases = STUDIES[study]
+    base = os.path.join(root, "parameters", "paper", scene)
+    outs = {}
+    for case, over in cases.items():
+        outdir = os.path.join(root, "output", "paper", study, case)
+        outs[case] = outdir
+        if plot_only:
+            continue
+        os.makedirs(outdir, exist_ok=True)
+        prm = outdir + ".prm"
+        write_scene(base, {**over, **extra}, outdir, prm)
+        cmd = [os.path.join(root, "build", "permeate"), prm]
+        if np_ > 1:
+            cmd = ["mpirun", "-np", str(np_)] + cmd
+        t = time.time()
+        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+        print(f"{study} {case}: {time.time() - t:.1f} s wall")
+    return outs
+
+
+def plot_fig05(outs):
+    res = []
+    for case, d in outs.items():
+        re = float(case[2:])
+        p = read(d + "/particles.csv")
+        res.append((re, 2 * p[-1]["fh_x"] / (1000 * 1.0**2 * 1e-6),
+                    abs(p[-1]["fh_x"] - p[-2]["fh_x"]) / abs(p[-1]["fh_x"])))
+    res.sort()
+    lamb = lambda re: 8 * math.pi / (re * (2.002 - math.log(re)))
+    print("\nFig. 5: drag coefficient of the held particle (15 d x 15 d domain)")
+    print("| Re | C_D permeate | Lamb/Oseen (unbounded) | Dennis & Chang | last-step change |")
+    print("|---|---|---|---|---|")
+    dc = {20: 2.045, 40: 1.522}
+    for re, cd, ch in res:
+        print(f"| {re:g} | {cd:.4f} | {lamb(re):.4f} | {dc.get(re, '')} | {ch:.1e} |")
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    ax.loglog([r[0] for r in res], [r[1] for r in res], "o-", label="permeate (15 d x 15 d)")
+    rr = [0.3 + 0.05 * i for i in range(30)]
+    ax.loglog(rr, [lamb(r) for r in rr], "k--", label="Lamb/Oseen, unbounded")
+    ax.loglog(list(dc), list(dc.values()), "ks", label="Dennis & Chang 1970")
+    ax.set_xlabel("Re = U d / nu")
+    ax.set_ylabel("C_D")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend()
+    ax.set_title("Drag on a held particle (paper Fig. 5)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(figures, "paper_fig05_drag.png"), dpi=110)
+
+
+def tmp_series(d):
+    ts = read(d + "/time_series.csv")
+    return ts, ts[0]
+
+
+def plot_fig08(outs):
+    d = outs["single"]
+    ts, t0 = tmp_series(d)
+    ps = read(d + "/particles.csv")
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4))
+    t = [r["time"] * 1e6 for r in ts]
+    for q in ["tmp_corner", "tmp_plane", "tmp_vertex", "dp_total"]:
+        ax[0].plot(t, [r[q] / t0[q] for r in ts], label=q)
+    ax[0].set_xlabel("t [us]")
+    ax[0].set_ylabel("TMP / TMP(t = 0)")
+    ax[0].legend()
+    ax[0].set_title("Single particle, D = 2 um (paper Fig. 8)")
+    tp = [r["time"] * 1e6 for r in ps]
+    ax[1].plot(tp, [math.hypot(r["fh_x"], r["fh_y"]) * 1e3 for r in ps], label="|F_h|")
+    ax2 = ax[1].twinx()
+    ax2.plot(tp, [r["x"] * 1e6 for r in ps], "k:", label="x of the particle")
+    ax2.axhline(5.5, color="gray", lw=0.5)
+    ax2.axhline(15.5, color="gray", lw=0.5)
+    ax2.set_ylabel("particle x [um] (membrane 5.5-15.5)")
+    ax[1].set_xlabel("t [us]")
+    ax[1].set_ylabel("|F_h| [mN/m]")
+    ax[1].set_title("Hydrodynamic force (paper Fig. 9)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(figures, "paper_fig08_single_particle.png"), dpi=110)
+    # Peaks: the largest tmp_plane while the particle crosses each face.
+    def peak(lo, hi):
+        rows = [(r, p) for r, p in zip(ts, ps) if lo * 1e-6 <= p["x"] <= hi * 1e-6]
+        r, p = max(rows, key=lambda rp: rp[0]["tmp_plane"])
+        return r["time"] * 1e6, r["tmp_plane"] / t0["tmp_plane"], r["tmp_corner"] / t0["tmp_corner"]
+    onset = next(r["time"] for r in ts if abs(r["tmp_plane"] / t0["tmp_plane"] - 1) > 1e-3) * 1e6
+    a, b = peak(3.5, 9), peak(12, 19)
+    print(f"\nFig. 8: onset (|tmp_plane/TMP0 - 1| > 1e-3) at {onset:.2f} us; inlet peak "
+          f"{a[0]:.2f} us (tmp_plane x{a[1]:.4f}, tmp_corner x{a[2]:.4f}); outlet peak "
+          f"{b[0]:.2f} us (tmp_plane x{b[1]:.4f}, tmp_corner x{b[2]:.4f}); paper: onset 2.2, "
+          "peaks 3.1 and 5.6 us")
+
+
+def plot_series(outs, study, title, label):
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4))
+    print(f"\n{title}")
+    print("| case | TMP0 [Pa] (tmp_plane) | max / TMP0 | min / TMP0 over the last half | mean / TMP0 over the last half | particles at the end |")
+    print("|---|---|---|---|---|---|")
+    for case, d in outs.items():
+        ts, t0 = tmp_series(d)
+        t = [r["time"] * 1e6 for r in ts]
+        for k, q in enumerate(["tmp_plane", "tmp_corner"]):
+            ax[k].plot(t, [r[q] / t0[q] for r in ts], label=f"{label} {case}")
+        half = [r["tmp_plane"] / t0["tmp_plane"] for r in ts if r["time"] > ts[-1]["time"] / 2]
+        print(f"| {case} | {t0['tmp_plane']:.1f} | {max(r['tmp_plane'] for r in ts) / t0['tmp_plane']:.4f} "
+              f"| {min(half):.4f} | {sum(half) / len(half):.4f} | {int(ts[-1]['n_particles'])} |")
+    for k, q in enumerate(["tmp_plane", "tmp_corner"]):
+        ax[k].set_xlabel("t [us]")
+        ax[k].set_ylabel(f"{q} / {q}(t = 0)")
+        ax[k].legend()
+        ax[k].set_title(title)
+    fig.tight_layout()
+    fig.savefig(os.path.join(figures, f"paper_{study}.png"), dpi=110)
+
+
+if __name__ == "__main__":
+    ap = argparse.ArgumentParser()
+    ap.add_argument("study", choices=list(STUDIES) + ["all"])
+    ap.add_argument("--np", type=int, default=1)
+    ap.add_argument("--plot-only", action="store_true")
+    ap.add_argument("--set", action="append", default=[])
+    a = ap.parse_args()
+    extra = dict(s.split("=", 1) for s in a.set)
+    os.makedirs(figures, exist_ok=True)
+    os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
+    os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+    for s in (list(STUDIES) if a.study == "all" else [a.study]):
+        outs = run(s, a.np, extra, a.plot_only)
+        {"fig05": plot_fig05, "fig08": plot_fig08,
+         "fig12": lambda o: plot_series(o, "fig12", "Volume fraction, D = 5 um (paper Fig. 12)", ""),
+         "fig15": lambda o: plot_series(o, "fig15", "Pore size, phi = 0.05 (paper Fig. 15)", "")}[s](outs)
