@@ -87,10 +87,11 @@ def plot_fig05(outs):
     print("|---|---|---|---|---|")
     dc = {20: 2.045, 40: 1.522}
     for re, cd, ch in res:
-        print(f"| {re:g} | {cd:.4f} | {lamb(re):.4f} | {dc.get(re, '')} | {ch:.1e} |")
+        lamb_text = f"{lamb(re):.4f}" if re <= 2 else "(not valid)"
+        print(f"| {re:g} | {cd:.4f} | {lamb_text} | {dc.get(re, '')} | {ch:.1e} |")
     fig, ax = plt.subplots(figsize=(5.5, 4))
     ax.loglog([r[0] for r in res], [r[1] for r in res], "o-", label="permeate (15 d x 15 d)")
-    rr = [0.3 + 0.05 * i for i in range(30)]
+    rr = [0.3 + 0.05 * i for i in range(25)]  # Lamb/Oseen holds for Re <~ 1
     ax.loglog(rr, [lamb(r) for r in rr], "k--", label="Lamb/Oseen, unbounded")
     ax.loglog(list(dc), list(dc.values()), "ks", label="Dennis & Chang 1970")
     ax.set_xlabel("Re = U d / nu")
