@@ -52,8 +52,9 @@ def read(path):
         return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
 
 
-def run(study, np_, extra, plot_only):
+def run(study, np_, extra, plot_only, tag=""):
     scene, _, cases = STUDIES[study]
+    cases = {c + tag: o for c, o in cases.items()}
     base = os.path.join(root, "parameters", "paper", scene)
     outs = {}
     for case, over in cases.items():
@@ -139,7 +140,29 @@ def plot_fig08(outs):
         return r["time"] * 1e6, r["tmp_plane"] / t0["tmp_plane"], r["tmp_corner"] / t0["tmp_corner"]
     onset = next(r["time"] for r in ts if abs(r["tmp_plane"] / t0["tmp_plane"] - 1) > 1e-3) * 1e6
     a, b = peak(3.5, 9), peak(12, 19)
-    print(f"\nFig. 8: onset (|tmp_plane/TMP0 - 1| > 1e-3) at {onset:.2f} us; inlet peak "
+    # Refinement runs (run_paper.py fig08 --tag _mesh2 / _dt2 ...), if present.
+    parent = os.path.dirname(d)
+    for other in sorted(os.listdir(parent)):
+        od = os.path.join(parent, other)
+        if other == "single" or not os.path.isfile(od + "/particles.csv"):
+            continue
+        ts2, t02 = tmp_series(od)
+        ps2 = read(od + "/particles.csv")
+        def peak2(lo, hi):
+            rows = [(r, p) for r, p in zip(ts2, ps2) if lo * 1e-6 <= p["x"] <= hi * 1e-6]
+            r, p = max(rows, key=lambda rp: rp[0]["tmp_plane"])
+            return r["time"] * 1e6, r["tmp_plane"] / t02["tmp_plane"], r["tmp_corner"] / t02["tmp_corner"]
+        a2, b2 = peak2(3.5, 9), peak2(12, 19)
+        summary = open(od + "/run_summary.txt").read()
+        dofs = summary.split("cells, ")[1].split(" DOFs")[0] if "cells, " in summary else "?"
+        print(f"  refinement run {other} ({dofs} DOFs): TMP0 {t02['tmp_plane']:.1f} Pa; inlet peak "
+              f"{a2[0]:.2f} us (tmp_plane x{a2[1]:.4f}, tmp_corner x{a2[2]:.4f}); outlet peak "
+              f"{b2[0]:.2f} us (x{b2[1]:.4f}, x{b2[2]:.4f})")
+        ax[0].plot([r["time"] * 1e6 for r in ts2], [r["tmp_plane"] / t02["tmp_plane"] for r in ts2],
+                   ":", label=f"tmp_plane, {other}")
+    ax[0].legend()
+    fig.savefig(os.path.join(figures, "paper_fig08_single_particle.png"), dpi=110)
+    print(f"\nFig. 8 ({ts[0]['tmp_plane']:.1f} Pa particle-free tmp_plane): onset (|tmp_plane/TMP0 - 1| > 1e-3) at {onset:.2f} us; inlet peak "
           f"{a[0]:.2f} us (tmp_plane x{a[1]:.4f}, tmp_corner x{a[2]:.4f}); outlet peak "
           f"{b[0]:.2f} us (tmp_plane x{b[1]:.4f}, tmp_corner x{b[2]:.4f}); paper: onset 2.2, "
           "peaks 3.1 and 5.6 us")
@@ -173,13 +196,17 @@ if __name__ == "__main__":
     ap.add_argument("--np", type=int, default=1)
     ap.add_argument("--plot-only", action="store_true")
     ap.add_argument("--set", action="append", default=[])
+    ap.add_argument("--tag", default="",
+                    help="suffix of the case directories (e.g. for a refinement study)")
     a = ap.parse_args()
     extra = dict(s.split("=", 1) for s in a.set)
     os.makedirs(figures, exist_ok=True)
     os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
     os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
     for s in (list(STUDIES) if a.study == "all" else [a.study]):
-        outs = run(s, a.np, extra, a.plot_only)
+        outs = run(s, a.np, extra, a.plot_only, a.tag)
+        if a.tag:
+            continue  # refinement runs are reported by the plain fig08 plot
         {"fig05": plot_fig05, "fig08": plot_fig08,
          "fig12": lambda o: plot_series(o, "fig12", "Volume fraction, D = 5 um (paper Fig. 12)", ""),
          "fig15": lambda o: plot_series(o, "fig15", "Pore size, phi = 0.05 (paper Fig. 15)", "")}[s](outs)
