@@ -56,8 +56,12 @@ namespace permeate
         {
           for (auto &v : patch.vertices)
             v *= length;
+          // With curved cells the point coordinates are the last dim rows
+          // of the data table (after the data fields).
           if (patch.points_are_available)
-            for (unsigned int r = 0; r < dim; ++r)
+            for (unsigned int r = patch.data.n_rows() - dim;
+                 r < patch.data.n_rows();
+                 ++r)
               for (unsigned int c = 0; c < patch.data.n_cols(); ++c)
                 patch.data(r, c) *= length;
         }
