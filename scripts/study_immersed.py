@@ -1,0 +1,53 @@
+#!/usr/bin/python3
+"""Accuracy and cost of the immersed-boundary coupling on the DFG 2D-1
+cylinder held as a fixed particle in a channel mesh not fitted to it:
+C_D and C_L against the reference for refinement levels around the
+particle, penalty strengths eps/dt and both indicators; DOFs and wall time
+beside each. Prints a markdown table (doc/coupling.md). Not a test."""
+import csv
+import os
+import re
+import subprocess
+import sys
+
+root = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+out = os.path.join(root, "output", "immersed-study")
+os.makedirs(out, exist_ok=True)
+CD, CL = 5.57953523384, 0.010618948146
+base = {
+    "Simulation control/Run mode": "unsteady", "Simulation control/Progress": "off",
+    "Physical properties/Fluid density": 1, "Physical properties/Kinematic viscosity": 1e-3,
+    "Geometry/Type": "channel", "Geometry/Length": 2.2, "Geometry/Height": 0.41,
+    "Geometry/Lateral boundary": "no-slip", "Mesh/Coarse cell size": 0.05125,
+    "Mesh/Global refinements": 0, "Mesh/Particle refinement margin": 0.05,
+    "Inflow/Profile": "parabolic", "Inflow/Mean velocity": 0.2,
+    "Time stepping/Time step": 0.02, "Time stepping/End time": 3,
+    "Output/Field format": "none", "Output/Time series interval": 10,
+    "Particles/Initial particles": "0.2, 0.2", "Particles/Diameter": 0.1,
+    "Particles/Motion": "fixed", "Particles/DEM/Forces": ""}
+cases = [(f"level {l}, smoothed, eps/dt 0", {"Mesh/Particle refinements": l}) for l in [2, 3, 4]]
+cases += [(f"level 3, smoothed, eps/dt {e}", {"Mesh/Particle refinements": 3,
+                                               "Particles/Coupling/Penalty time ratio": e})
+          for e in [0.1, 1]]
+cases += [("level 3, sampled, eps/dt 0", {"Mesh/Particle refinements": 3,
+                                          "Particles/Coupling/Indicator": "sampled"})]
+print("| case | DOFs | C_D | error C_D | C_L | wall time [s] |")
+print("|---|---|---|---|---|---|")
+for i, (name, over) in enumerate(cases):
+    d = os.path.join(out, f"case{i}")
+    prm = d + ".prm"
+    with open(prm, "w") as f:
+        for k, v in {**base, **over, "Simulation control/Output directory": d}.items():
+            parts = k.split("/")
+            f.write("".join(f"subsection {s}\n" for s in parts[:-1]))
+            f.write(f"  set {parts[-1]} = {v}\n" + "end\n" * (len(parts) - 1))
+    subprocess.run([os.path.join(root, "build", "permeate"), prm], check=True,
+                   stdout=subprocess.DEVNULL)
+    p = list(csv.DictReader(open(d + "/particles.csv")))[-1]
+    summary = open(d + "/run_summary.txt").read()
+    dofs = re.search(r"cells, (\d+) DOFs", summary).group(1)
+    wall = float(re.search(r"^wall time:\s+([0-9.]+)", summary, re.M).group(1))
+    cd = 2 * float(p["fh_x"]) / (0.2**2 * 0.1)
+    cl = 2 * float(p["fh_y"]) / (0.2**2 * 0.1)
+    print(f"| {name} | {dofs} | {cd:.4f} | {abs(cd - CD) / CD:.2e} | {cl:.4f} | {wall:.1f} |",
+          flush=True)
