@@ -2,6 +2,7 @@
 // is described in include/permeate/coupling/particle_coupling.h and
 // doc/coupling.md.
 #include <permeate/coupling/particle_coupling.h>
+#include <permeate/geometry/cell_box.h>
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/utilities.h>
@@ -362,14 +363,7 @@ namespace permeate
     for (const auto &cell : flow.get_dof_handler().active_cell_iterators())
       if (cell->is_locally_owned())
       {
-        Point<dim> lo = cell->vertex(0), hi = cell->vertex(0);
-        for (const unsigned int v : cell->vertex_indices())
-          for (unsigned int d = 0; d < dim; ++d)
-          {
-            lo[d] = std::min(lo[d], cell->vertex(v)[d]);
-            hi[d] = std::max(hi[d], cell->vertex(v)[d]);
-          }
-        if (!touches(BoundingBox<dim>(std::make_pair(lo, hi))))
+        if (!touches(cell_bounding_box<dim>(cell)))
           continue;
         fv.reinit(cell);
         double s = 0, a = 0;

@@ -1,6 +1,7 @@
 // Taylor-Hood Navier-Stokes solver; the equations and the choices are
 // described in include/permeate/fluid/navier_stokes.h.
 #include <permeate/fluid/navier_stokes.h>
+#include <permeate/geometry/cell_box.h>
 
 #include <deal.II/base/quadrature_lib.h>
 
@@ -489,16 +490,7 @@ namespace permeate
     const double gamma  = prm.grad_div;
     bool         forced = false;
     if (body_force)
-    {
-      Point<dim> lo = cell->vertex(0), hi = cell->vertex(0);
-      for (const unsigned int v : cell->vertex_indices())
-        for (unsigned int d = 0; d < dim; ++d)
-        {
-          lo[d] = std::min(lo[d], cell->vertex(v)[d]);
-          hi[d] = std::max(hi[d], cell->vertex(v)[d]);
-        }
-      forced = body_force->touches(BoundingBox<dim>(std::make_pair(lo, hi)));
-    }
+      forced = body_force->touches(cell_bounding_box<dim>(cell));
 
     for (unsigned int q = 0; q < nq; ++q)
     {
@@ -1085,14 +1077,7 @@ namespace permeate
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
       {
-        Point<dim> lo = cell->vertex(0), hi = cell->vertex(0);
-        for (const unsigned int v : cell->vertex_indices())
-          for (unsigned int d = 0; d < dim; ++d)
-          {
-            lo[d] = std::min(lo[d], cell->vertex(v)[d]);
-            hi[d] = std::max(hi[d], cell->vertex(v)[d]);
-          }
-        if (!forcing.touches(BoundingBox<dim>(std::make_pair(lo, hi))))
+        if (!forcing.touches(cell_bounding_box<dim>(cell)))
           continue;
         fv.reinit(cell);
         fv[FEValuesExtractors::Vector(0)].get_function_values(solution, u);
@@ -1207,40 +1192,23 @@ namespace permeate
                                                      dim + 1);
     const ComponentSelectFunction<dim> pressure_mask(dim, dim + 1);
     Vector<float>                      cellwise(triangulation.n_active_cells());
-    std::array<double, 3>              errors;
-    VectorTools::integrate_difference(*mapping,
-                                      dof_handler,
-                                      solution,
-                                      exact_function,
-                                      cellwise,
-                                      quadrature,
-                                      VectorTools::L2_norm,
-                                      &velocity_mask);
-    errors[0] = VectorTools::compute_global_error(triangulation,
-                                                  cellwise,
-                                                  VectorTools::L2_norm);
-    VectorTools::integrate_difference(*mapping,
-                                      dof_handler,
-                                      solution,
-                                      exact_function,
-                                      cellwise,
-                                      quadrature,
-                                      VectorTools::L2_norm,
-                                      &pressure_mask);
-    errors[1] = VectorTools::compute_global_error(triangulation,
-                                                  cellwise,
-                                                  VectorTools::L2_norm);
-    VectorTools::integrate_difference(*mapping,
-                                      dof_handler,
-                                      solution,
-                                      exact_function,
-                                      cellwise,
-                                      quadrature,
-                                      VectorTools::H1_seminorm,
-                                      &velocity_mask);
-    errors[2] = VectorTools::compute_global_error(triangulation,
-                                                  cellwise,
-                                                  VectorTools::H1_seminorm);
+    const auto norm = [&](const ComponentSelectFunction<dim> &mask,
+                          const VectorTools::NormType         type)
+    {
+      VectorTools::integrate_difference(*mapping,
+                                        dof_handler,
+                                        solution,
+                                        exact_function,
+                                        cellwise,
+                                        quadrature,
+                                        type,
+                                        &mask);
+      return VectorTools::compute_global_error(triangulation, cellwise, type);
+    };
+    const std::array<double, 3> errors
+      = {{norm(velocity_mask, VectorTools::L2_norm),
+          norm(pressure_mask, VectorTools::L2_norm),
+          norm(velocity_mask, VectorTools::H1_seminorm)}};
     return errors;
   }
 
