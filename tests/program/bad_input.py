@@ -18,6 +18,16 @@ cases = [
     ("steady run with explicit convection", {"Fluid solver/Convection": "explicit"},
      "Convection"),
     ("3D not yet available", {"Dimension": 3}, "Dimension"),
+    ("unknown DEM force model", {"Simulation control/Run mode": "unsteady",
+                                 "Particles/Initial particles": "2e-6, 3e-6",
+                                 "Particles/DEM/Forces": "contakt"}, "Forces"),
+    ("particle inside the membrane", {"Simulation control/Run mode": "unsteady",
+                                      "Particles/Initial particles": "8e-6, 0.5e-6"},
+     "Initial particles"),
+    ("malformed particle list", {"Simulation control/Run mode": "unsteady",
+                                 "Particles/Initial particles": "2e-6; 3e-6"},
+     "Initial particles"),
+    ("particles in a steady run", {"Particles/Initial particles": "2e-6, 3e-6"}, "Run mode"),
 ]
 for i, (what, over, entry) in enumerate(cases):
     out = f"bad_{i}"
