@@ -10,7 +10,10 @@ the qualitative signature of the TMP (tmp_plane) during the passage.
   is raised but below both peaks;
 * after the particle has left (x > 20 um) it is back within 1e-3;
 * the particle passes the pore (x > 20 um at the end) without touching a
-  wall (contact force zero throughout)."""
+  wall (contact force zero throughout);
+* the flow rate through the pore stays within 3% of its particle-free value
+  (measured: 2.35% on this coarse mesh, -1.0% .. +1.6% on the default mesh,
+  while the particle crosses the inlet plane; doc/coupling.md)."""
 import sys
 sys.path.insert(0, sys.argv[1])
 from permeate_test import *
@@ -35,5 +38,8 @@ check_true("raised inside, below both peaks",
            f"(inside: {min(middle):.4f} .. {max(middle):.4f})")
 check_true("back to the particle-free value after the passage",
            len(after) > 0 and max(after) < 1e-3, f"(max {max(after) if after else float('nan'):.2e})")
+f0 = ts[0]["flux"]
+dev = max(abs(r["flux"] / f0 - 1) for r in ts)
+check_true("flow rate through the pore conserved within 3%", dev < 0.03, f"({dev:.3g})")
 check_true("no wall contact", max(abs(p["f_contact_x"]) + abs(p["f_contact_y"]) for p in ps) == 0)
 finish()
