@@ -29,8 +29,9 @@ cases = [(f"level {l}, smoothed, eps/dt 0", {"Mesh/Particle refinements": l}) fo
 cases += [(f"level 3, smoothed, eps/dt {e}", {"Mesh/Particle refinements": 3,
                                                "Particles/Coupling/Penalty time ratio": e})
           for e in [0.1, 1]]
-cases += [("level 3, sampled, eps/dt 0", {"Mesh/Particle refinements": 3,
-                                          "Particles/Coupling/Indicator": "sampled"})]
+cases += [(f"level 3, {ind}, eps/dt 0", {"Mesh/Particle refinements": 3,
+                                          "Particles/Coupling/Indicator": ind})
+          for ind in ["sampled", "cut cell"]]
 print("| case | DOFs | C_D | error C_D | C_L | wall time [s] |")
 print("|---|---|---|---|---|---|")
 for i, (name, over) in enumerate(cases):

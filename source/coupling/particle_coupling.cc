@@ -9,6 +9,10 @@
 
 #include <deal.II/fe/fe_values.h>
 
+#include <deal.II/hp/q_collection.h>
+
+#include <deal.II/non_matching/quadrature_generator.h>
+
 #include <cmath>
 #include <iomanip>
 
@@ -40,7 +44,148 @@ namespace permeate
                     : dem::LateralBoundary::slip_wall;
       return g;
     }
+    /// The disk |x - c| - r as a level set on the unit cell of an
+    /// axis-aligned box: x = lo + xi (hi - lo). Value, gradient and Hessian,
+    /// as NonMatching::QuadratureGenerator needs them.
+    template <int dim>
+    class UnitCellDisk : public Function<dim>
+    {
+    public:
+      UnitCellDisk(const BoundingBox<dim> &box,
+                   const Point<dim>       &c,
+                   const double            r)
+          : lo(box.get_boundary_points().first)
+          , c(c)
+          , r(r)
+      {
+        for (unsigned int d = 0; d < dim; ++d)
+          h[d] = box.upper_bound(d) - box.lower_bound(d);
+      }
+      double
+      value(const Point<dim> &xi, const unsigned int = 0) const override
+      {
+        return x_minus_c(xi).norm() - r;
+      }
+      Tensor<1, dim>
+      gradient(const Point<dim> &xi, const unsigned int = 0) const override
+      {
+        const Tensor<1, dim> y = x_minus_c(xi);
+        const double         n = std::max(y.norm(), 1e-300);
+        Tensor<1, dim>       g;
+        for (unsigned int d = 0; d < dim; ++d)
+          g[d] = y[d] / n * h[d];
+        return g;
+      }
+      SymmetricTensor<2, dim>
+      hessian(const Point<dim> &xi, const unsigned int = 0) const override
+      {
+        const Tensor<1, dim>    y = x_minus_c(xi);
+        const double            n = std::max(y.norm(), 1e-300);
+        SymmetricTensor<2, dim> H;
+        for (unsigned int i = 0; i < dim; ++i)
+          for (unsigned int j = i; j < dim; ++j)
+            H[i][j] = h[i] * h[j]
+                      * ((i == j ? 1. / n : 0.) - y[i] * y[j] / (n * n * n));
+        return H;
+      }
+
+    private:
+      Tensor<1, dim>
+      x_minus_c(const Point<dim> &xi) const
+      {
+        Tensor<1, dim> y;
+        for (unsigned int d = 0; d < dim; ++d)
+          y[d] = lo[d] + xi[d] * h[d] - c[d];
+        return y;
+      }
+      Point<dim>     lo;
+      Point<dim>     c;
+      double         r;
+      Tensor<1, dim> h;
+    };
   } // namespace
+
+  template <int dim>
+  bool
+  ParticleCoupling<dim>::cut_quadrature(const BoundingBox<dim>       &box,
+                                        std::vector<Quadrature<dim>> &rules,
+                                        std::vector<unsigned int> &bodies) const
+  {
+    if (prm.particles.indicator != IndicatorType::cut_cell)
+      return false;
+    rules.clear();
+    bodies.clear();
+    const unsigned int n_q = flow.get_dof_handler().get_fe().degree + 2;
+    for (unsigned int k = 0; k < disks.size(); ++k)
+    {
+      const auto &d = disks[k];
+      // Distances from the centre to the nearest and farthest box points.
+      double near = 0, far = 0;
+      for (unsigned int i = 0; i < dim; ++i)
+      {
+        const double a = box.lower_bound(i) - d.centre[i];
+        const double b = d.centre[i] - box.upper_bound(i);
+        const double e = std::max({a, 0., b});
+        near += e * e;
+        const double f = std::max(std::abs(a), std::abs(b));
+        far += f * f;
+      }
+      if (std::sqrt(near) >= d.radius)
+        continue;
+      if (std::sqrt(far) <= d.radius)
+        rules.emplace_back(QGauss<dim>(n_q)); // the cell lies inside
+      else
+      {
+        const hp::QCollection<1>              q1d(QGauss<1>{n_q});
+        NonMatching::QuadratureGenerator<dim> generator(q1d);
+        BoundingBox<dim> unit(std::make_pair(Point<dim>(), Point<dim>()));
+        Point<dim>       one;
+        for (unsigned int i = 0; i < dim; ++i)
+          one[i] = 1;
+        unit = BoundingBox<dim>(std::make_pair(Point<dim>(), one));
+        generator.generate(UnitCellDisk<dim>(box, d.centre, d.radius), unit);
+        if (generator.get_inside_quadrature().size() == 0)
+          continue;
+        rules.push_back(generator.get_inside_quadrature());
+      }
+      bodies.push_back(k);
+    }
+    return true;
+  }
+
+  template <int dim>
+  double
+  ParticleCoupling<dim>::inside_weight() const
+  {
+    const double eps = prm.particles.penalty_time_ratio;
+    return eps == 0 ? 1. : 1 - std::exp(-1. / eps);
+  }
+
+  template <int dim>
+  Tensor<1, dim>
+  ParticleCoupling<dim>::body_target(const unsigned int b,
+                                     const Point<dim>  &x) const
+  {
+    const auto          &d = disks[b];
+    const Tensor<1, dim> r = x - d.centre;
+    Tensor<1, dim>       t = d.velocity;
+    t[0] -= d.spin * r[1];
+    t[1] += d.spin * r[0];
+    return t;
+  }
+
+  template <int dim>
+  Tensor<1, dim>
+  ParticleCoupling<dim>::body_value(const unsigned int b,
+                                    const Point<dim>  &x) const
+  {
+    const auto          &d = disks[b];
+    const Tensor<1, dim> r = x - d.centre;
+    Tensor<1, dim>       f = d.force_density;
+    f[0] -= d.torque_density * r[1];
+    f[1] += d.torque_density * r[0];
+    return f;
+  }
 
   template <int dim>
   ParticleCoupling<dim>::ParticleCoupling(const Parameters        &prm,
@@ -242,6 +387,36 @@ namespace permeate
     for (const auto &cell : dh.active_cell_iterators())
       if (cell->is_locally_owned())
       {
+        std::vector<Quadrature<dim>> rules;
+        std::vector<unsigned int>    bodies;
+        if (cut_quadrature(cell_bounding_box<dim>(cell), rules, bodies))
+        {
+          // Exact integration over the parts of the cell inside each disk.
+          for (unsigned int m = 0; m < rules.size(); ++m)
+          {
+            FEValues<dim> fc(flow.get_mapping(),
+                             dh.get_fe(),
+                             rules[m],
+                             update_values | update_quadrature_points
+                               | update_JxW_values);
+            fc.reinit(cell);
+            std::vector<Tensor<1, dim>> uc(fc.n_quadrature_points);
+            fc[velocities].get_function_values(flow.get_solution(), uc);
+            const auto &d = disks[bodies[m]];
+            double     *s = &sums[nv * bodies[m]];
+            for (unsigned int q = 0; q < fc.n_quadrature_points; ++q)
+            {
+              const double         w = fc.JxW(q);
+              const Tensor<1, dim> r = fc.quadrature_point(q) - d.centre;
+              s[0] += w;
+              for (unsigned int i = 0; i < dim; ++i)
+                s[1 + i] += w * uc[q][i];
+              s[dim + 1] += w * r.norm_square();
+              s[dim + 2] += w * (r[0] * uc[q][1] - r[1] * uc[q][0]);
+            }
+          }
+          continue;
+        }
         const Point<dim> c      = cell->center();
         const double     rad    = cell->diameter() / 2;
         bool             reinit = false;
@@ -365,6 +540,27 @@ namespace permeate
       {
         if (!touches(cell_bounding_box<dim>(cell)))
           continue;
+        std::vector<Quadrature<dim>> rules;
+        std::vector<unsigned int>    bodies;
+        if (cut_quadrature(cell_bounding_box<dim>(cell), rules, bodies))
+        {
+          fv.reinit(cell);
+          double inside = 0, all = 0;
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            all += fv.JxW(q);
+          for (const auto &rule : rules)
+          {
+            FEValues<dim> fc(flow.get_mapping(),
+                             flow.get_dof_handler().get_fe(),
+                             rule,
+                             update_JxW_values);
+            fc.reinit(cell);
+            for (unsigned int q = 0; q < fc.n_quadrature_points; ++q)
+              inside += fc.JxW(q);
+          }
+          fraction[cell->active_cell_index()] = inside / all;
+          continue;
+        }
         fv.reinit(cell);
         double s = 0, a = 0;
         for (unsigned int q = 0; q < quadrature.size(); ++q)

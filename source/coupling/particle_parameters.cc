@@ -54,11 +54,14 @@ namespace permeate
       {
         prm.declare_entry("Indicator",
                           "smoothed",
-                          Selection("sampled|smoothed"),
+                          Selection("sampled|smoothed|cut cell"),
                           "Particle indicator chi of the immersed-boundary "
                           "forcing: sampled (1 inside the disk, 0 outside, "
-                          "at the quadrature points) or smoothed (a cosine "
-                          "ramp across the surface over the width below).");
+                          "at the quadrature points), smoothed (a cosine "
+                          "ramp across the surface over the width below), or "
+                          "cut cell (exact quadrature of the disk in each "
+                          "cell it cuts, deal.II NonMatching; axis-aligned "
+                          "cells).");
         prm.declare_entry("Smoothing width",
                           "1.5",
                           Double(0),
@@ -199,8 +202,12 @@ namespace permeate
       dem.material.particle_density  = prm.get_double("Density");
 
       prm.enter_subsection("Coupling");
-      indicator = prm.get("Indicator") == "sampled" ? IndicatorType::sampled
-                                                    : IndicatorType::smoothed;
+      {
+        const std::string ind = prm.get("Indicator");
+        indicator             = ind == "sampled"    ? IndicatorType::sampled
+                                : ind == "smoothed" ? IndicatorType::smoothed
+                                                    : IndicatorType::cut_cell;
+      }
       smoothing_width    = prm.get_double("Smoothing width");
       penalty_time_ratio = prm.get_double("Penalty time ratio");
       prm.leave_subsection();

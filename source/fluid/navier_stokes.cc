@@ -487,10 +487,19 @@ namespace permeate
     const bool implicit_jacobian = conv == ConvectionTreatment::implicit;
     const bool advective_jacobian
       = implicit_jacobian || conv == ConvectionTreatment::semi_implicit;
-    const double gamma  = prm.grad_div;
-    bool         forced = false;
+    const double                 gamma  = prm.grad_div;
+    bool                         forced = false;
+    std::vector<Quadrature<dim>> cut_rules;
+    std::vector<unsigned int>    cut_bodies;
     if (body_force)
-      forced = body_force->touches(cell_bounding_box<dim>(cell));
+    {
+      const auto box = cell_bounding_box<dim>(cell);
+      forced         = body_force->touches(box);
+      // Exact cut-cell integration of the body force replaces its
+      // sampling at the cell's quadrature points.
+      if (forced && body_force->cut_quadrature(box, cut_rules, cut_bodies))
+        forced = false;
+    }
 
     for (unsigned int q = 0; q < nq; ++q)
     {
@@ -588,6 +597,24 @@ namespace permeate
               if (local_laplace)
                 (*local_laplace)(i, j) += s.grad_phi[i] * s.grad_phi[j] * JxW;
             }
+      }
+    }
+
+    for (unsigned int k = 0; k < cut_rules.size(); ++k)
+    {
+      FEValues<dim> fc(s.fe_values.get_mapping(),
+                       s.fe_values.get_fe(),
+                       cut_rules[k],
+                       update_values | update_quadrature_points
+                         | update_JxW_values);
+      fc.reinit(cell);
+      for (unsigned int q = 0; q < fc.n_quadrature_points; ++q)
+      {
+        const Tensor<1, dim> f
+          = body_force->body_value(cut_bodies[k], fc.quadrature_point(q));
+        for (unsigned int i = 0; i < nd; ++i)
+          if (component[i] < dim)
+            local_rhs(i) += f[component[i]] * fc.shape_value(i, q) * fc.JxW(q);
       }
     }
 
@@ -1077,8 +1104,46 @@ namespace permeate
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
       {
-        if (!forcing.touches(cell_bounding_box<dim>(cell)))
+        const auto box = cell_bounding_box<dim>(cell);
+        if (!forcing.touches(box))
           continue;
+        std::vector<Quadrature<dim>> rules;
+        std::vector<unsigned int>    bodies;
+        if (forcing.cut_quadrature(box, rules, bodies))
+        {
+          // Exact integration over the parts of the cell inside each
+          // body, where the forcing weight is constant.
+          local_rhs      = 0;
+          const double g = forcing.inside_weight();
+          for (unsigned int k = 0; k < rules.size(); ++k)
+          {
+            FEValues<dim> fc(*mapping,
+                             *fe,
+                             rules[k],
+                             update_values | update_quadrature_points
+                               | update_JxW_values);
+            fc.reinit(cell);
+            std::vector<Tensor<1, dim>> uc(fc.n_quadrature_points);
+            fc[FEValuesExtractors::Vector(0)].get_function_values(solution, uc);
+            for (unsigned int q = 0; q < fc.n_quadrature_points; ++q)
+            {
+              const Tensor<1, dim> f
+                = g
+                  * (forcing.body_target(bodies[k], fc.quadrature_point(q))
+                     - uc[q]);
+              for (unsigned int i = 0; i < nd; ++i)
+                if (component[i] < dim)
+                  local_rhs(i)
+                    += f[component[i]] * fc.shape_value(i, q) * fc.JxW(q);
+            }
+          }
+          if (!rules.empty())
+          {
+            cell->get_dof_indices(indices);
+            zero_constraints.distribute_local_to_global(local_rhs, indices, b);
+          }
+          continue;
+        }
         fv.reinit(cell);
         fv[FEValuesExtractors::Vector(0)].get_function_values(solution, u);
         local_rhs = 0;

@@ -1,30 +1,35 @@
 """The DFG 2D-1 cylinder as a fixed immersed particle on a channel mesh that
 does not fit it (coarse cells of H/8, three refinements within 0.05 of the
 particle): the steady drag coefficient from the immersed-boundary force must
-lie within 5% of the body-fitted reference C_D = 5.57953523384 (measured:
-2.8% high at 13k DOFs; the smoothed indicator widens the body by about a
-cell), and the lift must stay small (|C_L| < 0.05; reference 0.0106)."""
+lie within 5% of the body-fitted reference C_D = 5.57953523384 with the
+smoothed indicator (measured: 2.9% high at 13k DOFs; it widens the body by
+about half its ramp) and within 1% with the exact cut-cell quadrature
+(measured 0.29%); the lift must stay small (|C_L| < 0.05; reference
+0.0106)."""
 import sys
 sys.path.insert(0, sys.argv[1])
 from permeate_test import *
 
-run(scene(None, {
-    "Simulation control/Run mode": "unsteady",
-    "Physical properties/Fluid density": 1, "Physical properties/Kinematic viscosity": 1e-3,
-    "Geometry/Type": "channel", "Geometry/Length": 2.2, "Geometry/Height": 0.41,
-    "Geometry/Lateral boundary": "no-slip",
-    "Mesh/Coarse cell size": 0.05125, "Mesh/Global refinements": 0,
-    "Mesh/Particle refinements": 3, "Mesh/Particle refinement margin": 0.05,
-    "Inflow/Profile": "parabolic", "Inflow/Mean velocity": 0.2,
-    "Time stepping/Time step": 0.02, "Time stepping/End time": 3,
-    "Output/Field format": "none", "Output/Time series interval": 10,
-    "Particles/Initial particles": "0.2, 0.2", "Particles/Diameter": 0.1,
-    "Particles/Motion": "fixed", "Particles/DEM/Forces": ""}, "immersed"))
-rows = read_csv("immersed/particles.csv")
-cd = [2 * r["fh_x"] / (1 * 0.2**2 * 0.1) for r in rows]
-cl = 2 * rows[-1]["fh_y"] / (1 * 0.2**2 * 0.1)
-check("immersed C_D", cd[-1], 5.57953523384, rel=0.05)
-check_true("immersed C_L small", abs(cl) < 0.05, f"(C_L = {cl:.4g})")
-check_true("drag steady", abs(cd[-1] - cd[-2]) < 1e-3 * cd[-1],
-           f"(last two C_D {cd[-2]:.6g}, {cd[-1]:.6g})")
+for indicator, tol in [("smoothed", 0.05), ("cut cell", 0.01)]:
+    out = "immersed_" + indicator.replace(" ", "_")
+    run(scene(None, {
+        "Simulation control/Run mode": "unsteady",
+        "Physical properties/Fluid density": 1, "Physical properties/Kinematic viscosity": 1e-3,
+        "Geometry/Type": "channel", "Geometry/Length": 2.2, "Geometry/Height": 0.41,
+        "Geometry/Lateral boundary": "no-slip",
+        "Mesh/Coarse cell size": 0.05125, "Mesh/Global refinements": 0,
+        "Mesh/Particle refinements": 3, "Mesh/Particle refinement margin": 0.05,
+        "Inflow/Profile": "parabolic", "Inflow/Mean velocity": 0.2,
+        "Time stepping/Time step": 0.02, "Time stepping/End time": 3,
+        "Output/Field format": "none", "Output/Time series interval": 10,
+        "Particles/Initial particles": "0.2, 0.2", "Particles/Diameter": 0.1,
+        "Particles/Motion": "fixed", "Particles/DEM/Forces": "",
+        "Particles/Coupling/Indicator": indicator}, out))
+    rows = read_csv(out + "/particles.csv")
+    cd = [2 * r["fh_x"] / (1 * 0.2**2 * 0.1) for r in rows]
+    cl = 2 * rows[-1]["fh_y"] / (1 * 0.2**2 * 0.1)
+    check(f"{indicator}: immersed C_D", cd[-1], 5.57953523384, rel=tol)
+    check_true(f"{indicator}: immersed C_L small", abs(cl) < 0.05, f"(C_L = {cl:.4g})")
+    check_true(f"{indicator}: drag steady", abs(cd[-1] - cd[-2]) < 1e-3 * cd[-1],
+               f"(last two C_D {cd[-2]:.6g}, {cd[-1]:.6g})")
 finish()

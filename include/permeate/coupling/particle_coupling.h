@@ -92,6 +92,17 @@ namespace permeate
     // spread over each particle (non-dimensional).
     dealii::Tensor<1, dim>
     value(const dealii::Point<dim> &x) const override;
+    // Cut-cell integration (Indicator = cut cell), for both interfaces.
+    bool
+    cut_quadrature(const dealii::BoundingBox<dim>       &box,
+                   std::vector<dealii::Quadrature<dim>> &rules,
+                   std::vector<unsigned int>            &bodies) const override;
+    double
+    inside_weight() const override;
+    dealii::Tensor<1, dim>
+    body_target(unsigned int b, const dealii::Point<dim> &x) const override;
+    dealii::Tensor<1, dim>
+    body_value(unsigned int b, const dealii::Point<dim> &x) const override;
 
   private:
     /// chi of a particle at signed surface distance d (non-dimensional).

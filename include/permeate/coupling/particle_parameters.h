@@ -16,8 +16,9 @@ namespace permeate
 {
   enum class IndicatorType
   {
-    sampled, ///< chi = 1 inside the disk, 0 outside, at quadrature points
-    smoothed ///< chi ramps from 1 to 0 over a width tied to the mesh size
+    sampled,  ///< chi = 1 inside the disk, 0 outside, at quadrature points
+    smoothed, ///< chi ramps from 1 to 0 over a width tied to the mesh size
+    cut_cell  ///< exact quadrature of the disk in each cut cell (NonMatching)
   };
 
   struct ParticleParameters

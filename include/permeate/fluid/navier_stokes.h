@@ -32,6 +32,7 @@
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/function.h>
 #include <deal.II/base/index_set.h>
+#include <deal.II/base/quadrature.h>
 #include <deal.II/base/timer.h>
 
 #include <deal.II/distributed/tria.h>
@@ -82,6 +83,33 @@ namespace permeate
     virtual double
     weight(const dealii::Point<dim> &x,
            dealii::Tensor<1, dim>   &target) const = 0;
+    /// Exact (cut-cell) integration: rules on the unit cell for the parts
+    /// of the cell inside each body, and the bodies' indices; returns false
+    /// when the forcing is to be sampled by weight() instead.
+    virtual bool
+    cut_quadrature(const dealii::BoundingBox<dim>       &box,
+                   std::vector<dealii::Quadrature<dim>> &rules,
+                   std::vector<unsigned int>            &bodies) const
+    {
+      (void)box;
+      (void)rules;
+      (void)bodies;
+      return false;
+    }
+    /// With cut-cell integration: the weight g inside a body and body b's
+    /// target velocity at x.
+    virtual double
+    inside_weight() const
+    {
+      return 1;
+    }
+    virtual dealii::Tensor<1, dim>
+    body_target(unsigned int b, const dealii::Point<dim> &x) const
+    {
+      (void)b;
+      (void)x;
+      return {};
+    }
   };
 
   /// A body force density f(x) (non-dimensional acceleration) added to the
@@ -96,6 +124,25 @@ namespace permeate
     touches(const dealii::BoundingBox<dim> &box) const = 0;
     virtual dealii::Tensor<1, dim>
     value(const dealii::Point<dim> &x) const = 0;
+    /// Exact (cut-cell) integration, as VelocityForcing::cut_quadrature().
+    virtual bool
+    cut_quadrature(const dealii::BoundingBox<dim>       &box,
+                   std::vector<dealii::Quadrature<dim>> &rules,
+                   std::vector<unsigned int>            &bodies) const
+    {
+      (void)box;
+      (void)rules;
+      (void)bodies;
+      return false;
+    }
+    /// With cut-cell integration: the force density of body b at x.
+    virtual dealii::Tensor<1, dim>
+    body_value(unsigned int b, const dealii::Point<dim> &x) const
+    {
+      (void)b;
+      (void)x;
+      return {};
+    }
   };
 
   template <int dim>
