@@ -317,16 +317,13 @@ namespace permeate
                                 Tensor<1, dim>   &target) const
   {
     double chi = 0;
-    for (const auto &d : disks)
+    for (unsigned int k = 0; k < disks.size(); ++k)
     {
-      const double c = indicator(x.distance(d.centre) - d.radius);
+      const double c = indicator(x.distance(disks[k].centre) - disks[k].radius);
       if (c > chi)
       {
-        chi                    = c;
-        const Tensor<1, dim> r = x - d.centre;
-        target                 = d.velocity;
-        target[0] -= d.spin * r[1];
-        target[1] += d.spin * r[0];
+        chi    = c;
+        target = body_target(k, x);
       }
     }
     if (chi == 0)
@@ -341,15 +338,12 @@ namespace permeate
   ParticleCoupling<dim>::value(const Point<dim> &x) const
   {
     Tensor<1, dim> f;
-    for (const auto &d : disks)
+    for (unsigned int k = 0; k < disks.size(); ++k)
     {
-      const double chi = indicator(x.distance(d.centre) - d.radius);
-      if (chi == 0)
-        continue;
-      const Tensor<1, dim> r = x - d.centre;
-      f += chi * d.force_density;
-      f[0] -= chi * d.torque_density * r[1];
-      f[1] += chi * d.torque_density * r[0];
+      const double chi
+        = indicator(x.distance(disks[k].centre) - disks[k].radius);
+      if (chi != 0)
+        f += chi * body_value(k, x);
     }
     return f;
   }
