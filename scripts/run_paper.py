@@ -7,7 +7,8 @@
 Each study runs parameters/paper/<scene>.prm, once per case of its sweep,
 into output/paper/<study>/<case>/, then writes doc/figures/paper_<study>*.png
 and prints the numbers doc/paper-reproduction.md quotes. --set overrides
-entries of every case (e.g. a coarser mesh for a quick look)."""
+entries of every case (e.g. a coarser mesh for a quick look). The binary is
+build/permeate, or $PERMEATE_BINARY if set."""
 import argparse
 import csv
 import math
@@ -65,7 +66,7 @@ def run(study, np_, extra, plot_only, tag=""):
         os.makedirs(outdir, exist_ok=True)
         prm = outdir + ".prm"
         write_scene(base, {**over, **extra}, outdir, prm)
-        cmd = [os.path.join(root, "build", "permeate"), prm]
+        cmd = [os.environ.get("PERMEATE_BINARY", os.path.join(root, "build", "permeate")), prm]
         if np_ > 1:
             cmd = ["mpirun", "-np", str(np_)] + cmd
         t = time.time()

@@ -9,6 +9,7 @@ add_library(permeate_lib STATIC
   io/output.cc
   coupling/particle_parameters.cc
   coupling/particle_coupling.cc
+  coupling/refinement_band.cc
 )
 target_include_directories(permeate_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(permeate_lib permeate_dem)

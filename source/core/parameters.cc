@@ -227,13 +227,32 @@ namespace permeate
                         "0",
                         Integer(0, 10),
                         "Extra refinements, 0..10, of the cells within the "
-                        "margin below of the initial particles (a static "
-                        "fine region, e.g. around a fixed particle).");
+                        "margin below of the particles: of the initial "
+                        "particles (a static fine region, e.g. around a "
+                        "fixed particle) or of every particle as it moves "
+                        "(Particle refinement region).");
       prm.declare_entry("Particle refinement margin",
                         "1e-6",
                         Double(0),
                         "Distance [m] from the initial particles' surfaces "
                         "within which the particle refinements apply.");
+      prm.declare_entry("Particle refinement region",
+                        "initial positions",
+                        Selection("initial positions|moving band"),
+                        "initial positions: the particle refinements are "
+                        "made once, around the initial particles. moving "
+                        "band: they follow every particle (fed ones too): "
+                        "cells within the margin are refined, cells left "
+                        "behind are coarsened back to the static mesh, and "
+                        "the solution is transferred (unsteady runs).");
+      prm.declare_entry("Band update fraction",
+                        "0.5",
+                        Double(0.01, 1),
+                        "Moving band: the mesh is adapted when a particle "
+                        "has moved this fraction of the margin since the "
+                        "last adaptation (or particles entered or left), "
+                        "in [0.01, 1]. The band then always reaches at "
+                        "least (1 - fraction) x margin beyond a particle.");
       prm.enter_subsection("Adaptive refinement");
       {
         prm.declare_entry("Cycles",
@@ -525,6 +544,8 @@ namespace permeate
       obstacle_refinements       = prm.get_integer("Obstacle refinements");
       particle_refinements       = prm.get_integer("Particle refinements");
       particle_refinement_margin = prm.get_double("Particle refinement margin");
+      particle_band = prm.get("Particle refinement region") == "moving band";
+      particle_band_update = prm.get_double("Band update fraction");
       prm.enter_subsection("Adaptive refinement");
       adaptive_cycles           = prm.get_integer("Cycles");
       adaptive_refine_fraction  = prm.get_double("Refine fraction");
@@ -627,8 +648,12 @@ namespace permeate
       const double x1 = membrane_position + membrane_thickness / 2;
       for (const auto &p : particles.initial)
       {
-        bool inside = p[0] - r > 0 && p[0] + r < length && p[1] - r >= 0
-                      && p[1] + r <= height;
+        // Periodic sides: a particle may straddle them (its image is
+        // forced across), its centre must lie in [0, H].
+        const bool periodic = lateral_boundary == LateralBoundary::periodic;
+        bool       inside   = p[0] - r > 0 && p[0] + r < length
+                      && (periodic ? p[1] >= 0 && p[1] <= height
+                                   : p[1] - r >= 0 && p[1] + r <= height);
         if (has_membrane() && p[0] + r > x0 && p[0] - r < x1
             && (p[1] - r < pore_centre - pore_width / 2
                 || p[1] + r > pore_centre + pore_width / 2))
@@ -742,6 +767,16 @@ namespace permeate
         fail("Time stepping/End time",
              "more than 1e8 time steps; raise the time step");
     }
+
+    if (particle_band && particle_refinements == 0)
+      fail("Mesh/Particle refinement region",
+           "a moving band needs Mesh/Particle refinements >= 1");
+    if (particle_band && run_mode != RunMode::unsteady)
+      fail("Mesh/Particle refinement region",
+           "the moving band is for unsteady runs; use initial positions");
+    if (particle_band && !(particle_refinement_margin > 0))
+      fail("Mesh/Particle refinement margin",
+           "must be > 0 m for a moving band");
 
     if (convergence_last < convergence_first)
       fail("Convergence study/Last level", "must be >= First level");

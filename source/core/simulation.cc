@@ -1,6 +1,7 @@
 // The run modes; see include/permeate/core/simulation.h.
 #include <permeate/core/simulation.h>
 #include <permeate/coupling/particle_coupling.h>
+#include <permeate/coupling/refinement_band.h>
 #include <permeate/fluid/navier_stokes.h>
 #include <permeate/io/output.h>
 #include <permeate/postprocess/flow_diagnostics.h>
@@ -95,10 +96,20 @@ namespace permeate
         solver.setup(prm.global_refinements);
         // Particle code exists only when the scene has particles.
         if (prm.particles.active())
+        {
           coupling = std::make_unique<ParticleCoupling<dim>>(prm,
                                                              domain,
                                                              solver,
                                                              timer);
+          if (prm.particle_band)
+          {
+            band = std::make_unique<ParticleRefinementBand<dim>>(prm,
+                                                                 domain,
+                                                                 solver);
+            band->update(coupling->particles(), true);
+            coupling->set_indicator_width_from_mesh();
+          }
+        }
       }
 
       /// Steady solve, with adaptive refinement cycles if asked for.
@@ -142,18 +153,21 @@ namespace permeate
           solver.advance();
           if (coupling)
             coupling->step(dt_si);
+          if (band)
+            band->update(coupling->particles());
           on_step(step, n_steps);
           progress.update(step, n_steps, solver.get_time() * sc.time());
         }
       }
 
-      const Parameters                      &prm;
-      MPI_Comm                               comm;
-      ConditionalOStream                    &pcout;
-      Domain<dim>                            domain;
-      NavierStokesSolver<dim>                solver;
-      FlowDiagnostics<dim>                   diagnostics;
-      std::unique_ptr<ParticleCoupling<dim>> coupling;
+      const Parameters                            &prm;
+      MPI_Comm                                     comm;
+      ConditionalOStream                          &pcout;
+      Domain<dim>                                  domain;
+      NavierStokesSolver<dim>                      solver;
+      FlowDiagnostics<dim>                         diagnostics;
+      std::unique_ptr<ParticleCoupling<dim>>       coupling;
+      std::unique_ptr<ParticleRefinementBand<dim>> band; // moving band only
     };
 
     template <int dim>
@@ -170,7 +184,9 @@ namespace permeate
       s << "  particles: " << ps.particles().size()
         << " at the end; immersed-boundary coupling ("
         << (run.prm.particles.indicator == IndicatorType::sampled ? "sampled"
-                                                                  : "smoothed")
+            : run.prm.particles.indicator == IndicatorType::cut_cell
+              ? "cut cell"
+              : "smoothed")
         << " indicator, eps/dt = " << run.prm.particles.penalty_time_ratio
         << ")\n  DEM force models:";
       for (const auto &n : ps.active_model_names())
@@ -179,6 +195,10 @@ namespace permeate
         s << " none";
       const auto &sub = ps.substep_info();
       s << "\n  DEM sub-steps: " << sub.justification << "\n";
+      if (run.band)
+        s << "  mesh: moving refinement band (" << run.prm.particle_refinements
+          << " levels, margin " << run.prm.particle_refinement_margin
+          << " m), adapted " << run.band->n_adaptations() << " times\n";
       const auto feed = ps.feed_statistics();
       if (run.prm.particles.dem.feed.enabled)
         s << "  feed: " << feed.n_fed << " fed, " << feed.n_removed_outlet

@@ -233,6 +233,17 @@ namespace permeate
       throw InputError(std::string("invalid particle input: ") + e.what());
     }
 
+    set_indicator_width_from_mesh();
+
+    budget.emplace_back("hydrodynamic", 0.);
+    for (const auto &name : system->active_model_names())
+      budget.emplace_back(name, 0.);
+  }
+
+  template <int dim>
+  void
+  ParticleCoupling<dim>::set_indicator_width_from_mesh()
+  {
     // The smallest cell size sets the width of the smoothed indicator.
     double h_min = std::numeric_limits<double>::max();
     for (const auto &cell : flow.get_triangulation().active_cell_iterators())
@@ -240,13 +251,9 @@ namespace permeate
         h_min = std::min(h_min, cell->minimum_vertex_distance());
     h_min
       = Utilities::MPI::min(h_min, flow.get_dof_handler().get_communicator());
-    half_width = pp.indicator == IndicatorType::smoothed
-                   ? 0.5 * pp.smoothing_width * h_min
+    half_width = prm.particles.indicator == IndicatorType::smoothed
+                   ? 0.5 * prm.particles.smoothing_width * h_min
                    : 0.;
-
-    budget.emplace_back("hydrodynamic", 0.);
-    for (const auto &name : system->active_model_names())
-      budget.emplace_back(name, 0.);
   }
 
   template <int dim>
@@ -268,6 +275,7 @@ namespace permeate
   {
     const Scaling &sc = domain.scaling();
     disks.clear();
+    unsigned int owner = 0;
     for (const auto &p : system->particles())
     {
       Disk d;
@@ -287,7 +295,23 @@ namespace permeate
           d.force_density[i] = -m->second.first(i) / F / v->second.first;
         d.torque_density = -m->second.second(0) / T / v->second.second;
       }
+      d.owner = owner++;
       disks.push_back(d);
+      if (prm.lateral_boundary == LateralBoundary::periodic)
+      {
+        // Images across the periodic sides y = 0 and y = height.
+        const double reach = d.radius + half_width;
+        if (d.centre[1] < reach)
+        {
+          disks.push_back(d);
+          disks.back().centre[1] += domain.height;
+        }
+        if (d.centre[1] > domain.height - reach)
+        {
+          disks.push_back(d);
+          disks.back().centre[1] -= domain.height;
+        }
+      }
     }
   }
 
@@ -363,12 +387,13 @@ namespace permeate
   ParticleCoupling<dim>::compute_hydrodynamic_forces(const double dt)
   {
     TimerOutput::Scope t(timer, "particle forces");
-    const unsigned int n  = disks.size();
-    const auto        &dh = flow.get_dof_handler();
+    const unsigned int n           = disks.size();
+    const unsigned int n_particles = system->particles().size();
+    const auto        &dh          = flow.get_dof_handler();
     // Per particle: int chi, int chi u^ (dim), int chi |r|^2,
     // int chi r x u^ (non-dimensional).
     const unsigned int               nv = dim + 3;
-    std::vector<double>              sums(nv * n, 0.);
+    std::vector<double>              sums(nv * n_particles, 0.);
     const QGauss<dim>                quadrature(dh.get_fe().degree + 2);
     FEValues<dim>                    fv(flow.get_mapping(),
                      dh.get_fe(),
@@ -397,7 +422,7 @@ namespace permeate
             std::vector<Tensor<1, dim>> uc(fc.n_quadrature_points);
             fc[velocities].get_function_values(flow.get_solution(), uc);
             const auto &d = disks[bodies[m]];
-            double     *s = &sums[nv * bodies[m]];
+            double     *s = &sums[nv * d.owner];
             for (unsigned int q = 0; q < fc.n_quadrature_points; ++q)
             {
               const double         w = fc.JxW(q);
@@ -425,7 +450,7 @@ namespace permeate
             fv[velocities].get_function_values(flow.get_solution(), u_new);
             reinit = true;
           }
-          double *s = &sums[nv * k];
+          double *s = &sums[nv * d.owner];
           for (unsigned int q = 0; q < nq; ++q)
           {
             const Point<dim> &x   = fv.quadrature_point(q);
@@ -449,7 +474,7 @@ namespace permeate
     const double   L     = sc.length;
     const double   dt_si = dt * sc.time();
     const auto    &ps    = system->particles();
-    for (unsigned int k = 0; k < n; ++k)
+    for (unsigned int k = 0; k < n_particles; ++k)
     {
       const double *s               = &sums[nv * k];
       const auto   &p               = ps[k];

@@ -366,8 +366,8 @@ namespace permeate
 
   template <int dim>
   void
-  NavierStokesSolver<dim>::make_constraints(AffineConstraints<double> &c,
-                                            const bool homogeneous) const
+  NavierStokesSolver<dim>::make_mesh_constraints(
+    AffineConstraints<double> &c) const
   {
     c.clear();
     c.reinit(locally_relevant_dofs);
@@ -378,6 +378,14 @@ namespace permeate
                                              BoundaryIds::lateral_top,
                                              1,
                                              c);
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::make_constraints(AffineConstraints<double> &c,
+                                            const bool homogeneous) const
+  {
+    make_mesh_constraints(c);
 
     const FEValuesExtractors::Vector velocities(0);
     const ComponentMask velocity_mask = fe->component_mask(velocities);
@@ -1014,6 +1022,48 @@ namespace permeate
     transfer.interpolate(owned);
     nonzero_constraints.distribute(owned);
     solution = owned;
+  }
+
+  template <int dim>
+  bool
+  NavierStokesSolver<dim>::remesh(
+    const std::function<void(parallel::distributed::Triangulation<dim> &)>
+      &mark)
+  {
+    TimerOutput::Scope t(timer, "remeshing");
+    mark(triangulation);
+    triangulation.prepare_coarsening_and_refinement();
+    unsigned int flagged = 0;
+    for (const auto &cell : triangulation.active_cell_iterators())
+      if (cell->is_locally_owned()
+          && (cell->refine_flag_set() || cell->coarsen_flag_set()))
+        ++flagged;
+    if (Utilities::MPI::sum(flagged, comm) == 0)
+      return false;
+
+    parallel::distributed::SolutionTransfer<dim, BlockVector> transfer(
+      dof_handler);
+    const std::vector<const BlockVector *> in
+      = {&solution, &old_solution, &older_solution};
+    transfer.prepare_for_coarsening_and_refinement(in);
+    triangulation.execute_coarsening_and_refinement();
+    setup_dofs();
+    std::vector<BlockVector>   out(3, BlockVector(owned_partitioning, comm));
+    std::vector<BlockVector *> out_pointers = {&out[0], &out[1], &out[2]};
+    transfer.interpolate(out_pointers);
+    // The current solution takes this time's boundary values; the old ones
+    // only consistent hanging-node (and periodic) values, so that their
+    // boundary values stay those of their own times.
+    AffineConstraints<double> hanging;
+    make_mesh_constraints(hanging);
+    hanging.close();
+    nonzero_constraints.distribute(out[0]);
+    hanging.distribute(out[1]);
+    hanging.distribute(out[2]);
+    solution       = out[0];
+    old_solution   = out[1];
+    older_solution = out[2];
+    return true;
   }
 
   template <int dim>

@@ -1,4 +1,5 @@
 // Meshes of the permeate domains; see include/permeate/geometry/domain.h.
+#include <permeate/geometry/cell_box.h>
 #include <permeate/geometry/domain.h>
 
 #include <deal.II/base/table.h>
@@ -33,20 +34,7 @@ namespace permeate
     double
     distance_to_cell(const Point<dim> &p, const Cell &cell)
     {
-      Point<dim> lo = cell->vertex(0), hi = cell->vertex(0);
-      for (const unsigned int v : cell->vertex_indices())
-        for (unsigned int d = 0; d < dim; ++d)
-        {
-          lo[d] = std::min(lo[d], cell->vertex(v)[d]);
-          hi[d] = std::max(hi[d], cell->vertex(v)[d]);
-        }
-      double s = 0;
-      for (unsigned int d = 0; d < dim; ++d)
-      {
-        const double e = std::max({lo[d] - p[d], 0., p[d] - hi[d]});
-        s += e * e;
-      }
-      return std::sqrt(s);
+      return distance_to_box(p, cell_bounding_box<dim>(cell));
     }
 
     /// Refine once every locally owned cell for which @p predicate holds.
@@ -285,11 +273,14 @@ namespace permeate
       }
     }
 
-    // A static fine region around the initial particles.
+    // A static fine region around the initial particles (a moving band is
+    // made and kept by coupling/refinement_band.h instead).
     const double r_p
       = prm.particles.dem.material.particle_diameter / 2 / scales.length;
     const double m_p = prm.particle_refinement_margin / scales.length;
-    for (unsigned int i = 0; i < prm.particle_refinements; ++i)
+    for (unsigned int i = 0;
+         i < (prm.particle_band ? 0 : prm.particle_refinements);
+         ++i)
       refine_where(tria,
                    [&](const auto &cell)
                    {

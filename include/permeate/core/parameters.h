@@ -107,6 +107,10 @@ namespace permeate
     unsigned int obstacle_refinements;
     unsigned int particle_refinements;
     double       particle_refinement_margin;
+    /// false: the particle refinements are a static region around the
+    /// initial particles; true: a band that follows every particle.
+    bool         particle_band        = false;
+    double       particle_band_update = 0.5; ///< fraction of the margin
     unsigned int adaptive_cycles;
     double       adaptive_refine_fraction;
     double       adaptive_coarsen_fraction;

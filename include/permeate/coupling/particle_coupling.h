@@ -54,6 +54,13 @@ namespace permeate
                      NavierStokesSolver<dim> &flow,
                      dealii::TimerOutput     &timer);
 
+    /// Tie the smoothed indicator's width to the smallest cell of the
+    /// current mesh (done at construction; again once the initial moving
+    /// band exists). Later mesh changes keep the width: the indicator
+    /// must not jump during a run.
+    void
+    set_indicator_width_from_mesh();
+
     /// Impose the initial particle motion on the (initial) flow.
     void
     initialize();
@@ -121,8 +128,14 @@ namespace permeate
     std::unique_ptr<dem::ParticleSystem<dim>> system;
 
     double half_width = 0; ///< half the smoothing width (non-dimensional)
+    /// A particle as the flow sees it. With periodic lateral sides a
+    /// particle near one of them also has an image disk across it, so that
+    /// the forcing, the force memory and the force integrals see the part
+    /// of the particle beyond the period; the image's integrals count
+    /// toward its owner.
     struct Disk
     {
+      unsigned int           owner; ///< index of the particle
       dealii::Point<dim>     centre;
       double                 radius;
       dealii::Tensor<1, dim> velocity;

@@ -50,6 +50,7 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <functional>
 #include <memory>
 
 namespace permeate
@@ -205,6 +206,15 @@ namespace permeate
     void
     refine_adaptively();
 
+    /// Re-meshing during time stepping: @p mark sets refine and coarsen
+    /// flags on locally owned active cells; if any remain after p4est's
+    /// 2:1 balance, the mesh is adapted and the current and the two old
+    /// solutions (BDF) are transferred to it, and the operators are rebuilt
+    /// at their next use. Returns whether the mesh changed. Collective.
+    bool
+    remesh(const std::function<
+           void(dealii::parallel::distributed::Triangulation<dim> &)> &mark);
+
     /// The force exerted by the fluid on the boundary with id @p id
     /// (non-dimensional), from the residual of the discrete momentum
     /// equation tested with a field that is e_i on that boundary and zero
@@ -275,6 +285,9 @@ namespace permeate
   private:
     void
     setup_dofs();
+    /// Hanging-node and periodicity constraints (not closed).
+    void
+    make_mesh_constraints(dealii::AffineConstraints<double> &c) const;
     void
     make_constraints(dealii::AffineConstraints<double> &c,
                      bool                               homogeneous) const;

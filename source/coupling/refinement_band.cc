@@ -1,0 +1,196 @@
+// The moving refinement band; see include/permeate/coupling/refinement_band.h.
+#include <permeate/coupling/refinement_band.h>
+#include <permeate/geometry/cell_box.h>
+
+#include <deal.II/base/mpi.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace permeate
+{
+  using namespace dealii;
+
+  template <int dim>
+  ParticleRefinementBand<dim>::ParticleRefinementBand(
+    const Parameters        &prm,
+    const Domain<dim>       &domain,
+    NavierStokesSolver<dim> &flow)
+      : prm(prm)
+      , domain(domain)
+      , flow(flow)
+  {
+    // Every rank needs the whole static mesh: cells change owners when the
+    // mesh is repartitioned. Gather (lo, hi, level) of the owned cells.
+    std::vector<double> local;
+    for (const auto &cell : flow.get_triangulation().active_cell_iterators())
+      if (cell->is_locally_owned())
+      {
+        const auto box = cell_bounding_box<dim>(cell);
+        for (unsigned int d = 0; d < dim; ++d)
+          local.push_back(box.lower_bound(d));
+        for (unsigned int d = 0; d < dim; ++d)
+          local.push_back(box.upper_bound(d));
+        local.push_back(cell->level());
+      }
+    const auto all
+      = Utilities::MPI::all_gather(flow.get_dof_handler().get_communicator(),
+                                   local);
+    Point<dim> upper;
+    for (unsigned int d = 0; d < dim; ++d)
+    {
+      lower[d] = std::numeric_limits<double>::max();
+      upper[d] = -std::numeric_limits<double>::max();
+    }
+    for (const auto &v : all)
+      for (std::size_t i = 0; i + 2 * dim < v.size(); i += 2 * dim + 1)
+      {
+        Point<dim> lo, hi;
+        for (unsigned int d = 0; d < dim; ++d)
+        {
+          lo[d]    = v[i + d];
+          hi[d]    = v[i + dim + d];
+          lower[d] = std::min(lower[d], lo[d]);
+          upper[d] = std::max(upper[d], hi[d]);
+        }
+        static_cells.push_back(
+          {BoundingBox<dim>(std::make_pair(lo, hi)),
+           static_cast<unsigned int>(std::lround(v[i + 2 * dim]))});
+      }
+
+    // Bins about as many as cells.
+    double volume = 1;
+    for (unsigned int d = 0; d < dim; ++d)
+      volume *= upper[d] - lower[d];
+    bin_size            = std::pow(volume / static_cells.size(), 1. / dim);
+    std::size_t n_total = 1;
+    for (unsigned int d = 0; d < dim; ++d)
+    {
+      n_bins[d] = std::max(1u,
+                           static_cast<unsigned int>(
+                             std::ceil((upper[d] - lower[d]) / bin_size)));
+      n_total *= n_bins[d];
+    }
+    bins.resize(n_total);
+    static_assert(dim == 2, "the bins are written for 2D");
+    const auto bin_of = [&](const double x, const unsigned int d)
+    {
+      return std::min<int>(
+        n_bins[d] - 1,
+        std::max(0, static_cast<int>(std::floor((x - lower[d]) / bin_size))));
+    };
+    for (unsigned int c = 0; c < static_cells.size(); ++c)
+    {
+      const auto &b = static_cells[c].box;
+      for (int i = bin_of(b.lower_bound(0), 0);
+           i <= bin_of(b.upper_bound(0), 0);
+           ++i)
+        for (int j = bin_of(b.lower_bound(1), 1);
+             j <= bin_of(b.upper_bound(1), 1);
+             ++j)
+          bins[i * n_bins[1] + j].push_back(c);
+    }
+  }
+
+  template <int dim>
+  unsigned int
+  ParticleRefinementBand<dim>::static_level(const Point<dim> &x) const
+  {
+    int ij[dim];
+    for (unsigned int d = 0; d < dim; ++d)
+      ij[d] = std::min<int>(n_bins[d] - 1,
+                            std::max(0,
+                                     static_cast<int>(std::floor(
+                                       (x[d] - lower[d]) / bin_size))));
+    unsigned int level = 0;
+    for (const unsigned int c : bins[ij[0] * n_bins[1] + ij[1]])
+      if (static_cells[c].box.point_inside(x, 1e-12))
+        level = std::max(level, static_cells[c].level);
+    return level;
+  }
+
+  template <int dim>
+  bool
+  ParticleRefinementBand<dim>::update(const dem::ParticleSystem<dim> &particles,
+                                      const bool                      force)
+  {
+    const Scaling &sc     = domain.scaling();
+    const double   margin = prm.particle_refinement_margin / sc.length;
+
+    // Is an adaptation due?
+    std::map<dem::ParticleId, Point<dim>> now;
+    for (const auto &p : particles.particles())
+    {
+      Point<dim> x;
+      for (unsigned int d = 0; d < dim; ++d)
+        x[d] = p.position(d) / sc.length;
+      now[p.id] = x;
+    }
+    bool due = force || now.size() != last_positions.size();
+    for (const auto &[id, x] : now)
+    {
+      if (due)
+        break;
+      const auto old = last_positions.find(id);
+      due            = old == last_positions.end()
+            || x.distance(old->second) > prm.particle_band_update * margin;
+    }
+    if (!due)
+      return false;
+    last_positions = now;
+
+    std::vector<std::pair<Point<dim>, double>> disks;
+    for (const auto &p : particles.particles())
+    {
+      const double r = p.radius / sc.length + margin;
+      disks.emplace_back(now[p.id], r);
+      // Periodic sides: the band continues across them.
+      if (prm.lateral_boundary == LateralBoundary::periodic)
+        for (const double shift : {-domain.height, domain.height})
+        {
+          Point<dim> image = now[p.id];
+          image[1] += shift;
+          disks.emplace_back(image, r);
+        }
+    }
+    const unsigned int n_p = prm.particle_refinements;
+
+    // One level per pass: a new particle needs n_p passes, a moving one
+    // usually one.
+    bool changed = false;
+    for (unsigned int pass = 0; pass < 2 * n_p + 2; ++pass)
+    {
+      const bool pass_changed = flow.remesh(
+        [&](parallel::distributed::Triangulation<dim> &tria)
+        {
+          for (const auto &cell : tria.active_cell_iterators())
+            if (cell->is_locally_owned())
+            {
+              const auto box  = cell_bounding_box<dim>(cell);
+              bool       near = false;
+              for (const auto &[c, r] : disks)
+                if (distance_to_box(c, box) < r)
+                {
+                  near = true;
+                  break;
+                }
+              const unsigned int target
+                = static_level(cell->center()) + (near ? n_p : 0);
+              const unsigned int level = cell->level();
+              if (level < target)
+                cell->set_refine_flag();
+              else if (level > target)
+                cell->set_coarsen_flag();
+            }
+        });
+      if (!pass_changed)
+        break;
+      changed = true;
+    }
+    if (changed)
+      ++adaptations;
+    return changed;
+  }
+
+  template class ParticleRefinementBand<2>;
+} // namespace permeate

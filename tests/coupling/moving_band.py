@@ -1,0 +1,52 @@
+"""The moving refinement band (Mesh/Particle refinement region = moving
+band): a particle approaching the pore (parameters/single-particle.prm on
+the coarse mesh, 60 steps, 1.1 um of travel) with one band level.
+
+Checked: the mesh is adapted as the particle moves; the trajectory, force
+and TMP agree with a static fine region that covers the whole path at the
+same level (the particle sees the same resolution) to the tolerances
+below; re-meshing does not kick the TMP (its largest step-to-step change
+stays within 1.5 times that of the static run); 1 and 2 MPI ranks give the
+same result, with the particle crossing partition boundaries that move
+with every adaptation."""
+import sys
+sys.path.insert(0, sys.argv[1])
+from permeate_test import *
+
+base = sys.argv[2] + "/parameters/single-particle.prm"
+common = {"Mesh/Global refinements": 0, "Time stepping/End time": 1.128e-6,
+          "Output/Field format": "none", "Output/Time series interval": 1,
+          "Particles/Initial particles": "3.5e-6, 3.2e-6, 1.0, 0",
+          "Mesh/Particle refinements": 1}
+band = {**common, "Mesh/Particle refinement region": "moving band",
+        "Mesh/Particle refinement margin": 0.3e-6}
+static = {**common, "Mesh/Particle refinement margin": 1.6e-6}
+
+res = {}
+for name, over, ranks in [("band_1", band, 1), ("band_2", band, 2), ("static", static, 1)]:
+    run(scene(base, over, name), ranks=ranks)
+    res[name] = (read_csv(name + "/particles.csv"), read_csv(name + "/time_series.csv"),
+                 open(name + "/run_summary.txt").read())
+
+summary = res["band_1"][2]
+adapted = int(summary.split("adapted ")[1].split(" times")[0])
+check_true("the band was adapted at least 4 times", adapted >= 4, f"({adapted})")
+cells = lambda s: int(s.split("mesh and solver:")[1].split(" cells")[0].split(",")[-1])
+check_true("the band mesh is smaller than the static path region",
+           cells(res["band_1"][2]) < cells(res["static"][2]),
+           f"({cells(res['band_1'][2])} vs {cells(res['static'][2])} cells)")
+
+pb, ps = res["band_1"][0][-1], res["static"][0][-1]
+check("particle x, band vs static", pb["x"], ps["x"], rel=1e-3)
+check("hydrodynamic force x, band vs static", pb["fh_x"], ps["fh_x"], rel=0.02)
+tb, tst = res["band_1"][1], res["static"][1]
+check("tmp_plane at the end, band vs static", tb[-1]["tmp_plane"], tst[-1]["tmp_plane"], rel=1e-3)
+jump = lambda ts: max(abs(a["tmp_plane"] - b["tmp_plane"]) for a, b in zip(ts[1:], ts[:-1]))
+check_true("no TMP kick at re-meshing", jump(tb) <= 1.5 * jump(tst),
+           f"(largest step change {jump(tb):.4g} Pa vs {jump(tst):.4g} Pa static)")
+
+p1, p2 = res["band_1"][0][-1], res["band_2"][0][-1]
+for k in ["x", "y", "vx", "vy", "fh_x", "fh_y"]:
+    check(f"particle {k}, 2 ranks vs 1", p2[k], p1[k], rel=1e-6)
+check("tmp_plane, 2 ranks vs 1", res["band_2"][1][-1]["tmp_plane"], tb[-1]["tmp_plane"], rel=1e-7)
+finish()
