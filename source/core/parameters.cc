@@ -293,6 +293,14 @@ namespace permeate
                         "Mean inflow velocity U [m/s], > 0. Paper: Re = U "
                         "d / nu = 1 with d = 1 um: 1 m/s. DFG 2D-1: 0.2 "
                         "(U_max = 0.3).");
+      prm.declare_entry("Reference velocity",
+                        "0",
+                        Double(0),
+                        "Velocity scale U [m/s] of the non-dimensional "
+                        "problem (Re = U L / nu), >= 0. 0: the mean inflow "
+                        "velocity. Needed (> 0) when the mean velocity is 0: "
+                        "a closed inlet, e.g. a particle released in fluid "
+                        "at rest.");
       prm.declare_entry("Time dependence",
                         "constant",
                         Selection("constant|sine"),
@@ -432,6 +440,16 @@ namespace permeate
                         Selection("vtu|hdf5|none"),
                         "vtu: PVTU + PVD (ParaView); hdf5: HDF5 + XDMF; "
                         "none.");
+      prm.declare_entry(
+        "Energy diagnostics",
+        "false",
+        Bool(),
+        "Add to time_series.csv: kinetic_energy = rho/2 "
+        "int |u|^2 [J/m], dissipation = 2 rho nu int "
+        "eps(u) : eps(u) [W/m], divergence_l2 = ||div u|| [m/s] and "
+        "weak_divergence_max = max_i |(psi_i, div u)| / "
+        "(psi_i, 1) over the pressure basis [1/s] (the "
+        "discrete mass residual).");
       prm.declare_entry("Corner probe distance",
                         "7.5e-8",
                         Double(0),
@@ -559,6 +577,7 @@ namespace permeate
     inflow_profile = prm.get("Profile") == "uniform" ? InflowProfile::uniform
                                                      : InflowProfile::parabolic;
     mean_inflow_velocity   = prm.get_double("Mean velocity");
+    reference_velocity     = prm.get_double("Reference velocity");
     inflow_time_dependence = prm.get("Time dependence");
     inflow_period          = prm.get_double("Period");
     prm.leave_subsection();
@@ -596,6 +615,7 @@ namespace permeate
 
     prm.enter_subsection("Output");
     time_series_interval  = prm.get_integer("Time series interval");
+    energy_diagnostics    = prm.get_bool("Energy diagnostics");
     field_interval        = prm.get_integer("Field interval");
     field_format          = prm.get("Field format");
     corner_probe_distance = prm.get_double("Corner probe distance");
@@ -679,8 +699,12 @@ namespace permeate
       fail("Physical properties/Fluid density", "must be > 0 kg/m^3");
     if (!(kinematic_viscosity > 0))
       fail("Physical properties/Kinematic viscosity", "must be > 0 m^2/s");
-    if (!(mean_inflow_velocity > 0))
-      fail("Inflow/Mean velocity", "must be > 0 m/s");
+    if (!(mean_inflow_velocity >= 0))
+      fail("Inflow/Mean velocity", "must be >= 0 m/s");
+    if (!(mean_inflow_velocity > 0) && !(reference_velocity > 0))
+      fail("Inflow/Reference velocity",
+           "must be > 0 m/s when Inflow/Mean velocity is 0 (it sets the "
+           "velocity scale)");
 
     if (geometry_type != GeometryType::cylinder_in_channel)
     {

@@ -432,6 +432,11 @@ namespace permeate
       columns.push_back(n);
     if (run.coupling)
       columns.push_back("n_particles");
+    if (run.coupling && prm.energy_diagnostics)
+      for (const char *c : {"particle_kinetic_energy",
+                            "internal_kinetic_energy",
+                            "internal_dissipation"})
+        columns.push_back(c);
     std::ofstream particles_csv;
     if (run.coupling && root)
       particles_csv.open(prm.output_directory + "/particles.csv");
@@ -447,6 +452,9 @@ namespace permeate
       if (run.coupling)
       {
         row.push_back(run.coupling->particles().particles().size());
+        if (prm.energy_diagnostics)
+          for (const double e : run.coupling->energy_terms())
+            row.push_back(e);
         if (root)
           run.coupling->write_particles(particles_csv, time_si, time_si == 0);
       }

@@ -598,6 +598,78 @@ namespace permeate
   }
 
   template <int dim>
+  std::array<double, 3>
+  ParticleCoupling<dim>::energy_terms() const
+  {
+    const auto                      &dh = flow.get_dof_handler();
+    const QGauss<dim>                quadrature(dh.get_fe().degree + 2);
+    FEValues<dim>                    fv(flow.get_mapping(),
+                     dh.get_fe(),
+                     quadrature,
+                     update_values | update_gradients | update_quadrature_points
+                       | update_JxW_values);
+    const FEValuesExtractors::Vector velocities(0);
+    double                           sums[2] = {0, 0};
+    // chi-weighted 1/2 |u|^2 and nu grad u : grad u over one rule.
+    const auto add = [&](FEValues<dim> &f, const auto &chi_of)
+    {
+      std::vector<Tensor<1, dim>> u(f.n_quadrature_points);
+      std::vector<Tensor<2, dim>> g(f.n_quadrature_points);
+      f[velocities].get_function_values(flow.get_solution(), u);
+      f[velocities].get_function_gradients(flow.get_solution(), g);
+      for (unsigned int q = 0; q < f.n_quadrature_points; ++q)
+      {
+        const double w = chi_of(f.quadrature_point(q)) * f.JxW(q);
+        sums[0] += 0.5 * u[q].norm_square() * w;
+        const SymmetricTensor<2, dim> e = symmetrize(g[q]);
+        sums[1] += 2 * flow.viscosity() * (e * e) * w;
+      }
+    };
+    for (const auto &cell : dh.active_cell_iterators())
+      if (cell->is_locally_owned())
+      {
+        const auto box = cell_bounding_box<dim>(cell);
+        if (!touches(box))
+          continue;
+        std::vector<Quadrature<dim>> rules;
+        std::vector<unsigned int>    bodies;
+        if (cut_quadrature(box, rules, bodies))
+        {
+          for (const auto &rule : rules)
+          {
+            FEValues<dim> fc(flow.get_mapping(),
+                             dh.get_fe(),
+                             rule,
+                             update_values | update_gradients
+                               | update_quadrature_points | update_JxW_values);
+            fc.reinit(cell);
+            add(fc, [](const Point<dim> &) { return 1.; });
+          }
+          continue;
+        }
+        fv.reinit(cell);
+        add(fv,
+            [&](const Point<dim> &x)
+            {
+              double chi = 0;
+              for (const auto &d : disks)
+                chi = std::max(chi, indicator(x.distance(d.centre) - d.radius));
+              return chi;
+            });
+      }
+    Utilities::MPI::sum(sums, dh.get_communicator(), sums);
+    const Scaling &sc = domain.scaling();
+    const double   U = sc.velocity, L = sc.length, rho = sc.density;
+    double         particle_energy = 0;
+    for (const auto &p : system->particles())
+      particle_energy += 0.5 * p.mass * p.velocity.squaredNorm()
+                         + 0.5 * p.inertia * p.angular_velocity.squaredNorm();
+    return {{particle_energy,
+             sums[0] * rho * U * U * L * L,
+             sums[1] * rho * U * U * U * L}};
+  }
+
+  template <int dim>
   void
   ParticleCoupling<dim>::write_particles(std::ostream &out,
                                          const double  time_si,

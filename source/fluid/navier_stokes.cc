@@ -35,7 +35,8 @@ namespace permeate
   {
     /// Velocity data on the Dirichlet boundaries, as a (dim+1)-component
     /// function: the inflow profile (uniform, or parabolic 6 y (H - y) / H^2,
-    /// both of mean 1 in units of the mean inflow velocity) times the time
+    /// both of mean U_in / U, the mean inflow velocity in units of the
+    /// velocity scale; 1 unless a reference velocity is set) times the time
     /// factor, or the manufactured solution.
     template <int dim>
     class BoundaryVelocity : public Function<dim>
@@ -62,10 +63,10 @@ namespace permeate
           return exact->velocity(p, t)[c];
         if (c != 0)
           return 0;
-        double factor = 1;
+        double factor = prm.mean_inflow_velocity / domain.scaling().velocity;
         if (prm.inflow_time_dependence == "sine")
-          factor = std::sin(2 * numbers::PI * t * domain.scaling().time()
-                            / prm.inflow_period);
+          factor *= std::sin(2 * numbers::PI * t * domain.scaling().time()
+                             / prm.inflow_period);
         if (prm.inflow_profile == InflowProfile::uniform)
           return factor;
         const double H = domain.height, y = p[1];
@@ -1328,25 +1329,71 @@ namespace permeate
   }
 
   template <int dim>
-  double
-  NavierStokesSolver<dim>::max_divergence() const
+  EnergyAndDivergence
+  NavierStokesSolver<dim>::energy_and_divergence() const
   {
-    FEValues<dim>       fv(*mapping,
+    // Kinetic energy, dissipation and ||div u|| by quadrature; the weak
+    // divergence r_i = (psi_i, div u) and the lumped mass m_i = (psi_i, 1)
+    // of the pressure basis functions, assembled with the hanging-node
+    // constraints so that r_i is the residual of the discrete mass
+    // equation the solver satisfies.
+    const QGauss<dim>                    quadrature(fe->degree + 1);
+    FEValues<dim>                        fv(*mapping,
                      *fe,
-                     QGauss<dim>(fe->degree + 1),
-                     update_gradients);
-    std::vector<double> div(fv.n_quadrature_points);
-    double              m = 0;
+                     quadrature,
+                     update_values | update_gradients | update_JxW_values);
+    const FEValuesExtractors::Vector     velocities(0);
+    const FEValuesExtractors::Scalar     pressure(dim);
+    const unsigned int                   nq = quadrature.size();
+    const unsigned int                   nd = fe->n_dofs_per_cell();
+    std::vector<Tensor<1, dim>>          u(nq);
+    std::vector<Tensor<2, dim>>          grad_u(nq);
+    std::vector<double>                  div_u(nq);
+    std::vector<types::global_dof_index> indices(nd);
+    Vector<double>                       local_r(nd), local_m(nd);
+    BlockVector r(owned_partitioning, comm), m(owned_partitioning, comm);
+    double      sums[3] = {0, 0, 0};
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
       {
         fv.reinit(cell);
-        fv[FEValuesExtractors::Vector(0)].get_function_divergences(solution,
-                                                                   div);
-        for (const double d : div)
-          m = std::max(m, std::abs(d));
+        fv[velocities].get_function_values(solution, u);
+        fv[velocities].get_function_gradients(solution, grad_u);
+        fv[velocities].get_function_divergences(solution, div_u);
+        local_r = 0;
+        local_m = 0;
+        for (unsigned int q = 0; q < nq; ++q)
+        {
+          const double w = fv.JxW(q);
+          sums[0] += 0.5 * u[q].norm_square() * w;
+          const SymmetricTensor<2, dim> e = symmetrize(grad_u[q]);
+          sums[1] += 2 * nu * (e * e) * w;
+          sums[2] += div_u[q] * div_u[q] * w;
+          for (unsigned int i = 0; i < nd; ++i)
+            if (fe->system_to_component_index(i).first == dim)
+            {
+              const double psi = fv[pressure].value(i, q);
+              local_r[i] += psi * div_u[q] * w;
+              local_m[i] += psi * w;
+            }
+        }
+        cell->get_dof_indices(indices);
+        zero_constraints.distribute_local_to_global(local_r, indices, r);
+        zero_constraints.distribute_local_to_global(local_m, indices, m);
       }
-    return Utilities::MPI::max(m, comm);
+    r.compress(VectorOperation::add);
+    m.compress(VectorOperation::add);
+    double weak = 0;
+    for (const auto i : r.block(1).locally_owned_elements())
+      if (m.block(1)[i] > 0)
+        weak = std::max(weak, std::abs(r.block(1)[i]) / m.block(1)[i]);
+    Utilities::MPI::sum(sums, comm, sums);
+    EnergyAndDivergence e;
+    e.kinetic_energy      = sums[0];
+    e.dissipation         = sums[1];
+    e.divergence_l2       = std::sqrt(sums[2]);
+    e.weak_divergence_max = Utilities::MPI::max(weak, comm);
+    return e;
   }
 
   template class NavierStokesSolver<2>;

@@ -55,7 +55,8 @@ namespace permeate
       : prm(prm)
   {
     double L_ref = prm.reference_length;
-    double U_ref = prm.mean_inflow_velocity;
+    double U_ref = prm.reference_velocity > 0 ? prm.reference_velocity
+                                              : prm.mean_inflow_velocity;
     if (prm.manufactured_solution != "none")
     {
       // Manufactured solutions are written in non-dimensional variables

@@ -46,6 +46,12 @@ namespace permeate
         n = {"dp_total", "flux"};
         break;
     }
+    if (prm.energy_diagnostics)
+      for (const char *e : {"kinetic_energy",
+                            "dissipation",
+                            "divergence_l2",
+                            "weak_divergence_max"})
+        n.emplace_back(e);
     if (prm.manufactured_solution != "none")
       for (const char *e :
            {"velocity_l2_error", "pressure_l2_error", "velocity_h1_error"})
@@ -231,6 +237,17 @@ namespace permeate
         v.emplace_back(
           "flux", boundary_mean_pressure_and_flux(BoundaryIds::outlet).second);
         break;
+    }
+    if (prm.energy_diagnostics)
+    {
+      // SI per unit depth: energy rho U^2 L^2 [J/m], power rho U^3 L
+      // [W/m], ||div u|| (U/L) L [m/s], mean divergence U/L [1/s].
+      const auto   e = solver.energy_and_divergence();
+      const double U = sc.velocity, L = sc.length, rho = sc.density;
+      v.emplace_back("kinetic_energy", e.kinetic_energy * rho * U * U * L * L);
+      v.emplace_back("dissipation", e.dissipation * rho * U * U * U * L);
+      v.emplace_back("divergence_l2", e.divergence_l2 * U);
+      v.emplace_back("weak_divergence_max", e.weak_divergence_max * U / L);
     }
     if (prm.manufactured_solution != "none")
     {

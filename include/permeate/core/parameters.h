@@ -119,6 +119,7 @@ namespace permeate
     // Inflow
     InflowProfile inflow_profile = InflowProfile::uniform;
     double        mean_inflow_velocity;
+    double        reference_velocity = 0; // 0: the mean inflow velocity
     std::string   inflow_time_dependence; // constant | sine
     double        inflow_period;
 
@@ -145,6 +146,7 @@ namespace permeate
 
     // Output
     unsigned int time_series_interval;
+    bool         energy_diagnostics = false;
     unsigned int field_interval;
     std::string  field_format; // vtu | hdf5 | none
     double       corner_probe_distance;

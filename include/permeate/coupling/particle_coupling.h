@@ -80,6 +80,15 @@ namespace permeate
     dealii::Vector<float>
     cell_fraction() const;
 
+    /// The particles' part of the energy budget (SI, per unit depth):
+    /// their kinetic energy sum M |V|^2/2 + I omega^2/2 [J/m], and the
+    /// kinetic energy rho/2 int chi |u|^2 [J/m] and the dissipation
+    /// 2 rho nu int chi eps(u) : eps(u) [W/m] of the fluid field inside them
+    /// (which the fictitious-domain field carries but the physical system
+    /// does not). Collective.
+    std::array<double, 3>
+    energy_terms() const;
+
     /// Header and rows of particles.csv (rank 0 writes).
     void
     write_particles(std::ostream &out, double time_si, bool header) const;

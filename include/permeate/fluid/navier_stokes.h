@@ -68,6 +68,19 @@ namespace permeate
     unsigned int preconditioner_builds = 0; // or factorisations
   };
 
+  /// Integrals of the velocity field (non-dimensional, per unit depth).
+  struct EnergyAndDivergence
+  {
+    double kinetic_energy = 0; ///< 1/2 int |u|^2
+    /// 2 nu int eps(u) : eps(u), the physical dissipation (zero for a
+    /// rigid motion, unlike nu int grad u : grad u).
+    double dissipation   = 0;
+    double divergence_l2 = 0; ///< ||div u||_L2 (Taylor-Hood: not zero)
+    /// max_i |(psi_i, div u)| / (psi_i, 1) over the pressure basis: the
+    /// residual of the discrete mass equation, zero to solver tolerance.
+    double weak_divergence_max = 0;
+  };
+
   /// A velocity forcing inside immersed bodies, for
   /// NavierStokesSolver::apply_forcing(): the velocity is driven toward
   /// target(x) with weight g(x) in [0, 1].
@@ -228,9 +241,9 @@ namespace permeate
     std::array<double, 3>
     manufactured_errors() const;
 
-    /// Largest |div u| over the quadrature points (non-dimensional).
-    double
-    max_divergence() const;
+    /// The energy budget and the divergence of the current velocity.
+    EnergyAndDivergence
+    energy_and_divergence() const;
 
     // Read-only access for postprocessing and output.
     const dealii::DoFHandler<dim> &
