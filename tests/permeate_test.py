@@ -75,6 +75,36 @@ def check_true(name, condition, detail=""):
         failures.append(name)
 
 
+def check_reference(path, values, rel):
+    """Compare VALUES (name -> number) with the stored reference output at
+    PATH (lines `name value`), each to the relative tolerance REL (a number
+    or a dict name -> number). With PERMEATE_WRITE_REFERENCE=1 in the
+    environment the file is (re)written instead, and the test fails so that
+    a rewritten reference is never mistaken for a passed comparison."""
+    if os.environ.get("PERMEATE_WRITE_REFERENCE") == "1":
+        with open(path, "w") as f:
+            f.write("# stored reference output of a permeate test; regenerate with\n"
+                    "# PERMEATE_WRITE_REFERENCE=1 ctest -R <test>, then review the diff\n")
+            for k, v in values.items():
+                f.write(f"{k} {v:.10g}\n")
+        print(f"FAIL reference written to {path}: rerun without PERMEATE_WRITE_REFERENCE")
+        failures.append("reference rewritten")
+        return
+    stored = {}
+    with open(path) as f:
+        for line in f:
+            if line.strip() and not line.startswith("#"):
+                k, v = line.split()
+                stored[k] = float(v)
+    check_true(f"reference {os.path.basename(path)} has the same quantities",
+               set(stored) == set(values), f"({sorted(set(stored) ^ set(values))})")
+    for k, v in values.items():
+        if k in stored:
+            tol = rel[k] if isinstance(rel, dict) else rel
+            check(f"{k} against the stored reference", v, stored[k], rel=tol,
+                  abs_tol=1e-12 if stored[k] == 0 else None)
+
+
 def finish():
     if failures:
         print(f"{len(failures)} check(s) failed: {', '.join(failures)}")

@@ -646,6 +646,12 @@ namespace permeate
     prm.leave_subsection();
 
     particles.parse(prm, fluid_density, mean_inflow_velocity);
+    {
+      const double d              = particles.outlet_removal_distance < 0
+                                      ? particles.dem.material.particle_diameter
+                                      : particles.outlet_removal_distance;
+      particles.dem.feed.outlet_x = length - d;
+    }
 
     validate();
   }
@@ -666,6 +672,13 @@ namespace permeate
       const double r  = particles.dem.material.particle_diameter / 2;
       const double x0 = membrane_position - membrane_thickness / 2;
       const double x1 = membrane_position + membrane_thickness / 2;
+      if (!(particles.dem.feed.outlet_x
+            > particles.dem.feed.feed_x
+                + particles.dem.material.particle_diameter))
+        fail("Particles/Outlet removal distance",
+             "removes particles before they pass the feed position plus one "
+             "diameter; must be below Geometry/Length - Particles/Feed/Feed "
+             "position - one diameter");
       for (const auto &p : particles.initial)
       {
         // Periodic sides: a particle may straddle them (its image is

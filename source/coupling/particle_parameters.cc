@@ -34,6 +34,16 @@ namespace permeate
                         Anything(),
                         "CSV file of initial particles (columns as the DEM "
                         "reader documents: x,y[,vx,vy,...]); empty: none.");
+      prm.declare_entry("Outlet removal distance",
+                        "-1",
+                        Double(-1),
+                        "Particles are removed when their centre comes "
+                        "within this distance [m] of the outlet x = L; -1: "
+                        "one diameter. The immersed forcing must not reach "
+                        "the open (do-nothing) outlet, where it drives a "
+                        "spurious flow: keep it >= one diameter plus a cell "
+                        "(measured: a phi = 0.15 run at dt/2 blew up with "
+                        "particles removed only at x = L).");
       prm.declare_entry("Diameter",
                         "1e-6",
                         Double(0),
@@ -196,8 +206,9 @@ namespace permeate
         }
         initial.push_back(p);
       }
-      initial_file                   = prm.get("Initial particle file");
-      fixed                          = prm.get("Motion") == "fixed";
+      initial_file            = prm.get("Initial particle file");
+      fixed                   = prm.get("Motion") == "fixed";
+      outlet_removal_distance = prm.get_double("Outlet removal distance");
       dem.material.particle_diameter = prm.get_double("Diameter");
       dem.material.particle_density  = prm.get_double("Density");
 

@@ -3,7 +3,9 @@
 on the two inlet corners: centre at x = x0 - sqrt(r^2 - (D/2)^2) = 5.2 um,
 y = 3 um, without tunnelling, NaN or solver failure. Its hydrodynamic force
 is balanced by contact and van der Waals forces, its velocity decays, and
-the TMP rises while it partly blocks the pore."""
+the TMP rises while it partly blocks the pore. Its rest position, forces and
+TMP ratio against the stored reference output
+tests/paper/reference/sieving.ref (1e-5)."""
 import math
 import sys
 sys.path.insert(0, sys.argv[1])
@@ -30,4 +32,7 @@ check_true("forces balance", abs(balance) < 1e-3 * abs(last["fh_x"]),
            f"(hydrodynamic {last['fh_x']:.4g}, sum {balance:.3g} N/m)")
 check_true("TMP rises while the pore is blocked", ts[-1]["tmp_plane"] > 1.05 * ts[0]["tmp_plane"],
            f"({ts[-1]['tmp_plane'] / ts[0]['tmp_plane']:.4f} x the particle-free value)")
+check_reference(sys.argv[2] + "/tests/paper/reference/sieving.ref", {
+    "final_x": last["x"], "final_fh_x": last["fh_x"], "final_contact_x": last["f_contact_x"],
+    "tmp_ratio": ts[-1]["tmp_plane"] / ts[0]["tmp_plane"]}, rel=1e-5)
 finish()

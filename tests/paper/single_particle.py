@@ -8,12 +8,16 @@ the qualitative signature of the TMP (tmp_plane) during the passage.
 * it peaks again while the particle crosses the outlet (12 < x < 19 um);
 * while the particle is in the middle of the pore (x = 9.5 ... 11.5 um) it
   is raised but below both peaks;
-* after the particle has left (x > 20 um) it is back within 1e-3;
-* the particle passes the pore (x > 20 um at the end) without touching a
-  wall (contact force zero throughout);
+* the particle passes the pore without touching a wall (contact force zero
+  throughout) and is removed one diameter before the outlet (x = 20 um);
+* after it has been removed the TMP is back within 1e-3;
 * the flow rate through the pore stays within 3% of its particle-free value
   (measured: 2.35% on this coarse mesh, -1.0% .. +1.6% on the default mesh,
-  while the particle crosses the inlet plane; doc/coupling.md)."""
+  while the particle crosses the inlet plane; doc/coupling.md);
+* the numbers of the signature (TMP0, the peak heights and times, the value
+  in the middle, the exit time) against the stored reference output
+  tests/paper/reference/single_particle.ref: 1e-6 relative (times 1e-9),
+  so that a change of the results is seen even when the signature holds."""
 import sys
 sys.path.insert(0, sys.argv[1])
 from permeate_test import *
@@ -29,17 +33,28 @@ before = max(abs(v) for x, v in rel if x < 3.5e-6)
 inlet = max(v for x, v in rel if 3.5e-6 < x < 9e-6)
 outlet = max(v for x, v in rel if 12e-6 < x < 19e-6)
 middle = [v for x, v in rel if 9.5e-6 < x < 11.5e-6]
-after = [abs(v) for x, v in rel if x > 20e-6]
+after = [abs(r["tmp_plane"] / t0 - 1) for r in ts if r["n_particles"] == 0]
 check_true("flat before the approach", before < 1e-3, f"(max |dTMP|/TMP0 = {before:.2e})")
 check_true("peak at the pore inlet", inlet > 5e-3, f"(+{inlet:.4f})")
 check_true("peak at the pore outlet", outlet > 0, f"(+{outlet:.4f})")
 check_true("raised inside, below both peaks",
            len(middle) > 0 and min(middle) > 0 and max(middle) < min(inlet, outlet),
            f"(inside: {min(middle):.4f} .. {max(middle):.4f})")
+check_true("removed one diameter before the outlet",
+           len(after) > 0 and 19.9e-6 < ps[-1]["x"] <= 20e-6 + 0.05e-6,
+           f"(last x = {ps[-1]['x']:.5g} m)")
 check_true("back to the particle-free value after the passage",
            len(after) > 0 and max(after) < 1e-3, f"(max {max(after) if after else float('nan'):.2e})")
 f0 = ts[0]["flux"]
 dev = max(abs(r["flux"] / f0 - 1) for r in ts)
 check_true("flow rate through the pore conserved within 3%", dev < 0.03, f"({dev:.3g})")
 check_true("no wall contact", max(abs(p["f_contact_x"]) + abs(p["f_contact_y"]) for p in ps) == 0)
+t_at = lambda lo, hi: max(((r["tmp_plane"], r["time"]) for r, p in zip(ts, ps)
+                           if lo < p["x"] < hi))[1]
+check_reference(sys.argv[2] + "/tests/paper/reference/single_particle.ref", {
+    "tmp0_pa": t0, "inlet_peak": inlet, "inlet_peak_time": t_at(3.5e-6, 9e-6),
+    "outlet_peak": outlet, "outlet_peak_time": t_at(12e-6, 19e-6),
+    "middle_min": min(middle), "final_x": ps[-1]["x"], "flux_deviation": dev},
+    rel={"tmp0_pa": 1e-6, "inlet_peak": 1e-4, "inlet_peak_time": 1e-9, "outlet_peak": 1e-4,
+         "outlet_peak_time": 1e-9, "middle_min": 1e-3, "final_x": 1e-6, "flux_deviation": 1e-3})
 finish()

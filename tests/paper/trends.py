@@ -5,7 +5,10 @@
 * Fig. 15 (phi = 0.05): the largest TMP / TMP0 is higher for the narrower
   pore (D = 2 um > 5 um), while the mean TMP / TMP0 over the second half stays
   within 0.02 of each other.
-Each run must stay finite; the feed must have brought particles in."""
+Each run must stay finite; the feed must have brought particles in. The
+peak, lowest and mean TMP / TMP0 of each run are compared with the stored
+reference output tests/paper/reference/trends.ref to 1e-4 (the feed is
+seeded: the runs are deterministic)."""
 import math
 import sys
 sys.path.insert(0, sys.argv[1])
@@ -32,4 +35,9 @@ check_true("Fig. 15: higher peaks in the narrower pore", narrow[0] > wide[0],
            f"({wide[0]:.4f} < {narrow[0]:.4f})")
 check_true("Fig. 15: similar mean values", abs(narrow[2] - wide[2]) < 0.02,
            f"({narrow[2]:.4f} vs {wide[2]:.4f})")
+values = {}
+for name, r in [("phi005", lo), ("phi015", hi), ("D2", narrow)]:
+    for k, v in zip(["peak", "lowest", "mean"], r):
+        values[f"{name}_{k}"] = v
+check_reference(sys.argv[2] + "/tests/paper/reference/trends.ref", values, rel=1e-4)
 finish()

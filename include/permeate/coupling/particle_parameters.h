@@ -27,6 +27,9 @@ namespace permeate
     std::vector<std::array<double, 4>> initial;
     std::string                        initial_file;
     bool                               fixed = false;
+    /// Distance [m] from the outlet at which particles are removed; < 0:
+    /// one diameter (resolved into dem.feed.outlet_x by Parameters).
+    double outlet_removal_distance = -1;
 
     IndicatorType indicator          = IndicatorType::smoothed;
     double        smoothing_width    = 1.5; ///< in units of the smallest cell
