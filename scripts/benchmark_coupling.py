@@ -7,7 +7,7 @@ Time per step is the difference of a 400-step and a 100-step run divided by
 300, so that set-up and the initial steady solve cancel. Krylov iterations
 per step (iterative solver) come from the run summary's work line.
 
-  scripts/benchmark_coupling.py [--quick]   (--quick: the first cases only)
+  scripts/benchmark_coupling.py [--cases N]   (the first N cases only)
 """
 import os
 import re
@@ -72,7 +72,9 @@ def summary(outdir):
 
 
 def main():
-    cases = CASES[:3] if "--quick" in sys.argv else CASES
+    cases = CASES
+    if "--cases" in sys.argv:
+        cases = CASES[:int(sys.argv[sys.argv.index("--cases") + 1])]
     tmp = tempfile.mkdtemp(prefix="permeate-bench-")
     env = {**os.environ, "OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1"}
     print("| case | DOFs (end) | ms per step | vs no particle | Krylov its per step |")

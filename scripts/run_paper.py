@@ -141,6 +141,10 @@ def plot_fig08(outs):
         return r["time"] * 1e6, r["tmp_plane"] / t0["tmp_plane"], r["tmp_corner"] / t0["tmp_corner"]
     onset = next(r["time"] for r in ts if abs(r["tmp_plane"] / t0["tmp_plane"] - 1) > 1e-3) * 1e6
     a, b = peak(3.5, 9), peak(12, 19)
+    # Largest hydrodynamic force while the particle crosses each face.
+    def fmax(rows, lo, hi):
+        return max(math.hypot(p["fh_x"], p["fh_y"]) for p in rows if lo * 1e-6 <= p["x"] <= hi * 1e-6)
+    fa, fb = fmax(ps, 3.5, 9), fmax(ps, 12, 19)
     # Refinement runs (run_paper.py fig08 --tag _mesh2 / _dt2 ...), if present.
     parent = os.path.dirname(d)
     for other in sorted(os.listdir(parent)):
@@ -154,19 +158,21 @@ def plot_fig08(outs):
             r, p = max(rows, key=lambda rp: rp[0]["tmp_plane"])
             return r["time"] * 1e6, r["tmp_plane"] / t02["tmp_plane"], r["tmp_corner"] / t02["tmp_corner"]
         a2, b2 = peak2(3.5, 9), peak2(12, 19)
+        fa2, fb2 = fmax(ps2, 3.5, 9), fmax(ps2, 12, 19)
         summary = open(od + "/run_summary.txt").read()
         dofs = summary.split("cells, ")[1].split(" DOFs")[0] if "cells, " in summary else "?"
         print(f"  refinement run {other} ({dofs} DOFs): TMP0 {t02['tmp_plane']:.1f} Pa; inlet peak "
               f"{a2[0]:.2f} us (tmp_plane x{a2[1]:.4f}, tmp_corner x{a2[2]:.4f}); outlet peak "
-              f"{b2[0]:.2f} us (x{b2[1]:.4f}, x{b2[2]:.4f})")
+              f"{b2[0]:.2f} us (x{b2[1]:.4f}, x{b2[2]:.4f}); max |F_h| inlet {fa2 * 1e3:.4f} mN/m "
+              f"({100 * (fa2 / fa - 1):+.2f}% vs single), outlet {fb2 * 1e3:.4f} mN/m ({100 * (fb2 / fb - 1):+.2f}%)")
         ax[0].plot([r["time"] * 1e6 for r in ts2], [r["tmp_plane"] / t02["tmp_plane"] for r in ts2],
                    ":", label=f"tmp_plane, {other}")
     ax[0].legend()
     fig.savefig(os.path.join(figures, "paper_fig08_single_particle.png"), dpi=110)
     print(f"\nFig. 8 ({ts[0]['tmp_plane']:.1f} Pa particle-free tmp_plane): onset (|tmp_plane/TMP0 - 1| > 1e-3) at {onset:.2f} us; inlet peak "
           f"{a[0]:.2f} us (tmp_plane x{a[1]:.4f}, tmp_corner x{a[2]:.4f}); outlet peak "
-          f"{b[0]:.2f} us (tmp_plane x{b[1]:.4f}, tmp_corner x{b[2]:.4f}); paper: onset 2.2, "
-          "peaks 3.1 and 5.6 us")
+          f"{b[0]:.2f} us (tmp_plane x{b[1]:.4f}, tmp_corner x{b[2]:.4f}); max |F_h| inlet "
+          f"{fa * 1e3:.4f} mN/m, outlet {fb * 1e3:.4f} mN/m; paper: onset 2.2, peaks 3.1 and 5.6 us")
 
 
 def plot_series(outs, study, title, label):
@@ -182,6 +188,23 @@ def plot_series(outs, study, title, label):
         half = [r["tmp_plane"] / t0["tmp_plane"] for r in ts if r["time"] > ts[-1]["time"] / 2]
         print(f"| {case} | {t0['tmp_plane']:.1f} | {max(r['tmp_plane'] for r in ts) / t0['tmp_plane']:.4f} "
               f"| {min(half):.4f} | {sum(half) / len(half):.4f} | {int(ts[-1]['n_particles'])} |")
+    # Refinement runs (run_paper.py fig12 --tag _mesh1 / _dt2 ...), if present.
+    parent = os.path.dirname(next(iter(outs.values())))
+    extra = sorted(o for o in os.listdir(parent)
+                   if os.path.isfile(os.path.join(parent, o, "time_series.csv")) and o not in outs)
+    if extra:
+        print("\nRefinement runs (same statistics; DOFs at the end, wall time from the run summary):")
+        print("| run | DOFs | wall [s] | max / TMP0 | min / TMP0 over the last half | mean / TMP0 over the last half |")
+        print("|---|---|---|---|---|---|")
+        for case in list(outs) + extra:
+            d = os.path.join(parent, case)
+            ts, t0 = tmp_series(d)
+            half = [r["tmp_plane"] / t0["tmp_plane"] for r in ts if r["time"] > ts[-1]["time"] / 2]
+            summary = open(d + "/run_summary.txt").read()
+            dofs = summary.split("cells, ")[1].split(" DOFs")[0] if "cells, " in summary else "?"
+            wall = summary.split("wall time:")[1].split()[0] if "wall time:" in summary else "?"
+            print(f"| {case} | {dofs} | {wall} | {max(r['tmp_plane'] for r in ts) / t0['tmp_plane']:.4f} "
+                  f"| {min(half):.4f} | {sum(half) / len(half):.4f} |")
     for k, q in enumerate(["tmp_plane", "tmp_corner"]):
         ax[k].set_xlabel("t [us]")
         ax[k].set_ylabel(f"{q} / {q}(t = 0)")

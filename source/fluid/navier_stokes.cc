@@ -357,6 +357,7 @@ namespace permeate
     solution.reinit(owned_partitioning, relevant_partitioning, comm);
     old_solution.reinit(owned_partitioning, relevant_partitioning, comm);
     older_solution.reinit(owned_partitioning, relevant_partitioning, comm);
+    forcing_pressure.reinit(0);
     newton_update.reinit(owned_partitioning, comm);
     system_rhs.reinit(owned_partitioning, comm);
 
@@ -1234,6 +1235,9 @@ namespace permeate
     owned = solution;
     owned += delta;
     solution = owned;
+    delta.block(0) = 0;
+    forcing_pressure.reinit(owned_partitioning, relevant_partitioning, comm);
+    forcing_pressure = delta;
   }
 
   template <int dim>

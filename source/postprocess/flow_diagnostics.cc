@@ -33,6 +33,8 @@ namespace permeate
     {
       case GeometryType::membrane_pore:
         n = {"tmp_corner", "tmp_vertex", "tmp_plane", "dp_total", "flux"};
+        if (prm.particles.active())
+          n.emplace_back("tmp_plane_forcing");
         break;
       case GeometryType::cylinder_in_channel:
         n = {"drag",
@@ -105,10 +107,13 @@ namespace permeate
 
   template <int dim>
   std::pair<double, double>
-  FlowDiagnostics<dim>::plane_mean_pressure_and_flux(const double x_plane,
-                                                     const double a,
-                                                     const double b) const
+  FlowDiagnostics<dim>::plane_mean_pressure_and_flux(
+    const double       x_plane,
+    const double       a,
+    const double       b,
+    const BlockVector *field) const
   {
+    const BlockVector &v = field ? *field : solver.get_solution();
     const auto                 &dh = solver.get_dof_handler();
     FEFaceValues<dim>           fv(solver.get_mapping(),
                          dh.get_fe(),
@@ -127,10 +132,8 @@ namespace permeate
               || c[1] > b)
             continue;
           fv.reinit(cell, f);
-          fv[FEValuesExtractors::Scalar(dim)].get_function_values(
-            solver.get_solution(), p);
-          fv[FEValuesExtractors::Vector(0)].get_function_values(
-            solver.get_solution(), u);
+          fv[FEValuesExtractors::Scalar(dim)].get_function_values(v, p);
+          fv[FEValuesExtractors::Vector(0)].get_function_values(v, u);
           for (unsigned int q = 0; q < nq; ++q)
           {
             integral_p += p[q] * fv.JxW(q);
@@ -214,6 +217,20 @@ namespace permeate
         v.emplace_back("tmp_plane", in.first - out.first);
         v.emplace_back("dp_total", dp_total);
         v.emplace_back("flux", in.second);
+        if (prm.particles.active())
+        {
+          // The part of tmp_plane that the last forcing projection added
+          // (its Lagrange multiplier / dt).
+          const BlockVector *fp = solver.get_forcing_pressure();
+          v.emplace_back(
+            "tmp_plane_forcing",
+            fp ? plane_mean_pressure_and_flux(domain.x0, domain.y0, domain.y1, fp)
+                     .first
+                   - plane_mean_pressure_and_flux(
+                       domain.x1, domain.y0, domain.y1, fp)
+                       .first
+               : 0.);
+        }
         break;
       }
       case GeometryType::cylinder_in_channel:

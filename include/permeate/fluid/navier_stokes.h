@@ -202,6 +202,17 @@ namespace permeate
       body_force = f;
     }
 
+    /// The pressure (lambda / dt, pressure block; velocity block zero) that
+    /// the last apply_forcing() added, with ghost entries; nullptr before
+    /// the first forcing step or after re-meshing.
+    const BlockVector *
+    get_forcing_pressure() const
+    {
+      return forcing_pressure.n_blocks() > 0 && forcing_pressure.size() > 0
+               ? &forcing_pressure
+               : nullptr;
+    }
+
     /// The solution before the last time step, with ghost entries.
     const BlockVector &
     get_old_solution() const
@@ -361,6 +372,7 @@ namespace permeate
     dealii::TrilinosWrappers::BlockSparseMatrix pressure_laplace_matrix;
 
     BlockVector solution, old_solution, older_solution; // ghosted
+    BlockVector forcing_pressure; // ghosted; see get_forcing_pressure()
     BlockVector newton_update, system_rhs;              // owned
 
     dealii::TrilinosWrappers::SparseMatrix                  projection_matrix;

@@ -15,6 +15,8 @@
 //               pore outlet plane [Pa]
 //   dp_total    mean p over the inlet minus mean p over the outlet [Pa]
 //   flux        flow rate through the pore inlet plane per unit depth [m^2/s]
+//   tmp_plane_forcing (particle scenes) the part of tmp_plane added by the
+//               last forcing projection (its Lagrange multiplier / dt) [Pa]
 // cylinder in channel (DFG, Schaefer & Turek 1996):
 //   drag, lift  force of the fluid on the cylinder per unit depth [N/m]
 //   drag_coefficient, lift_coefficient  C = 2 F / (rho U^2 D)
@@ -57,9 +59,13 @@ namespace permeate
     pressure_at(const dealii::Point<dim> &p) const;
 
     /// Mean pressure [Pa] and normal flux [m^2/s] over the interior plane
-    /// x = x_plane, a < y < b (faces of the mesh). Collective.
+    /// x = x_plane, a < y < b (faces of the mesh), of the solution or of
+    /// @p field. Collective.
     std::pair<double, double>
-    plane_mean_pressure_and_flux(double x_plane, double a, double b) const;
+    plane_mean_pressure_and_flux(double             x_plane,
+                                 double             a,
+                                 double             b,
+                                 const BlockVector *field = nullptr) const;
 
     /// Mean pressure [Pa] and outward flux [m^2/s] over a boundary.
     std::pair<double, double>
