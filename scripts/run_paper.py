@@ -149,7 +149,7 @@ def plot_fig08(outs):
     parent = os.path.dirname(d)
     for other in sorted(os.listdir(parent)):
         od = os.path.join(parent, other)
-        if other == "single" or not os.path.isfile(od + "/particles.csv"):
+        if other == "single" or not os.path.isfile(od + "/run_summary.txt"):
             continue
         ts2, t02 = tmp_series(od)
         ps2 = read(od + "/particles.csv")
@@ -191,7 +191,7 @@ def plot_series(outs, study, title, label):
     # Refinement runs (run_paper.py fig12 --tag _mesh1 / _dt2 ...), if present.
     parent = os.path.dirname(next(iter(outs.values())))
     extra = sorted(o for o in os.listdir(parent)
-                   if os.path.isfile(os.path.join(parent, o, "time_series.csv")) and o not in outs)
+                   if os.path.isfile(os.path.join(parent, o, "run_summary.txt")) and o not in outs)
     if extra:
         print("\nRefinement runs (same statistics; DOFs at the end, wall time from the run summary):")
         print("| run | DOFs | wall [s] | max / TMP0 | min / TMP0 over the last half | mean / TMP0 over the last half |")

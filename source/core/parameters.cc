@@ -283,10 +283,14 @@ namespace permeate
     {
       prm.declare_entry("Profile",
                         "uniform",
-                        Selection("uniform|parabolic"),
+                        Selection("uniform|parabolic|shear"),
                         "Velocity profile at the inlet x = 0: uniform "
-                        "(constant flux, the paper's condition) or "
-                        "parabolic with the given mean.");
+                        "(constant flux, the paper's condition), "
+                        "parabolic with the given mean, or shear: simple "
+                        "shear (plane Couette) flow u = U (2y/H - 1) with "
+                        "the lateral walls moving at -U (y = 0) and +U "
+                        "(y = H), U = Mean velocity here (channel scene, "
+                        "no-slip sides).");
       prm.declare_entry("Mean velocity",
                         "1.0",
                         Double(0),
@@ -574,8 +578,12 @@ namespace permeate
     prm.leave_subsection();
 
     prm.enter_subsection("Inflow");
-    inflow_profile = prm.get("Profile") == "uniform" ? InflowProfile::uniform
-                                                     : InflowProfile::parabolic;
+    {
+      const std::string profile = prm.get("Profile");
+      inflow_profile            = profile == "uniform" ? InflowProfile::uniform
+                                  : profile == "parabolic" ? InflowProfile::parabolic
+                                                           : InflowProfile::shear;
+    }
     mean_inflow_velocity   = prm.get_double("Mean velocity");
     reference_velocity     = prm.get_double("Reference velocity");
     inflow_time_dependence = prm.get("Time dependence");
@@ -768,6 +776,13 @@ namespace permeate
              "must be > 0 and below half the pore width and the membrane's "
              "distance from the inlet");
     }
+
+    if (inflow_profile == InflowProfile::shear
+        && (geometry_type != GeometryType::channel
+            || lateral_boundary != LateralBoundary::no_slip))
+      fail("Inflow/Profile",
+           "the shear profile is simple shear between moving walls: it needs "
+           "Geometry/Type = channel and Geometry/Lateral boundary = no-slip");
 
     if (geometry_type == GeometryType::cylinder_in_channel
         && lateral_boundary != LateralBoundary::no_slip)

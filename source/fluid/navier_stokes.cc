@@ -34,8 +34,9 @@ namespace permeate
   namespace
   {
     /// Velocity data on the Dirichlet boundaries, as a (dim+1)-component
-    /// function: the inflow profile (uniform, or parabolic 6 y (H - y) / H^2,
-    /// both of mean U_in / U, the mean inflow velocity in units of the
+    /// function: the inflow profile (uniform, parabolic 6 y (H - y) / H^2,
+    /// or shear 2 y / H - 1, also the moving walls' velocity,
+    /// scaled by U_in / U, the mean inflow velocity in units of the
     /// velocity scale; 1 unless a reference velocity is set) times the time
     /// factor, or the manufactured solution.
     template <int dim>
@@ -69,6 +70,8 @@ namespace permeate
                              / prm.inflow_period);
         if (prm.inflow_profile == InflowProfile::uniform)
           return factor;
+        if (prm.inflow_profile == InflowProfile::shear)
+          return factor * (2 * p[1] / domain.height - 1);
         const double H = domain.height, y = p[1];
         return factor * 6 * y * (H - y) / (H * H);
       }
@@ -408,8 +411,14 @@ namespace permeate
         VectorTools::interpolate_boundary_values(
           *mapping, dof_handler, id, g, c, velocity_mask);
       else if (prm.lateral_boundary == LateralBoundary::no_slip)
+        // Walls at rest, or moving with the shear profile's -U and +U.
         VectorTools::interpolate_boundary_values(
-          *mapping, dof_handler, id, zero, c, velocity_mask);
+          *mapping,
+          dof_handler,
+          id,
+          prm.inflow_profile == InflowProfile::shear ? g : zero,
+          c,
+          velocity_mask);
       else if (prm.lateral_boundary == LateralBoundary::slip)
         // The lateral sides are the lines y = const: slip means v_y = 0
         // there, with the tangential stress free (natural).
@@ -1234,7 +1243,7 @@ namespace permeate
     BlockVector owned(owned_partitioning, comm);
     owned = solution;
     owned += delta;
-    solution = owned;
+    solution       = owned;
     delta.block(0) = 0;
     forcing_pressure.reinit(owned_partitioning, relevant_partitioning, comm);
     forcing_pressure = delta;

@@ -113,7 +113,7 @@ namespace permeate
     const double       b,
     const BlockVector *field) const
   {
-    const BlockVector &v = field ? *field : solver.get_solution();
+    const BlockVector          &v  = field ? *field : solver.get_solution();
     const auto                 &dh = solver.get_dof_handler();
     FEFaceValues<dim>           fv(solver.get_mapping(),
                          dh.get_fe(),
@@ -222,14 +222,14 @@ namespace permeate
           // The part of tmp_plane that the last forcing projection added
           // (its Lagrange multiplier / dt).
           const BlockVector *fp = solver.get_forcing_pressure();
-          v.emplace_back(
-            "tmp_plane_forcing",
-            fp ? plane_mean_pressure_and_flux(domain.x0, domain.y0, domain.y1, fp)
-                     .first
-                   - plane_mean_pressure_and_flux(
-                       domain.x1, domain.y0, domain.y1, fp)
-                       .first
-               : 0.);
+          v.emplace_back("tmp_plane_forcing",
+                         fp ? plane_mean_pressure_and_flux(
+                                domain.x0, domain.y0, domain.y1, fp)
+                                  .first
+                                - plane_mean_pressure_and_flux(
+                                    domain.x1, domain.y0, domain.y1, fp)
+                                    .first
+                            : 0.);
         }
         break;
       }

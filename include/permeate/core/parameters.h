@@ -49,7 +49,8 @@ namespace permeate
   enum class InflowProfile
   {
     uniform,
-    parabolic
+    parabolic,
+    shear ///< u = U (2y/H - 1), lateral walls moving at -U and +U
   };
 
   enum class ConvectionTreatment

@@ -373,7 +373,7 @@ namespace permeate
 
     BlockVector solution, old_solution, older_solution; // ghosted
     BlockVector forcing_pressure; // ghosted; see get_forcing_pressure()
-    BlockVector newton_update, system_rhs;              // owned
+    BlockVector newton_update, system_rhs; // owned
 
     dealii::TrilinosWrappers::SparseMatrix                  projection_matrix;
     std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> projection_solver;
