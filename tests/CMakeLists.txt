@@ -49,3 +49,8 @@ permeate_scene_test(paper.trends paper/trends.py quick)
 permeate_scene_test(paper.drag_re paper/drag_re.py quick)
 permeate_scene_test(paper.full_runs paper/full_runs.py long)
 permeate_scene_test(coupling.settling coupling/settling.py long)
+permeate_scene_test(coupling.small_dt_cut_cell coupling/small_time_step.py long "cut cell")
+# Known failure: with the smoothed indicator the lateral force grows at
+# small time steps (doc/paper-reproduction.md, single-particle study).
+permeate_scene_test(coupling.small_dt_smoothed coupling/small_time_step.py long smoothed)
+set_tests_properties(coupling.small_dt_smoothed PROPERTIES WILL_FAIL TRUE)
