@@ -7,7 +7,11 @@ Time per step is the difference of a 400-step and a 100-step run divided by
 300, so that set-up and the initial steady solve cancel. Krylov iterations
 per step (iterative solver) come from the run summary's work line.
 
-  scripts/benchmark_coupling.py [--cases N]   (the first N cases only)
+  scripts/benchmark_coupling.py [--cases N] [--repeat R]
+
+--cases N runs the first N cases only; each run is repeated R times (default
+3) and the fastest is kept, which removes most of the noise of a shared
+machine.
 """
 import os
 import re
@@ -35,12 +39,12 @@ CASES = [
     ("4 particles", {"Particles/Initial particles": particles(4)}),
     ("8 particles", {"Particles/Initial particles": particles(8)}),
     ("12 particles", {"Particles/Initial particles": particles(12)}),
+    ("1 particle, cut-cell indicator", {"Particles/Coupling/Indicator": "cut cell"}),
     ("iterative solver, no particle", {"Particles/Initial particles": "",
                                        "Fluid solver/Linear solver": "iterative"}),
     ("iterative solver, 1 particle, eps/dt = 0", {"Fluid solver/Linear solver": "iterative"}),
     ("iterative solver, 1 particle, eps/dt = 10", {"Fluid solver/Linear solver": "iterative",
                                                    "Particles/Coupling/Penalty time ratio": 10}),
-    ("1 particle, cut-cell indicator", {"Particles/Coupling/Indicator": "cut cell"}),
     ("1 particle, moving band (+1 level, margin 0.3 um)",
      {"Mesh/Particle refinements": 1, "Mesh/Particle refinement region": "moving band",
       "Mesh/Particle refinement margin": 0.3e-6}),
@@ -73,6 +77,7 @@ def summary(outdir):
 
 def main():
     cases = CASES
+    repeat = int(sys.argv[sys.argv.index("--repeat") + 1]) if "--repeat" in sys.argv else 3
     if "--cases" in sys.argv:
         cases = CASES[:int(sys.argv[sys.argv.index("--cases") + 1])]
     tmp = tempfile.mkdtemp(prefix="permeate-bench-")
@@ -83,11 +88,16 @@ def main():
     for name, over in cases:
         r = {}
         for steps in (100, 400):
-            out = os.path.join(tmp, f"{len(r)}-{abs(hash(name))}")
-            prm = out + ".prm"
-            write(prm, over, out, steps)
-            subprocess.run([binary, prm], check=True, stdout=subprocess.DEVNULL, env=env)
-            r[steps] = summary(out)
+            best = None
+            for k in range(repeat):
+                out = os.path.join(tmp, f"{steps}-{k}-{abs(hash(name))}")
+                prm = out + ".prm"
+                write(prm, over, out, steps)
+                subprocess.run([binary, prm], check=True, stdout=subprocess.DEVNULL, env=env)
+                res = summary(out)
+                if best is None or res[0] < best[0]:
+                    best = res
+            r[steps] = best
         per = (r[400][0] - r[100][0]) / 300
         its = (r[400][1] - r[100][1]) / 300
         if reference is None:

@@ -147,6 +147,7 @@ def plot_fig08(outs):
     fa, fb = fmax(ps, 3.5, 9), fmax(ps, 12, 19)
     # Refinement runs (run_paper.py fig08 --tag _mesh2 / _dt2 ...), if present.
     parent = os.path.dirname(d)
+    rfig, rax = plt.subplots(1, 2, figsize=(11, 4))
     for other in sorted(os.listdir(parent)):
         od = os.path.join(parent, other)
         if other == "single" or not os.path.isfile(od + "/run_summary.txt"):
@@ -165,10 +166,17 @@ def plot_fig08(outs):
               f"{a2[0]:.2f} us (tmp_plane x{a2[1]:.4f}, tmp_corner x{a2[2]:.4f}); outlet peak "
               f"{b2[0]:.2f} us (x{b2[1]:.4f}, x{b2[2]:.4f}); max |F_h| inlet {fa2 * 1e3:.4f} mN/m "
               f"({100 * (fa2 / fa - 1):+.2f}% vs single), outlet {fb2 * 1e3:.4f} mN/m ({100 * (fb2 / fb - 1):+.2f}%)")
-        ax[0].plot([r["time"] * 1e6 for r in ts2], [r["tmp_plane"] / t02["tmp_plane"] for r in ts2],
-                   ":", label=f"tmp_plane, {other}")
-    ax[0].legend()
-    fig.savefig(os.path.join(figures, "paper_fig08_single_particle.png"), dpi=110)
+        k = 0 if "_dt" in other else 1
+        rax[k].plot([r["time"] * 1e6 for r in ts2], [r["tmp_plane"] / t02["tmp_plane"] for r in ts2],
+                    lw=1, label=other)
+    for k, title in enumerate(["time step", "mesh"]):
+        rax[k].plot(t, [r["tmp_plane"] / t0["tmp_plane"] for r in ts], "k", lw=1.5, label="single (default)")
+        rax[k].set_xlabel("t [us]")
+        rax[k].set_ylabel("tmp_plane / TMP(t = 0)")
+        rax[k].set_title(f"Single particle: {title} refinement")
+        rax[k].legend(fontsize=8)
+    rfig.tight_layout()
+    rfig.savefig(os.path.join(figures, "paper_fig08_refinement.png"), dpi=110)
     print(f"\nFig. 8 ({ts[0]['tmp_plane']:.1f} Pa particle-free tmp_plane): onset (|tmp_plane/TMP0 - 1| > 1e-3) at {onset:.2f} us; inlet peak "
           f"{a[0]:.2f} us (tmp_plane x{a[1]:.4f}, tmp_corner x{a[2]:.4f}); outlet peak "
           f"{b[0]:.2f} us (tmp_plane x{b[1]:.4f}, tmp_corner x{b[2]:.4f}); max |F_h| inlet "
