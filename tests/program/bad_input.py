@@ -28,6 +28,16 @@ cases = [
                                  "Particles/Initial particles": "2e-6; 3e-6"},
      "Initial particles"),
     ("particles in a steady run", {"Particles/Initial particles": "2e-6, 3e-6"}, "Run mode"),
+    ("closed inlet without a velocity scale", {"Inflow/Mean velocity": 0}, "Reference velocity"),
+    ("moving band without band levels", {"Simulation control/Run mode": "unsteady",
+                                         "Mesh/Particle refinement region": "moving band"},
+     "Particle refinement region"),
+    ("band update fraction out of range", {"Mesh/Band update fraction": 2}, "Band update fraction"),
+    ("shear profile without walls", {"Inflow/Profile": "shear"}, "Profile"),
+    ("outlet removal before the feed", {"Simulation control/Run mode": "unsteady",
+                                        "Particles/Initial particles": "2e-6, 3e-6",
+                                        "Particles/Outlet removal distance": 20e-6},
+     "Outlet removal distance"),
 ]
 for i, (what, over, entry) in enumerate(cases):
     out = f"bad_{i}"
