@@ -3,7 +3,10 @@
 cylinder held as a fixed particle in a channel mesh not fitted to it:
 C_D and C_L against the reference for refinement levels around the
 particle, penalty strengths eps/dt and both indicators; DOFs and wall time
-beside each. Prints a markdown table (doc/coupling.md). Not a test."""
+beside each. Prints a markdown table (doc/coupling.md) and draws
+doc/figures/immersed_dfg_work_precision.png (error against DOFs and wall
+time, beside the body-fitted solver of benchmarks/results/dfg-2d-1-q2).
+--plot-only redraws from the last runs. Not a test."""
 import csv
 import os
 import re
@@ -32,6 +35,11 @@ cases += [(f"level 3, smoothed, eps/dt {e}", {"Mesh/Particle refinements": 3,
 cases += [(f"level 3, {ind}, eps/dt 0", {"Mesh/Particle refinements": 3,
                                           "Particles/Coupling/Indicator": ind})
           for ind in ["sampled", "cut cell"]]
+cases += [(f"level {l}, cut cell, eps/dt 0", {"Mesh/Particle refinements": l,
+                                               "Particles/Coupling/Indicator": "cut cell"})
+          for l in [2, 4]]
+plot_only = "--plot-only" in sys.argv
+results = {}
 print("| case | DOFs | C_D | error C_D | C_L | wall time [s] |")
 print("|---|---|---|---|---|---|")
 for i, (name, over) in enumerate(cases):
@@ -42,8 +50,9 @@ for i, (name, over) in enumerate(cases):
             parts = k.split("/")
             f.write("".join(f"subsection {s}\n" for s in parts[:-1]))
             f.write(f"  set {parts[-1]} = {v}\n" + "end\n" * (len(parts) - 1))
-    subprocess.run([os.path.join(root, "build", "permeate"), prm], check=True,
-                   stdout=subprocess.DEVNULL)
+    if not plot_only:
+        subprocess.run([os.path.join(root, "build", "permeate"), prm], check=True,
+                       stdout=subprocess.DEVNULL)
     p = list(csv.DictReader(open(d + "/particles.csv")))[-1]
     summary = open(d + "/run_summary.txt").read()
     dofs = re.search(r"cells, (\d+) DOFs", summary).group(1)
@@ -52,3 +61,32 @@ for i, (name, over) in enumerate(cases):
     cl = 2 * float(p["fh_y"]) / (0.2**2 * 0.1)
     print(f"| {name} | {dofs} | {cd:.4f} | {abs(cd - CD) / CD:.2e} | {cl:.4f} | {wall:.1f} |",
           flush=True)
+    results[name] = (int(dofs), wall, abs(cd - CD) / CD)
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+fig, ax = plt.subplots(1, 2, figsize=(11, 4))
+body = list(csv.DictReader(open(os.path.join(root, "benchmarks", "results", "dfg-2d-1-q2",
+                                             "convergence.csv"))))
+series = {"body-fitted Q2/Q1 (steady)": [(int(r["dofs"]), float(r["wall_time"]),
+                                          float(r["drag_coefficient_error"])) for r in body]}
+for label, key in [("immersed, smoothed", "smoothed, eps/dt 0"),
+                   ("immersed, cut cell", "cut cell, eps/dt 0"),
+                   ("immersed, sampled", "sampled, eps/dt 0")]:
+    series[label] = sorted(v for k, v in results.items() if k.endswith(key))
+for label, pts in series.items():
+    style = "ks-" if label.startswith("body") else "o-"
+    ax[0].loglog([p[0] for p in pts], [p[2] for p in pts], style, label=label)
+    ax[1].loglog([p[1] for p in pts], [p[2] for p in pts], style, label=label)
+ax[0].set_xlabel("DOFs")
+ax[1].set_xlabel("wall time [s] (immersed: 150 time steps to steady state)")
+for a in ax:
+    a.set_ylabel("relative error of C_D")
+    a.grid(True, which="both", alpha=0.3)
+    a.legend(fontsize=8)
+ax[0].set_title("DFG 2D-1 cylinder: error against DOFs")
+ax[1].set_title("... and against wall time")
+fig.tight_layout()
+fig.savefig(os.path.join(root, "doc", "figures", "immersed_dfg_work_precision.png"), dpi=110)
