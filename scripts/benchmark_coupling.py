@@ -3,7 +3,8 @@
 (parameters/single-particle.prm, one rank) against penalty strength, particle
 count, linear solver and mesh strategy. Prints a markdown table; not a test.
 
-Time per step is the difference of a 400-step and a 100-step run divided by
+Every case uses the smoothed indicator unless it says otherwise. Time per
+step is the difference of a 400-step and a 100-step run divided by
 300, so that set-up and the initial steady solve cancel. Krylov iterations
 per step (iterative solver) come from the run summary's work line.
 
@@ -55,7 +56,8 @@ CASES = [
 
 def write(path, overrides, outdir, steps):
     text = [open(base).read(), "\n"]
-    over = {**overrides, "Time stepping/End time": steps * 1.88e-8,
+    over = {"Particles/Coupling/Indicator": "smoothed", **overrides,
+            "Time stepping/End time": steps * 1.88e-8,
             "Output/Field format": "none", "Output/Time series interval": 1000,
             "Simulation control/Output directory": outdir,
             "Simulation control/Progress": "off"}

@@ -170,7 +170,7 @@ def plot_fig08(outs):
         rax[k].plot([r["time"] * 1e6 for r in ts2], [r["tmp_plane"] / t02["tmp_plane"] for r in ts2],
                     lw=1, label=other)
     for k, title in enumerate(["time step", "mesh"]):
-        rax[k].plot(t, [r["tmp_plane"] / t0["tmp_plane"] for r in ts], "k", lw=1.5, label="single (default)")
+        rax[k].plot(t, [r["tmp_plane"] / t0["tmp_plane"] for r in ts], "k", lw=1.5, label="single")
         rax[k].set_xlabel("t [us]")
         rax[k].set_ylabel("tmp_plane / TMP(t = 0)")
         rax[k].set_title(f"Single particle: {title} refinement")

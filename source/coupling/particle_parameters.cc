@@ -63,7 +63,7 @@ namespace permeate
       prm.enter_subsection("Coupling");
       {
         prm.declare_entry("Indicator",
-                          "smoothed",
+                          "cut cell",
                           Selection("sampled|smoothed|cut cell"),
                           "Particle indicator chi of the immersed-boundary "
                           "forcing: sampled (1 inside the disk, 0 outside, "

@@ -31,7 +31,7 @@ namespace permeate
     /// one diameter (resolved into dem.feed.outlet_x by Parameters).
     double outlet_removal_distance = -1;
 
-    IndicatorType indicator          = IndicatorType::smoothed;
+    IndicatorType indicator          = IndicatorType::cut_cell;
     double        smoothing_width    = 1.5; ///< in units of the smallest cell
     double        penalty_time_ratio = 0;   ///< epsilon / dt
 
