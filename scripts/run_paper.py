@@ -135,7 +135,7 @@ def plot_fig08(outs):
     fig.tight_layout()
     fig.savefig(os.path.join(figures, "paper_fig08_single_particle.png"), dpi=110)
     # Peaks: the largest tmp_plane while the particle crosses each face.
-    def peak(lo, hi):
+    def peak(lo, hi, ts=ts, ps=ps, t0=t0):
         rows = [(r, p) for r, p in zip(ts, ps) if lo * 1e-6 <= p["x"] <= hi * 1e-6]
         r, p = max(rows, key=lambda rp: rp[0]["tmp_plane"])
         return r["time"] * 1e6, r["tmp_plane"] / t0["tmp_plane"], r["tmp_corner"] / t0["tmp_corner"]
@@ -154,11 +154,7 @@ def plot_fig08(outs):
             continue
         ts2, t02 = tmp_series(od)
         ps2 = read(od + "/particles.csv")
-        def peak2(lo, hi):
-            rows = [(r, p) for r, p in zip(ts2, ps2) if lo * 1e-6 <= p["x"] <= hi * 1e-6]
-            r, p = max(rows, key=lambda rp: rp[0]["tmp_plane"])
-            return r["time"] * 1e6, r["tmp_plane"] / t02["tmp_plane"], r["tmp_corner"] / t02["tmp_corner"]
-        a2, b2 = peak2(3.5, 9), peak2(12, 19)
+        a2, b2 = peak(3.5, 9, ts2, ps2, t02), peak(12, 19, ts2, ps2, t02)
         fa2, fb2 = fmax(ps2, 3.5, 9), fmax(ps2, 12, 19)
         summary = open(od + "/run_summary.txt").read()
         dofs = summary.split("cells, ")[1].split(" DOFs")[0] if "cells, " in summary else "?"

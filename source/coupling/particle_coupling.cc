@@ -544,87 +544,30 @@ namespace permeate
   }
 
   template <int dim>
-  Vector<float>
-  ParticleCoupling<dim>::cell_fraction() const
+  double
+  ParticleCoupling<dim>::chi(const Point<dim> &x) const
   {
-    const auto       &tria = flow.get_triangulation();
-    Vector<float>     fraction(tria.n_active_cells());
-    const QGauss<dim> quadrature(3);
-    FEValues<dim>     fv(flow.get_mapping(),
-                     flow.get_dof_handler().get_fe(),
-                     quadrature,
-                     update_quadrature_points | update_JxW_values);
-    for (const auto &cell : flow.get_dof_handler().active_cell_iterators())
-      if (cell->is_locally_owned())
-      {
-        if (!touches(cell_bounding_box<dim>(cell)))
-          continue;
-        std::vector<Quadrature<dim>> rules;
-        std::vector<unsigned int>    bodies;
-        if (cut_quadrature(cell_bounding_box<dim>(cell), rules, bodies))
-        {
-          fv.reinit(cell);
-          double inside = 0, all = 0;
-          for (unsigned int q = 0; q < quadrature.size(); ++q)
-            all += fv.JxW(q);
-          for (const auto &rule : rules)
-          {
-            FEValues<dim> fc(flow.get_mapping(),
-                             flow.get_dof_handler().get_fe(),
-                             rule,
-                             update_JxW_values);
-            fc.reinit(cell);
-            for (unsigned int q = 0; q < fc.n_quadrature_points; ++q)
-              inside += fc.JxW(q);
-          }
-          fraction[cell->active_cell_index()] = inside / all;
-          continue;
-        }
-        fv.reinit(cell);
-        double s = 0, a = 0;
-        for (unsigned int q = 0; q < quadrature.size(); ++q)
-        {
-          double chi = 0;
-          for (const auto &d : disks)
-            chi = std::max(chi,
-                           indicator(fv.quadrature_point(q).distance(d.centre)
-                                     - d.radius));
-          s += chi * fv.JxW(q);
-          a += fv.JxW(q);
-        }
-        fraction[cell->active_cell_index()] = s / a;
-      }
-    return fraction;
+    double c = 0;
+    for (const auto &d : disks)
+      c = std::max(c, indicator(x.distance(d.centre) - d.radius));
+    return c;
   }
 
   template <int dim>
-  std::array<double, 3>
-  ParticleCoupling<dim>::energy_terms() const
+  template <typename Kernel>
+  void
+  ParticleCoupling<dim>::integrate_over_particles(
+    const Quadrature<dim> &quadrature,
+    const UpdateFlags      flags,
+    const Kernel          &kernel) const
   {
-    const auto                      &dh = flow.get_dof_handler();
-    const QGauss<dim>                quadrature(dh.get_fe().degree + 2);
-    FEValues<dim>                    fv(flow.get_mapping(),
+    const auto   &dh = flow.get_dof_handler();
+    FEValues<dim> fv(flow.get_mapping(),
                      dh.get_fe(),
                      quadrature,
-                     update_values | update_gradients | update_quadrature_points
-                       | update_JxW_values);
-    const FEValuesExtractors::Vector velocities(0);
-    double                           sums[2] = {0, 0};
-    // chi-weighted 1/2 |u|^2 and nu grad u : grad u over one rule.
-    const auto add = [&](FEValues<dim> &f, const auto &chi_of)
-    {
-      std::vector<Tensor<1, dim>> u(f.n_quadrature_points);
-      std::vector<Tensor<2, dim>> g(f.n_quadrature_points);
-      f[velocities].get_function_values(flow.get_solution(), u);
-      f[velocities].get_function_gradients(flow.get_solution(), g);
-      for (unsigned int q = 0; q < f.n_quadrature_points; ++q)
-      {
-        const double w = chi_of(f.quadrature_point(q)) * f.JxW(q);
-        sums[0] += 0.5 * u[q].norm_square() * w;
-        const SymmetricTensor<2, dim> e = symmetrize(g[q]);
-        sums[1] += 2 * flow.viscosity() * (e * e) * w;
-      }
-    };
+                     flags | update_quadrature_points | update_JxW_values);
+    const auto    one          = [](const Point<dim> &) { return 1.; };
+    const auto    indicator_at = [&](const Point<dim> &x) { return chi(x); };
     for (const auto &cell : dh.active_cell_iterators())
       if (cell->is_locally_owned())
       {
@@ -640,24 +583,63 @@ namespace permeate
             FEValues<dim> fc(flow.get_mapping(),
                              dh.get_fe(),
                              rule,
-                             update_values | update_gradients
-                               | update_quadrature_points | update_JxW_values);
+                             flags | update_quadrature_points
+                               | update_JxW_values);
             fc.reinit(cell);
-            add(fc, [](const Point<dim> &) { return 1.; });
+            kernel(cell, fc, one);
           }
           continue;
         }
         fv.reinit(cell);
-        add(fv,
-            [&](const Point<dim> &x)
-            {
-              double chi = 0;
-              for (const auto &d : disks)
-                chi = std::max(chi, indicator(x.distance(d.centre) - d.radius));
-              return chi;
-            });
+        kernel(cell, fv, indicator_at);
       }
-    Utilities::MPI::sum(sums, dh.get_communicator(), sums);
+  }
+
+  template <int dim>
+  Vector<float>
+  ParticleCoupling<dim>::cell_fraction() const
+  {
+    Vector<float> fraction(flow.get_triangulation().n_active_cells());
+    integrate_over_particles(QGauss<dim>(3),
+                             update_default,
+                             [&](const auto &cell, const auto &f, const auto &c)
+                             {
+                               double inside = 0;
+                               for (unsigned int q = 0;
+                                    q < f.n_quadrature_points;
+                                    ++q)
+                                 inside += c(f.quadrature_point(q)) * f.JxW(q);
+                               fraction[cell->active_cell_index()]
+                                 += inside / cell->measure();
+                             });
+    return fraction;
+  }
+
+  template <int dim>
+  std::array<double, 3>
+  ParticleCoupling<dim>::energy_terms() const
+  {
+    const FEValuesExtractors::Vector velocities(0);
+    // chi-weighted 1/2 |u|^2 and 2 nu eps(u) : eps(u).
+    double sums[2] = {0, 0};
+    integrate_over_particles(
+      QGauss<dim>(flow.get_dof_handler().get_fe().degree + 2),
+      update_values | update_gradients,
+      [&](const auto &, const auto &f, const auto &c)
+      {
+        std::vector<Tensor<1, dim>> u(f.n_quadrature_points);
+        std::vector<Tensor<2, dim>> g(f.n_quadrature_points);
+        f[velocities].get_function_values(flow.get_solution(), u);
+        f[velocities].get_function_gradients(flow.get_solution(), g);
+        for (unsigned int q = 0; q < f.n_quadrature_points; ++q)
+        {
+          const double                  w = c(f.quadrature_point(q)) * f.JxW(q);
+          const SymmetricTensor<2, dim> e = symmetrize(g[q]);
+          sums[0] += 0.5 * u[q].norm_square() * w;
+          sums[1] += 2 * flow.viscosity() * (e * e) * w;
+        }
+      });
+    Utilities::MPI::sum(sums, flow.get_dof_handler().get_communicator(), sums);
     const Scaling &sc = domain.scaling();
     const double   U = sc.velocity, L = sc.length, rho = sc.density;
     double         particle_energy = 0;

@@ -73,37 +73,36 @@ namespace permeate
     }
     bins.resize(n_total);
     static_assert(dim == 2, "the bins are written for 2D");
-    const auto bin_of = [&](const double x, const unsigned int d)
-    {
-      return std::min<int>(
-        n_bins[d] - 1,
-        std::max(0, static_cast<int>(std::floor((x - lower[d]) / bin_size))));
-    };
     for (unsigned int c = 0; c < static_cells.size(); ++c)
     {
       const auto &b = static_cells[c].box;
-      for (int i = bin_of(b.lower_bound(0), 0);
-           i <= bin_of(b.upper_bound(0), 0);
+      for (int i = bin_index(b.lower_bound(0), 0);
+           i <= bin_index(b.upper_bound(0), 0);
            ++i)
-        for (int j = bin_of(b.lower_bound(1), 1);
-             j <= bin_of(b.upper_bound(1), 1);
+        for (int j = bin_index(b.lower_bound(1), 1);
+             j <= bin_index(b.upper_bound(1), 1);
              ++j)
           bins[i * n_bins[1] + j].push_back(c);
     }
   }
 
   template <int dim>
+  int
+  ParticleRefinementBand<dim>::bin_index(const double       x,
+                                         const unsigned int d) const
+  {
+    return std::min<int>(
+      n_bins[d] - 1,
+      std::max(0, static_cast<int>(std::floor((x - lower[d]) / bin_size))));
+  }
+
+  template <int dim>
   unsigned int
   ParticleRefinementBand<dim>::static_level(const Point<dim> &x) const
   {
-    int ij[dim];
-    for (unsigned int d = 0; d < dim; ++d)
-      ij[d] = std::min<int>(n_bins[d] - 1,
-                            std::max(0,
-                                     static_cast<int>(std::floor(
-                                       (x[d] - lower[d]) / bin_size))));
+    const int    i = bin_index(x[0], 0), j = bin_index(x[1], 1);
     unsigned int level = 0;
-    for (const unsigned int c : bins[ij[0] * n_bins[1] + ij[1]])
+    for (const unsigned int c : bins[i * n_bins[1] + j])
       if (static_cells[c].box.point_inside(x, 1e-12))
         level = std::max(level, static_cells[c].level);
     return level;

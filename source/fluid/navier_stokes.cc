@@ -1004,35 +1004,28 @@ namespace permeate
   void
   NavierStokesSolver<dim>::refine_adaptively()
   {
-    TimerOutput::Scope t(timer, "adaptive refinement");
-    Vector<float>      indicator(triangulation.n_active_cells());
-    KellyErrorEstimator<dim>::estimate(*mapping,
-                                       dof_handler,
-                                       QGauss<dim - 1>(fe->degree + 1),
-                                       {},
-                                       solution,
-                                       indicator,
-                                       fe->component_mask(
-                                         FEValuesExtractors::Vector(0)),
-                                       nullptr,
-                                       numbers::invalid_unsigned_int,
-                                       triangulation.locally_owned_subdomain());
-    parallel::distributed::GridRefinement::refine_and_coarsen_fixed_number(
-      triangulation,
-      indicator,
-      prm.adaptive_refine_fraction,
-      prm.adaptive_coarsen_fraction,
-      prm.adaptive_max_cells);
-    parallel::distributed::SolutionTransfer<dim, BlockVector> transfer(
-      dof_handler);
-    triangulation.prepare_coarsening_and_refinement();
-    transfer.prepare_for_coarsening_and_refinement(solution);
-    triangulation.execute_coarsening_and_refinement();
-    setup_dofs();
-    BlockVector owned(owned_partitioning, comm);
-    transfer.interpolate(owned);
-    nonzero_constraints.distribute(owned);
-    solution = owned;
+    remesh(
+      [&](parallel::distributed::Triangulation<dim> &tria)
+      {
+        Vector<float> indicator(tria.n_active_cells());
+        KellyErrorEstimator<dim>::estimate(*mapping,
+                                           dof_handler,
+                                           QGauss<dim - 1>(fe->degree + 1),
+                                           {},
+                                           solution,
+                                           indicator,
+                                           fe->component_mask(
+                                             FEValuesExtractors::Vector(0)),
+                                           nullptr,
+                                           numbers::invalid_unsigned_int,
+                                           tria.locally_owned_subdomain());
+        parallel::distributed::GridRefinement::refine_and_coarsen_fixed_number(
+          tria,
+          indicator,
+          prm.adaptive_refine_fraction,
+          prm.adaptive_coarsen_fraction,
+          prm.adaptive_max_cells);
+      });
   }
 
   template <int dim>

@@ -37,6 +37,7 @@
 #include <permeate/dem/particle_system.h>
 #include <permeate/fluid/navier_stokes.h>
 
+#include <deal.II/fe/fe_update_flags.h>
 #include <deal.II/lac/vector.h>
 
 #include <fstream>
@@ -124,6 +125,17 @@ namespace permeate
     /// chi of a particle at signed surface distance d (non-dimensional).
     double
     indicator(double d) const;
+    /// chi at x: the largest indicator over the particles.
+    double
+    chi(const dealii::Point<dim> &x) const;
+    /// kernel(cell, fe_values, chi) on every locally owned cell the
+    /// particles may touch: once per cut rule (chi = 1 on it) with cut-cell
+    /// integration, else once with @p quadrature and chi = the indicator.
+    template <typename Kernel>
+    void
+    integrate_over_particles(const dealii::Quadrature<dim> &quadrature,
+                             dealii::UpdateFlags            flags,
+                             const Kernel                  &kernel) const;
     /// Non-dimensional copies of the particle state for the flow side.
     void
     update_geometry();

@@ -59,6 +59,9 @@ namespace permeate
     /// cell whose box contains x.
     unsigned int
     static_level(const dealii::Point<dim> &x) const;
+    /// The bin of coordinate x along direction d (clamped to the grid).
+    int
+    bin_index(double x, unsigned int d) const;
 
     const Parameters        &prm;
     const Domain<dim>       &domain;
