@@ -16,6 +16,7 @@ packages=(
   numdiff                       # regression comparisons in the tests
   python3 python3-numpy python3-matplotlib   # test drivers and figures
   ccache
+  gmsh                          # meshes of the body-fitted particle reference
 )
 
 missing=()

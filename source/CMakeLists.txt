@@ -3,13 +3,19 @@ add_library(permeate_lib STATIC
   core/parameters.cc
   core/simulation.cc
   geometry/domain.cc
+  geometry/particle_mesh.cc
   fluid/manufactured_solution.cc
   fluid/navier_stokes.cc
+  fluid/immersed_assembly.cc
+  fluid/immersed_solver.cc
   postprocess/flow_diagnostics.cc
   io/output.cc
   coupling/particle_parameters.cc
   coupling/particle_coupling.cc
+  coupling/cut_cells.cc
   coupling/refinement_band.cc
+  reference/body_fitted_parameters.cc
+  reference/body_fitted_particle.cc
 )
 target_include_directories(permeate_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(permeate_lib permeate_dem)

@@ -68,6 +68,8 @@ namespace permeate
         return "unsteady";
       case RunMode::convergence_study:
         return "convergence study";
+      case RunMode::body_fitted_particle:
+        return "body-fitted particle";
     }
     return "?";
   }
@@ -85,13 +87,17 @@ namespace permeate
     {
       prm.declare_entry("Run mode",
                         "steady",
-                        Selection("steady|unsteady|convergence study"),
+                        Selection("steady|unsteady|convergence study|"
+                                  "body-fitted particle"),
                         "steady: one steady (Newton) solve of the flow. "
                         "unsteady: time stepping from the initial condition "
                         "to the end time. convergence study: the steady "
                         "problem (or the unsteady one, when the study varies "
                         "the time step) at successive resolutions, written "
-                        "to convergence.csv with DOFs and wall time.");
+                        "to convergence.csv with DOFs and wall time. "
+                        "body-fitted particle: one disk cut out of a gmsh "
+                        "mesh at each of Body-fitted particle/Positions, "
+                        "steady solve, body_fitted.csv.");
       prm.declare_entry("Output directory",
                         "output",
                         Anything(),
@@ -354,6 +360,24 @@ namespace permeate
                         "block-triangular preconditioner (AMG on the "
                         "velocity block, pressure mass matrix for the Schur "
                         "complement).");
+      prm.declare_entry("Particle operator",
+                        "local update",
+                        Selection("local update|refactorise"),
+                        "How the direct solver copes with the flow operator "
+                        "that the moving particles change every step. "
+                        "local update: the particle-free operator is "
+                        "factorised once; each step FGMRES solves the true "
+                        "system, preconditioned by that factorisation and "
+                        "an exact solve on the patch of cells around the "
+                        "particles (fluid/immersed_solver.cc). refactorise: "
+                        "a new factorisation every step (the reference; "
+                        "slower).");
+      prm.declare_entry("Particle patch layers",
+                        "2",
+                        Integer(0, 20),
+                        "local update: the patch of the exact local solve "
+                        "reaches this many cell sizes beyond each particle's "
+                        "surface, in [0, 20].");
       prm.declare_entry("Velocity preconditioner",
                         "auto",
                         Selection("auto|AMG|ILU"),
@@ -510,6 +534,7 @@ namespace permeate
     prm.leave_subsection();
 
     ParticleParameters::declare(prm);
+    BodyFittedParameters::declare(prm);
   }
 
   void
@@ -520,9 +545,10 @@ namespace permeate
     prm.enter_subsection("Simulation control");
     {
       const std::string m = prm.get("Run mode");
-      run_mode            = m == "steady"     ? RunMode::steady
-                            : m == "unsteady" ? RunMode::unsteady
-                                              : RunMode::convergence_study;
+      run_mode            = m == "steady"              ? RunMode::steady
+                            : m == "unsteady"          ? RunMode::unsteady
+                            : m == "convergence study" ? RunMode::convergence_study
+                                                       : RunMode::body_fitted_particle;
       output_directory    = prm.get("Output directory");
       progress            = prm.get("Progress");
     }
@@ -604,6 +630,8 @@ namespace permeate
                                    ? LinearSolverType::direct
                                    : LinearSolverType::iterative;
       direct_solver_package    = prm.get("Direct solver package");
+      particle_operator_update = prm.get("Particle operator") == "local update";
+      particle_patch_layers    = prm.get_integer("Particle patch layers");
       velocity_preconditioner  = prm.get("Velocity preconditioner");
       ilu_fill                 = prm.get_integer("ILU fill");
       linear_tolerance         = prm.get_double("Linear tolerance");
@@ -654,6 +682,7 @@ namespace permeate
     prm.leave_subsection();
 
     particles.parse(prm, fluid_density, mean_inflow_velocity);
+    body_fitted.parse(prm);
     {
       const double d              = particles.outlet_removal_distance < 0
                                       ? particles.dem.material.particle_diameter
@@ -669,10 +698,11 @@ namespace permeate
   {
     if (particles.active())
     {
-      if (run_mode != RunMode::unsteady)
+      if (run_mode == RunMode::convergence_study)
         fail("Simulation control/Run mode",
-             "particles move in time: a scene with particles needs "
-             "`unsteady'");
+             "a convergence study of a particle scene is not available; "
+             "run `steady' (particles held at their initial velocities) or "
+             "`unsteady' at each resolution");
       if (geometry_type == GeometryType::cylinder_in_channel)
         fail("Geometry/Type",
              "particles are available in the membrane pore and channel "
@@ -857,5 +887,7 @@ namespace permeate
         fail("Fluid solver/Convection",
              "the `navier-stokes trig' solution needs convection on");
     }
+
+    body_fitted.validate(*this);
   }
 } // namespace permeate

@@ -5,6 +5,7 @@
 #include <permeate/fluid/navier_stokes.h>
 #include <permeate/io/output.h>
 #include <permeate/postprocess/flow_diagnostics.h>
+#include <permeate/reference/body_fitted_particle.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/convergence_table.h>
@@ -106,8 +107,8 @@ namespace permeate
             band = std::make_unique<ParticleRefinementBand<dim>>(prm,
                                                                  domain,
                                                                  solver);
-            band->update(coupling->particles(), true);
-            coupling->set_indicator_width_from_mesh();
+            if (band->update(coupling->particles(), true))
+              coupling->update_geometry(true);
           }
         }
       }
@@ -119,8 +120,14 @@ namespace permeate
         for (unsigned int cycle = 0; cycle <= prm.adaptive_cycles; ++cycle)
         {
           if (cycle > 0)
+          {
             solver.refine_adaptively();
+            if (coupling)
+              coupling->update_geometry(true);
+          }
           const unsigned int it = solver.solve_steady();
+          if (coupling)
+            coupling->correct(); // the particles' forces of this flow
           pcout << "  steady solve"
                 << (prm.adaptive_cycles
                       ? " (cycle " + std::to_string(cycle) + ")"
@@ -136,11 +143,17 @@ namespace permeate
       run_unsteady(const double dt_si, OnStart on_start, OnStep on_step)
       {
         const Scaling &sc = domain.scaling();
+        // The initial state: the steady flow, with the particles (if any)
+        // moving at their initial velocities; then they are free.
         if (prm.start_from_steady_state)
           solve_steady();
-        solver.start_time_stepping(0, dt_si / sc.time());
         if (coupling)
-          coupling->initialize();
+        {
+          if (prm.start_from_steady_state)
+            coupling->correct();
+          coupling->release();
+        }
+        solver.start_time_stepping(0, dt_si / sc.time());
         on_start();
         const unsigned int n_steps
           = static_cast<unsigned int>(std::llround(prm.end_time / dt_si));
@@ -148,16 +161,29 @@ namespace permeate
                               Utilities::MPI::this_mpi_process(comm) == 0);
         for (unsigned int step = 1; step <= n_steps; ++step)
         {
-          // One step of the coupled problem: the flow with the particles'
-          // rigid motion imposed, then hydrodynamic forces, DEM, forcing.
-          solver.advance();
-          if (coupling)
-            coupling->step(dt_si);
-          if (band)
-            band->update(coupling->particles());
+          advance(dt_si);
           on_step(step, n_steps);
           progress.update(step, n_steps, solver.get_time() * sc.time());
         }
+      }
+
+      /// One step of the coupled problem (include/permeate/coupling/
+      /// particle_coupling.h): the particles move (DEM, with the last
+      /// hydrodynamic forces), the mesh follows them, the flow is solved on
+      /// the fluid domain with the particles' rigid motion and momentum
+      /// balance in the same system, and the particles take their new
+      /// velocities and forces from it.
+      void
+      advance(const double dt_si)
+      {
+        if (coupling)
+          coupling->predict_positions(dt_si);
+        const bool remeshed = band && band->update(coupling->particles());
+        if (coupling)
+          coupling->update_geometry(remeshed);
+        solver.advance();
+        if (coupling)
+          coupling->correct();
       }
 
       const Parameters                            &prm;
@@ -182,13 +208,10 @@ namespace permeate
       }
       const auto &ps = run.coupling->particles();
       s << "  particles: " << ps.particles().size()
-        << " at the end; immersed-boundary coupling ("
-        << (run.prm.particles.indicator == IndicatorType::sampled ? "sampled"
-            : run.prm.particles.indicator == IndicatorType::cut_cell
-              ? "cut cell"
-              : "smoothed")
-        << " indicator, eps/dt = " << run.prm.particles.penalty_time_ratio
-        << ")\n  DEM force models:";
+        << " at the end; cut-cell immersed boundary (Nitsche penalty "
+        << run.prm.particles.nitsche_penalty << ", ghost penalty "
+        << run.prm.particles.ghost_penalty_velocity << " / "
+        << run.prm.particles.ghost_penalty_pressure        << ")\n  DEM force models:";
       for (const auto &n : ps.active_model_names())
         s << " " << n;
       if (ps.active_model_names().empty())
@@ -288,19 +311,31 @@ namespace permeate
         }
         Timer wall;
         wall.start();
-        FlowRun<dim> run(p, comm, timer, pcout);
-        if (prm.convergence_parameter == ConvergenceParameter::time_step)
-          run.run_unsteady(
-            dt_si, []() {}, [](unsigned int, unsigned int) {});
-        else
-          run.solve_steady();
         Level lv;
-        lv.values     = run.diagnostics.evaluate();
-        lv.wall_time  = wall.wall_time();
-        lv.level      = l;
-        lv.cells      = run.solver.get_triangulation().n_global_active_cells();
-        const auto nd = run.solver.n_dofs();
-        lv.dofs       = nd[0] + nd[1];
+        if (!prm.body_fitted.positions.empty())
+        {
+          // The body-fitted particle (reference/body_fitted_particle.h).
+          const BodyFittedResult r
+            = solve_body_fitted_particle<dim>(p, comm, timer, pcout);
+          lv.values = r.values();
+          lv.cells  = r.cells;
+          lv.dofs   = r.dofs;
+        }
+        else
+        {
+          FlowRun<dim> run(p, comm, timer, pcout);
+          if (prm.convergence_parameter == ConvergenceParameter::time_step)
+            run.run_unsteady(
+              dt_si, []() {}, [](unsigned int, unsigned int) {});
+          else
+            run.solve_steady();
+          lv.values = run.diagnostics.evaluate();
+          lv.cells  = run.solver.get_triangulation().n_global_active_cells();
+          const auto nd = run.solver.n_dofs();
+          lv.dofs       = nd[0] + nd[1];
+        }
+        lv.wall_time = wall.wall_time();
+        lv.level     = l;
         lv.resolution
           = prm.convergence_parameter == ConvergenceParameter::time_step
               ? dt_si
@@ -424,6 +459,21 @@ namespace permeate
       return;
     }
 
+    if (prm.run_mode == RunMode::body_fitted_particle)
+    {
+      run_body_fitted_particle<dim>(prm, parameter_file, comm, timer, pcout);
+      timer.print_summary();
+      if (root)
+      {
+        std::ofstream s(prm.output_directory + "/run_summary.txt");
+        s << "permeate body-fitted particle run of " << parameter_file
+          << "\nMPI ranks: " << Utilities::MPI::n_mpi_processes(comm)
+          << "\nwall time: " << wall.wall_time() << " s\n\n"
+          << timer_text.str();
+      }
+      return;
+    }
+
     FlowRun<dim>             run(prm, comm, timer, pcout);
     const Scaling           &sc = run.domain.scaling();
     FieldWriter<dim>         fields(prm.output_directory, prm.field_format, sc);
@@ -433,10 +483,7 @@ namespace permeate
     if (run.coupling)
       columns.push_back("n_particles");
     if (run.coupling && prm.energy_diagnostics)
-      for (const char *c : {"particle_kinetic_energy",
-                            "internal_kinetic_energy",
-                            "internal_dissipation"})
-        columns.push_back(c);
+      columns.push_back("particle_kinetic_energy");
     std::ofstream particles_csv;
     if (run.coupling && root)
       particles_csv.open(prm.output_directory + "/particles.csv");
@@ -453,8 +500,7 @@ namespace permeate
       {
         row.push_back(run.coupling->particles().particles().size());
         if (prm.energy_diagnostics)
-          for (const double e : run.coupling->energy_terms())
-            row.push_back(e);
+          row.push_back(run.coupling->kinetic_energy());
         if (root)
           run.coupling->write_particles(particles_csv, time_si, time_si == 0);
       }
@@ -473,6 +519,11 @@ namespace permeate
 
     if (prm.run_mode == RunMode::steady)
     {
+      // A steady particle scene: held particles stay, prescribed ones move
+      // at their given velocity, free ones are force- and torque-free (the
+      // quasi-steady state at their positions).
+      if (run.coupling)
+        run.coupling->release();
       run.solve_steady();
       record(0);
       write_fields(0);

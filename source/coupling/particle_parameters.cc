@@ -56,35 +56,43 @@ namespace permeate
                         "buoyant in water).");
       prm.declare_entry("Motion",
                         "free",
-                        Selection("free|fixed"),
+                        Selection("free|fixed|prescribed"),
                         "free: the particles move under the hydrodynamic "
                         "and DEM forces; fixed: held in place (forces still "
-                        "computed and reported), e.g. for drag validation.");
+                        "computed and reported), e.g. for drag validation; "
+                        "prescribed: each moves with its initial velocity "
+                        "(forces computed and reported).");
       prm.enter_subsection("Coupling");
       {
-        prm.declare_entry("Indicator",
-                          "cut cell",
-                          Selection("sampled|smoothed|cut cell"),
-                          "Particle indicator chi of the immersed-boundary "
-                          "forcing: sampled (1 inside the disk, 0 outside, "
-                          "at the quadrature points), smoothed (a cosine "
-                          "ramp across the surface over the width below), or "
-                          "cut cell (exact quadrature of the disk in each "
-                          "cell it cuts, deal.II NonMatching; axis-aligned "
-                          "cells).");
-        prm.declare_entry("Smoothing width",
-                          "1.5",
+        prm.declare_entry("Nitsche penalty",
+                          "30",
+                          Double(1),
+                          "gamma_N of the Nitsche term gamma_N nu / h "
+                          "(u - u_p, v) that imposes the particle's rigid "
+                          "motion on its surface, >= 1 (non-dimensional). "
+                          "It must exceed the inverse-inequality constant of "
+                          "the velocity element: 30 = 5 k (k + 1) for Q2, "
+                          "as deal.II's step-85 (doc/coupling.md: the drag "
+                          "changes by < 1e-3 between 20 and 80).");
+        prm.declare_entry("Ghost penalty velocity",
+                          "0.1",
                           Double(0),
-                          "Width of the smoothed indicator in units of the "
-                          "smallest cell size h_min of the mesh, > 0.");
-        prm.declare_entry("Penalty time ratio",
-                          "0",
+                          "gamma_u of the velocity ghost penalty on the "
+                          "faces of cut cells (jumps of the normal "
+                          "derivatives, fluid/immersed_assembly.cc), >= 0.");
+        prm.declare_entry("Ghost penalty pressure",
+                          "0.1",
                           Double(0),
-                          "epsilon / dt >= 0 of the volume penalty (1/eps) "
-                          "chi (u - u_p): the forcing step relaxes the fluid "
-                          "velocity toward the rigid motion by the factor "
-                          "1 - exp(-chi dt / eps). 0: the infinitely stiff "
-                          "limit (direct forcing, Ishigami et al. eq 12).");
+                          "gamma_p of the pressure ghost penalty, >= 0.");
+        prm.declare_entry("Extension factor",
+                          "3",
+                          Double(1),
+                          "The cells within delta = factor x |V| dt inside "
+                          "a particle's surface stay active (their solution "
+                          "is the ghost-penalty extension of the flow), so "
+                          "that the fluid the particle uncovers in the next "
+                          "two steps has a BDF history; >= 1 (2 covers BDF2 "
+                          "at constant velocity).");
       }
       prm.leave_subsection();
       prm.enter_subsection("DEM");
@@ -208,19 +216,16 @@ namespace permeate
       }
       initial_file            = prm.get("Initial particle file");
       fixed                   = prm.get("Motion") == "fixed";
+      prescribed              = prm.get("Motion") == "prescribed";
       outlet_removal_distance = prm.get_double("Outlet removal distance");
       dem.material.particle_diameter = prm.get_double("Diameter");
       dem.material.particle_density  = prm.get_double("Density");
 
       prm.enter_subsection("Coupling");
-      {
-        const std::string ind = prm.get("Indicator");
-        indicator             = ind == "sampled"    ? IndicatorType::sampled
-                                : ind == "smoothed" ? IndicatorType::smoothed
-                                                    : IndicatorType::cut_cell;
-      }
-      smoothing_width    = prm.get_double("Smoothing width");
-      penalty_time_ratio = prm.get_double("Penalty time ratio");
+      nitsche_penalty        = prm.get_double("Nitsche penalty");
+      ghost_penalty_velocity = prm.get_double("Ghost penalty velocity");
+      ghost_penalty_pressure = prm.get_double("Ghost penalty pressure");
+      extension_factor       = prm.get_double("Extension factor");
       prm.leave_subsection();
 
       prm.enter_subsection("DEM");

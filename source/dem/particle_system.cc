@@ -224,6 +224,8 @@ namespace permeate
             ++contact_onsets;
         }
         s.touching = I.gap < 0;
+        if (I.gap < 0)
+          Pi.contacted = Pj.contacted = true;
         for (unsigned int m = 0; m < pair_models.size(); ++m)
         {
           pair_models[m]->pair_force(I, s.spring, h, result);
@@ -268,7 +270,10 @@ namespace permeate
           if (gap < 0 && !(P.wall_contacts & bit) && h > 0)
             ++contact_onsets;
           if (gap < 0)
+          {
             P.wall_contacts |= bit;
+            P.contacted = true;
+          }
           else
             P.wall_contacts &= ~bit;
           if (gap >= pair_range)
@@ -418,6 +423,8 @@ namespace permeate
           P.angular_velocity
             += (half / P.inertia) * (P.dem_torque + P.hydrodynamic_torque);
         }
+        P.dem_impulse += half * P.dem_force;
+        P.dem_angular_impulse += half * P.dem_torque;
         P.position += h * P.velocity;
         period.wrap(P.position);
         if (period.difference(reference_positions[p], P.position).squaredNorm()
@@ -432,6 +439,8 @@ namespace permeate
       double v2 = 0.0, a2 = 0.0;
       for (auto &P : particle_list)
       {
+        P.dem_impulse += half * P.dem_force;
+        P.dem_angular_impulse += half * P.dem_torque;
         if (P.motion == MotionType::free)
         {
           const Vector<dim> a = (P.dem_force + P.hydrodynamic_force) / P.mass;
@@ -475,11 +484,16 @@ namespace permeate
         // removal, feed): rebuild and re-evaluate without advancing the
         // contact history.
         for (auto &P : particle_list)
+        {
           if (P.motion == MotionType::fixed)
           {
             P.velocity.setZero();
             P.angular_velocity.setZero();
           }
+          P.dem_impulse.setZero();
+          P.dem_angular_impulse.setZero();
+          P.contacted = false;
+        }
         rebuild_neighbours();
         compute_forces(0.0, false);
         double v2 = 0.0, a2 = 0.0;

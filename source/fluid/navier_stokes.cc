@@ -3,6 +3,8 @@
 #include <permeate/fluid/navier_stokes.h>
 #include <permeate/geometry/cell_box.h>
 
+#include "solver_internals.h"
+
 #include <deal.II/base/quadrature_lib.h>
 
 #include <deal.II/distributed/grid_refinement.h>
@@ -111,6 +113,29 @@ namespace permeate
       const ManufacturedSolution<dim> &exact;
     };
 
+    /// V + omega e_z x (x - X) as a (dim+1)-component function (2D).
+    template <int dim>
+    class RigidVelocity : public Function<dim>
+    {
+    public:
+      explicit RigidVelocity(const RigidMotion<dim> &m)
+          : Function<dim>(dim + 1)
+          , m(m)
+      {
+      }
+      double
+      value(const Point<dim> &p, const unsigned int c) const override
+      {
+        if (c >= 2)
+          return 0;
+        const Tensor<1, dim> r = p - m.centre;
+        return m.velocity[c] + (c == 0 ? -m.spin * r[1] : m.spin * r[0]);
+      }
+
+    private:
+      const RigidMotion<dim> m;
+    };
+
     /// Upper block-triangular preconditioner for the Jacobian
     ///   [ A  B^T ]        P = [ A  B^T ]
     ///   [ B   0  ],           [ 0   S  ],  S = -B A^-1 B^T.
@@ -167,49 +192,6 @@ namespace permeate
   } // namespace
 
   template <int dim>
-  struct NavierStokesSolver<dim>::ScratchData
-  {
-    ScratchData(const Mapping<dim> &mapping, const FESystem<dim> &fe)
-        : fe_values(mapping,
-                    fe,
-                    QGauss<dim>(fe.degree + 2),
-                    update_values | update_gradients | update_quadrature_points
-                      | update_JxW_values)
-        , fe_face_values(mapping,
-                         fe,
-                         QGauss<dim - 1>(fe.degree + 2),
-                         update_values | update_quadrature_points
-                           | update_normal_vectors | update_JxW_values)
-    {
-      const unsigned int nq = fe_values.n_quadrature_points;
-      const unsigned int nd = fe.n_dofs_per_cell();
-      u.resize(nq);
-      u_old.resize(nq);
-      u_older.resize(nq);
-      grad_u.resize(nq);
-      grad_u_old.resize(nq);
-      grad_u_older.resize(nq);
-      div_u.resize(nq);
-      p.resize(nq);
-      phi.resize(nd);
-      grad_phi.resize(nd);
-      component.resize(nd);
-      for (unsigned int i = 0; i < nd; ++i)
-        component[i] = fe.system_to_component_index(i).first;
-    }
-    ScratchData(const ScratchData &) = delete;
-
-    FEValues<dim>               fe_values;
-    FEFaceValues<dim>           fe_face_values;
-    std::vector<Tensor<1, dim>> u, u_old, u_older;
-    std::vector<Tensor<2, dim>> grad_u, grad_u_old, grad_u_older;
-    std::vector<double>         div_u, p;
-    std::vector<double>         phi;
-    std::vector<Tensor<1, dim>> grad_phi;
-    std::vector<unsigned int>   component;
-  };
-
-  template <int dim>
   NavierStokesSolver<dim>::NavierStokesSolver(const Parameters   &prm,
                                               const Domain<dim>  &domain,
                                               MPI_Comm            comm,
@@ -263,7 +245,8 @@ namespace permeate
     // Curved boundaries (the cylinder) need a mapping of the velocity
     // degree to keep the element's order; straight-sided meshes are
     // represented exactly by the cheaper bilinear mapping.
-    const bool curved = prm.geometry_type == GeometryType::cylinder_in_channel;
+    const bool curved = prm.geometry_type == GeometryType::cylinder_in_channel
+                        || domain.has_particle();
     mapping           = std::make_unique<MappingQ<dim>>(
       prm.mapping_degree != 0 ? prm.mapping_degree : (curved ? k + 1 : 1));
 
@@ -310,9 +293,10 @@ namespace permeate
           = (c == dim && d == dim) ? DoFTools::none : DoFTools::always;
     const auto rank = Utilities::MPI::this_mpi_process(comm);
 
+    // The factorisations refer to the matrices: release them first.
+    direct_solver.reset();
+    patch.reset();
     monolithic_matrix.clear();
-    projection_matrix.clear();
-    projection_solver.reset();
     monolithic_pattern.reset();
     block_matrix.clear();
     pressure_mass_matrix.clear();
@@ -360,13 +344,20 @@ namespace permeate
     solution.reinit(owned_partitioning, relevant_partitioning, comm);
     old_solution.reinit(owned_partitioning, relevant_partitioning, comm);
     older_solution.reinit(owned_partitioning, relevant_partitioning, comm);
-    forcing_pressure.reinit(0);
     newton_update.reinit(owned_partitioning, comm);
     system_rhs.reinit(owned_partitioning, comm);
 
     matrix_valid = false;
     direct_solver.reset();
     velocity_amg.reset();
+    // A new mesh: the immersed operator's DoF data start afresh.
+    patch.reset();
+    matrix_generation = std::numeric_limits<unsigned long>::max();
+    support_points.clear();
+    ghost_faces.clear();
+    pattern_faces.clear();
+    inactive_dofs.clear();
+    rigid_schur_valid = false;
   }
 
   template <int dim>
@@ -430,6 +421,15 @@ namespace permeate
           c,
           fe->component_mask(FEValuesExtractors::Scalar(1)));
     }
+    // A body-fitted particle's surface moves rigidly (at rest by default).
+    const RigidVelocity<dim> rigid(particle_motion);
+    VectorTools::interpolate_boundary_values(
+      *mapping,
+      dof_handler,
+      BoundaryIds::particle,
+      homogeneous ? static_cast<const Function<dim> &>(zero) : rigid,
+      c,
+      velocity_mask);
     c.close();
   }
 
@@ -460,15 +460,9 @@ namespace permeate
     FullMatrix<double>                                   *local_matrix,
     FullMatrix<double>                                   *local_mass,
     FullMatrix<double>                                   *local_laplace,
-    Vector<double>                                       &local_rhs) const
+    Vector<double>                                       &local_rhs,
+    const bool                                            ignore_bodies) const
   {
-    const FEValuesExtractors::Vector velocities(0);
-    const FEValuesExtractors::Scalar pressure(dim);
-    auto                            &fv = s.fe_values;
-    fv.reinit(cell);
-    const unsigned int nq = fv.n_quadrature_points;
-    const unsigned int nd = fv.dofs_per_cell;
-
     local_rhs = 0;
     if (local_matrix)
       *local_matrix = 0;
@@ -476,6 +470,47 @@ namespace permeate
       *local_mass = 0;
     if (local_laplace)
       *local_laplace = 0;
+
+    const CellLocation location = immersed && !ignore_bodies
+                                    ? immersed->location(cell)
+                                    : CellLocation::fluid;
+    if (location == CellLocation::fluid)
+    {
+      s.fe_values.reinit(cell);
+      assemble_volume_terms(
+        s.fe_values, s, local_matrix, local_mass, local_laplace, local_rhs);
+    }
+    else if (location == CellLocation::cut)
+    {
+      // Only the fluid part of a cut cell carries the flow equations.
+      FEValues<dim> fluid_part(s.fe_values.get_mapping(),
+                               s.fe_values.get_fe(),
+                               immersed->cut_cell(cell).fluid,
+                               s.fe_values.get_update_flags());
+      fluid_part.reinit(cell);
+      assemble_volume_terms(
+        fluid_part, s, local_matrix, local_mass, local_laplace, local_rhs);
+    }
+    // Extension and inactive cells: no fluid, no volume terms.
+    if (cell->at_boundary())
+      assemble_outlet_terms(cell, s, local_matrix, local_laplace, local_rhs);
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::assemble_volume_terms(
+    const FEValues<dim> &fv,
+    ScratchData         &s,
+    FullMatrix<double>  *local_matrix,
+    FullMatrix<double>  *local_mass,
+    FullMatrix<double>  *local_laplace,
+    Vector<double>      &local_rhs) const
+  {
+    const FEValuesExtractors::Vector velocities(0);
+    const FEValuesExtractors::Scalar pressure(dim);
+    const unsigned int               nq = fv.n_quadrature_points;
+    const unsigned int               nd = fv.dofs_per_cell;
+    s.resize(nq);
 
     fv[velocities].get_function_values(solution, s.u);
     fv[velocities].get_function_gradients(solution, s.grad_u);
@@ -506,19 +541,8 @@ namespace permeate
     const bool implicit_jacobian = conv == ConvectionTreatment::implicit;
     const bool advective_jacobian
       = implicit_jacobian || conv == ConvectionTreatment::semi_implicit;
-    const double                 gamma  = prm.grad_div;
-    bool                         forced = false;
-    std::vector<Quadrature<dim>> cut_rules;
-    std::vector<unsigned int>    cut_bodies;
-    if (body_force)
-    {
-      const auto box = cell_bounding_box<dim>(cell);
-      forced         = body_force->touches(box);
-      // Exact cut-cell integration of the body force replaces its
-      // sampling at the cell's quadrature points.
-      if (forced && body_force->cut_quadrature(box, cut_rules, cut_bodies))
-        forced = false;
-    }
+    const double gamma  = prm.grad_div;
+    const bool   stress = stress_form();
 
     for (unsigned int q = 0; q < nq; ++q)
     {
@@ -561,18 +585,20 @@ namespace permeate
                                time,
                                nu,
                                conv != ConvectionTreatment::off);
-      if (forced)
-        r -= body_force->value(fv.quadrature_point(q));
 
+      // Viscous flux tested with grad phi_i: nu grad u (gradient form) or
+      // nu (grad u + grad u^T) (stress form, 2 nu eps(u) : eps(v)).
+      const Tensor<2, dim> viscous_flux
+        = stress ? nu * (s.grad_u[q] + transpose(s.grad_u[q]))
+                 : nu * s.grad_u[q];
       const double gd = gamma * s.div_u[q] - s.p[q];
       for (unsigned int i = 0; i < nd; ++i)
       {
         const unsigned int ci = component[i];
         if (ci < dim)
-          local_rhs(i)
-            -= (r[ci] * s.phi[i] + nu * (s.grad_u[q][ci] * s.grad_phi[i])
-                + gd * s.grad_phi[i][ci])
-               * JxW;
+          local_rhs(i) -= (r[ci] * s.phi[i] + viscous_flux[ci] * s.grad_phi[i]
+                           + gd * s.grad_phi[i][ci])
+                          * JxW;
         else
           local_rhs(i) += s.phi[i] * s.div_u[q] * JxW;
 
@@ -587,6 +613,8 @@ namespace permeate
               if (cj < dim)
               {
                 a = gamma * s.grad_phi[i][ci] * s.grad_phi[j][cj];
+                if (stress)
+                  a += nu * s.grad_phi[j][ci] * s.grad_phi[i][cj];
                 if (ci == cj)
                 {
                   a += nu * (s.grad_phi[i] * s.grad_phi[j])
@@ -618,65 +646,88 @@ namespace permeate
             }
       }
     }
+  }
 
-    for (unsigned int k = 0; k < cut_rules.size(); ++k)
-    {
-      FEValues<dim> fc(s.fe_values.get_mapping(),
-                       s.fe_values.get_fe(),
-                       cut_rules[k],
-                       update_values | update_quadrature_points
-                         | update_JxW_values);
-      fc.reinit(cell);
-      for (unsigned int q = 0; q < fc.n_quadrature_points; ++q)
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::assemble_outlet_terms(
+    const typename DoFHandler<dim>::active_cell_iterator &cell,
+    ScratchData                                          &s,
+    FullMatrix<double>                                   *local_matrix,
+    FullMatrix<double>                                   *local_laplace,
+    Vector<double>                                       &local_rhs) const
+  {
+    // Outlet faces: the traction of the manufactured solution; in the
+    // stress form the term -nu int (grad u)^T n . v, which makes the
+    // natural condition the gradient form's do-nothing condition
+    // nu du/dn - p n = 0 again (2 nu eps(u) n - nu (grad u)^T n = nu grad u
+    // n), so that both forms describe the same outflow; and the Dirichlet
+    // condition of the pressure Laplacian of the preconditioner (the
+    // do-nothing outlet fixes the pressure there), by a penalty.
+    const bool stress = stress_form();
+    if (!exact && !local_laplace && !stress)
+      return;
+    const FEValuesExtractors::Vector velocities(0);
+    const FEValuesExtractors::Scalar pressure(dim);
+    const unsigned int               nd = s.fe_values.dofs_per_cell;
+    for (const unsigned int f : cell->face_indices())
+      if (cell->face(f)->at_boundary()
+          && cell->face(f)->boundary_id() == BoundaryIds::outlet)
       {
-        const Tensor<1, dim> f
-          = body_force->body_value(cut_bodies[k], fc.quadrature_point(q));
-        for (unsigned int i = 0; i < nd; ++i)
-          if (component[i] < dim)
-            local_rhs(i) += f[component[i]] * fc.shape_value(i, q) * fc.JxW(q);
-      }
-    }
-
-    // Outlet faces: the traction of the manufactured solution, and the
-    // Dirichlet condition of the pressure Laplacian of the preconditioner
-    // (the do-nothing outlet fixes the pressure there), by a penalty.
-    if (cell->at_boundary() && (exact || local_laplace))
-      for (const unsigned int f : cell->face_indices())
-        if (cell->face(f)->at_boundary()
-            && cell->face(f)->boundary_id() == BoundaryIds::outlet)
+        auto &ff = s.fe_face_values;
+        ff.reinit(cell, f);
+        if (stress)
+          ff[velocities].get_function_gradients(solution, s.face_grad_u);
+        const double penalty = 10. / cell->diameter();
+        for (unsigned int q = 0; q < ff.n_quadrature_points; ++q)
         {
-          auto &ff = s.fe_face_values;
-          ff.reinit(cell, f);
-          const double penalty = 10. / cell->diameter();
-          for (unsigned int q = 0; q < ff.n_quadrature_points; ++q)
+          const Tensor<1, dim> &n = ff.normal_vector(q);
+          Tensor<1, dim>        traction;
+          if (exact)
           {
-            Tensor<1, dim> traction;
-            if (exact)
+            const auto &x = ff.quadrature_point(q);
+            traction      = nu * (exact->velocity_gradient(x, time) * n)
+                       - exact->pressure(x, time) * n;
+          }
+          if (stress)
+            // -R gets + nu (grad u)^T n . v.
+            traction += nu * (transpose(s.face_grad_u[q]) * n);
+          for (unsigned int i = 0; i < nd; ++i)
+          {
+            const unsigned int ci = s.component[i];
+            if (ci < dim)
             {
-              const auto &x = ff.quadrature_point(q);
-              const auto &n = ff.normal_vector(q);
-              traction      = nu * (exact->velocity_gradient(x, time) * n)
-                         - exact->pressure(x, time) * n;
-            }
-            for (unsigned int i = 0; i < nd; ++i)
-            {
-              if (exact)
-                local_rhs(i)
-                  += traction * ff[velocities].value(i, q) * ff.JxW(q);
-              if (local_laplace)
+              const double phi_i = ff.shape_value(i, q);
+              local_rhs(i) += traction[ci] * phi_i * ff.JxW(q);
+              if (stress && local_matrix)
                 for (unsigned int j = 0; j < nd; ++j)
-                  (*local_laplace)(i, j) += penalty * ff[pressure].value(i, q)
-                                            * ff[pressure].value(j, q)
-                                            * ff.JxW(q);
+                  if (s.component[j] < dim)
+                    (*local_matrix)(i, j) -= nu
+                                             * ff.shape_grad(j, q)[ci]
+                                             * n[s.component[j]] * phi_i
+                                             * ff.JxW(q);
             }
+            if (local_laplace)
+              for (unsigned int j = 0; j < nd; ++j)
+                (*local_laplace)(i, j) += penalty * ff[pressure].value(i, q)
+                                          * ff[pressure].value(j, q)
+                                          * ff.JxW(q);
           }
         }
+      }
   }
 
   template <int dim>
   void
   NavierStokesSolver<dim>::assemble(const bool with_matrix)
   {
+    if (immersed && prm.particle_operator_update)
+    {
+      assemble_with_local_update(with_matrix);
+      return;
+    }
+    if (with_matrix)
+      factorization_current = false;
     TimerOutput::Scope t(timer,
                          with_matrix ? "assembly (matrix + rhs)"
                                      : "assembly (rhs)");
@@ -695,6 +746,8 @@ namespace permeate
       }
     }
     system_rhs = 0;
+    if (immersed)
+      start_rigid_assembly(with_matrix);
 
     ScratchData        scratch(*mapping, *fe);
     const unsigned int nd = fe->n_dofs_per_cell();
@@ -706,6 +759,11 @@ namespace permeate
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
       {
+        const CellLocation location
+          = immersed ? immersed->location(cell) : CellLocation::fluid;
+        if (location == CellLocation::inactive
+            || location == CellLocation::extension)
+          continue;
         local_assemble(cell,
                        scratch,
                        with_matrix ? &local_matrix : nullptr,
@@ -713,6 +771,12 @@ namespace permeate
                        laplace ? &local_laplace : nullptr,
                        local_rhs);
         cell->get_dof_indices(indices);
+        if (location == CellLocation::cut)
+          assemble_immersed_surface(cell,
+                                    immersed->cut_cell(cell),
+                                    indices,
+                                    with_matrix ? &local_matrix : nullptr,
+                                    local_rhs);
         zero_constraints.distribute_local_to_global(local_rhs,
                                                     indices,
                                                     system_rhs);
@@ -736,7 +800,17 @@ namespace permeate
           }
         }
       }
+    if (immersed)
+    {
+      assemble_ghost_penalty(with_matrix ? &monolithic_matrix : nullptr);
+      // DoFs no equation reaches: identity rows (their residual is zero).
+      if (with_matrix)
+        for (const auto i : inactive_dofs)
+          monolithic_matrix.add(i, i, 1.);
+    }
     system_rhs.compress(VectorOperation::add);
+    if (immersed)
+      finish_rigid_rows(with_matrix);
     if (with_matrix)
     {
       if (direct)
@@ -753,15 +827,40 @@ namespace permeate
   }
 
   template <int dim>
+  void
+  NavierStokesSolver<dim>::update_immersed_operator()
+  {
+    // A new geometry: new inactive DoFs and ghost faces, and with them
+    // (when they changed) a new sparsity pattern.
+    if (!immersed || immersed->generation() == matrix_generation)
+      return;
+    TimerOutput::Scope t(timer, "immersed geometry");
+    const auto old_inactive = inactive_dofs;
+    mark_inactive_dofs();
+    const bool faces_changed = find_ghost_faces();
+    const bool dofs_changed
+      = Utilities::MPI::logical_or(old_inactive != inactive_dofs, comm);
+    // The local-update solver keeps the particle-free pattern of A0.
+    if (!prm.particle_operator_update
+        && (faces_changed || dofs_changed || !monolithic_pattern))
+      make_monolithic_pattern();
+    matrix_generation = immersed->generation();
+    matrix_valid      = false;
+  }
+
+  template <int dim>
   unsigned int
   NavierStokesSolver<dim>::solve_linear_system(const bool rebuild)
   {
     TimerOutput::Scope t(timer, "linear solve");
     ++stats.linear_solves;
+    if (immersed && prm.particle_operator_update)
+      return solve_with_local_update();
     if (prm.linear_solver == LinearSolverType::direct)
     {
-      if (rebuild || !direct_solver)
+      if (rebuild || !direct_solver || !factorization_current)
       {
+        factorization_current = true;
         direct_control = std::make_unique<SolverControl>(1, 0);
         direct_solver  = std::make_unique<TrilinosWrappers::SolverDirect>(
           *direct_control,
@@ -769,6 +868,7 @@ namespace permeate
             false, prm.direct_solver_package));
         direct_solver->initialize(monolithic_matrix);
         ++stats.preconditioner_builds;
+        rigid_schur_valid = false;
       }
       // The direct solver sees one vector in the numbering of the DoF
       // handler: block 0 is [0, n_u), block 1 is [n_u, n_u + n_p).
@@ -780,6 +880,8 @@ namespace permeate
         b[n_velocity_dofs + i] = system_rhs.block(1)[i];
       b.compress(VectorOperation::insert);
       direct_solver->solve(x, b);
+      if (!rigid_solution.empty())
+        eliminate_rigid_unknowns(x);
       for (const auto i : owned_partitioning[0])
         newton_update.block(0)[i] = x[i];
       for (const auto i : owned_partitioning[1])
@@ -789,8 +891,9 @@ namespace permeate
       return 0;
     }
 
-    if (rebuild || !velocity_amg)
+    if (rebuild || !velocity_amg || !factorization_current)
     {
+      factorization_current = true;
       TimerOutput::Scope             t2(timer, "preconditioner setup");
       std::vector<std::vector<bool>> constant_modes;
       DoFTools::extract_constant_modes(dof_handler,
@@ -884,6 +987,12 @@ namespace permeate
       nonzero_constraints.distribute(owned);
       solution = owned;
     }
+    if (immersed)
+    {
+      update_immersed_operator();
+      init_rigid_unknowns();
+      set_inactive_dofs_to_rigid_motion();
+    }
     const double time_coefficient = steady ? 0. : bdf_a[0] / dt;
     // With implicit convection the problem is nonlinear; otherwise one
     // iteration solves it (to the accuracy of the linear solver).
@@ -905,8 +1014,17 @@ namespace permeate
           > 1e-14 * std::abs(time_coefficient);
       bool rebuild = !matrix_valid || time_coefficient_changed
                      || (!jacobian_is_constant() && !may_reuse);
+      if (!jacobian_is_constant() && !may_reuse)
+        jacobian_stale = true;
       assemble(rebuild);
+      if (rebuild)
+      {
+        matrix_valid      = true;
+        matrix_time_coeff = time_coefficient;
+      }
       residual = system_rhs.l2_norm();
+      for (const double r : rigid_residual)
+        residual = std::sqrt(residual * residual + r * r);
       if (!std::isfinite(residual))
         throw std::runtime_error(
           "the flow residual is not finite (NaN or Inf) at t = "
@@ -915,29 +1033,29 @@ namespace permeate
       if (nonlinear && residual < prm.nonlinear_tolerance)
       {
         stats.nonlinear_iterations += it;
+        compute_body_states();
         return it;
       }
       if (it == prm.nonlinear_max_iterations)
         break;
       if (may_reuse && !rebuild && it > 0 && residual > 0.25 * previous)
       {
+        jacobian_stale = true;
         assemble(true);
         rebuild = true;
       }
       previous = residual;
-      if (rebuild)
-      {
-        matrix_valid      = true;
-        matrix_time_coeff = time_coefficient;
-      }
       solve_linear_system(rebuild);
       BlockVector owned(owned_partitioning, comm);
       owned = solution;
       owned.add(1., newton_update);
       solution = owned;
+      for (unsigned int k = 0; k < rigid_update.size(); ++k)
+        rigid_solution[k] += rigid_update[k];
       if (!nonlinear)
       {
         stats.nonlinear_iterations += 1;
+        compute_body_states();
         return 1;
       }
     }
@@ -1071,178 +1189,6 @@ namespace permeate
   }
 
   template <int dim>
-  void
-  NavierStokesSolver<dim>::apply_forcing(const VelocityForcing<dim> &forcing)
-  {
-    TimerOutput::Scope                   t(timer, "forcing projection");
-    const unsigned int                   nd = fe->n_dofs_per_cell();
-    const QGauss<dim>                    quadrature(fe->degree + 2);
-    FEValues<dim>                        fv(*mapping,
-                     *fe,
-                     quadrature,
-                     update_values | update_gradients | update_quadrature_points
-                       | update_JxW_values);
-    std::vector<types::global_dof_index> indices(nd);
-    std::vector<unsigned int>            component(nd);
-    for (unsigned int i = 0; i < nd; ++i)
-      component[i] = fe->system_to_component_index(i).first;
-
-    if (!projection_solver)
-    {
-      // [M B^T; B 0]: velocity mass matrix and the divergence constraint,
-      // on the sparsity pattern of the flow operator.
-      if (!monolithic_pattern)
-      {
-        Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1);
-        for (unsigned int c = 0; c < dim + 1; ++c)
-          for (unsigned int d = 0; d < dim + 1; ++d)
-            coupling[c][d]
-              = (c == dim && d == dim) ? DoFTools::none : DoFTools::always;
-        monolithic_pattern
-          = std::make_unique<TrilinosWrappers::SparsityPattern>(
-            locally_owned_dofs,
-            locally_owned_dofs,
-            locally_relevant_dofs,
-            comm);
-        DoFTools::make_sparsity_pattern(dof_handler,
-                                        coupling,
-                                        *monolithic_pattern,
-                                        zero_constraints,
-                                        false,
-                                        Utilities::MPI::this_mpi_process(comm));
-        monolithic_pattern->compress();
-      }
-      projection_matrix.reinit(*monolithic_pattern);
-      FullMatrix<double> local(nd, nd);
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
-        {
-          fv.reinit(cell);
-          local = 0;
-          for (unsigned int q = 0; q < fv.n_quadrature_points; ++q)
-            for (unsigned int i = 0; i < nd; ++i)
-              for (unsigned int j = 0; j < nd; ++j)
-              {
-                const unsigned int ci = component[i], cj = component[j];
-                double             a = 0;
-                if (ci < dim && cj < dim)
-                  a = ci == cj ? fv.shape_value(i, q) * fv.shape_value(j, q)
-                               : 0.;
-                else if (ci < dim && cj == dim)
-                  a = -fv.shape_grad(i, q)[ci] * fv.shape_value(j, q);
-                else if (ci == dim && cj < dim)
-                  a = -fv.shape_value(i, q) * fv.shape_grad(j, q)[cj];
-                local(i, j) += a * fv.JxW(q);
-              }
-          cell->get_dof_indices(indices);
-          zero_constraints.distribute_local_to_global(local,
-                                                      indices,
-                                                      projection_matrix);
-        }
-      projection_matrix.compress(VectorOperation::add);
-      projection_control = std::make_unique<SolverControl>(1, 0);
-      projection_solver  = std::make_unique<TrilinosWrappers::SolverDirect>(
-        *projection_control,
-        TrilinosWrappers::SolverDirect::AdditionalData(
-          false, prm.direct_solver_package));
-      projection_solver->initialize(projection_matrix);
-      ++stats.preconditioner_builds;
-    }
-
-    // Right-hand side (g (w - u), v) on the cells the forcing touches; the
-    // divergence row is zero because u is already discretely div-free.
-    TrilinosWrappers::MPI::Vector b(locally_owned_dofs, comm),
-      x(locally_owned_dofs, comm);
-    Vector<double>              local_rhs(nd);
-    std::vector<Tensor<1, dim>> u(fv.n_quadrature_points);
-    for (const auto &cell : dof_handler.active_cell_iterators())
-      if (cell->is_locally_owned())
-      {
-        const auto box = cell_bounding_box<dim>(cell);
-        if (!forcing.touches(box))
-          continue;
-        std::vector<Quadrature<dim>> rules;
-        std::vector<unsigned int>    bodies;
-        if (forcing.cut_quadrature(box, rules, bodies))
-        {
-          // Exact integration over the parts of the cell inside each
-          // body, where the forcing weight is constant.
-          local_rhs      = 0;
-          const double g = forcing.inside_weight();
-          for (unsigned int k = 0; k < rules.size(); ++k)
-          {
-            FEValues<dim> fc(*mapping,
-                             *fe,
-                             rules[k],
-                             update_values | update_quadrature_points
-                               | update_JxW_values);
-            fc.reinit(cell);
-            std::vector<Tensor<1, dim>> uc(fc.n_quadrature_points);
-            fc[FEValuesExtractors::Vector(0)].get_function_values(solution, uc);
-            for (unsigned int q = 0; q < fc.n_quadrature_points; ++q)
-            {
-              const Tensor<1, dim> f
-                = g
-                  * (forcing.body_target(bodies[k], fc.quadrature_point(q))
-                     - uc[q]);
-              for (unsigned int i = 0; i < nd; ++i)
-                if (component[i] < dim)
-                  local_rhs(i)
-                    += f[component[i]] * fc.shape_value(i, q) * fc.JxW(q);
-            }
-          }
-          if (!rules.empty())
-          {
-            cell->get_dof_indices(indices);
-            zero_constraints.distribute_local_to_global(local_rhs, indices, b);
-          }
-          continue;
-        }
-        fv.reinit(cell);
-        fv[FEValuesExtractors::Vector(0)].get_function_values(solution, u);
-        local_rhs = 0;
-        bool any  = false;
-        for (unsigned int q = 0; q < fv.n_quadrature_points; ++q)
-        {
-          Tensor<1, dim> w;
-          const double   g = forcing.weight(fv.quadrature_point(q), w);
-          if (g == 0)
-            continue;
-          any                    = true;
-          const Tensor<1, dim> f = g * (w - u[q]);
-          for (unsigned int i = 0; i < nd; ++i)
-            if (component[i] < dim)
-              local_rhs(i)
-                += f[component[i]] * fv.shape_value(i, q) * fv.JxW(q);
-        }
-        if (!any)
-          continue;
-        cell->get_dof_indices(indices);
-        zero_constraints.distribute_local_to_global(local_rhs, indices, b);
-      }
-    b.compress(VectorOperation::add);
-    projection_solver->solve(x, b);
-
-    // u += delta, p += lambda / dt (delta and lambda satisfy the
-    // homogeneous constraints).
-    BlockVector  delta(owned_partitioning, comm);
-    const double pressure_scale = dt > 0 ? 1. / dt : 0.;
-    for (const auto i : owned_partitioning[0])
-      delta.block(0)[i] = x[i];
-    for (const auto i : owned_partitioning[1])
-      delta.block(1)[i] = pressure_scale * x[n_velocity_dofs + i];
-    delta.compress(VectorOperation::insert);
-    zero_constraints.distribute(delta);
-    BlockVector owned(owned_partitioning, comm);
-    owned = solution;
-    owned += delta;
-    solution       = owned;
-    delta.block(0) = 0;
-    forcing_pressure.reinit(owned_partitioning, relevant_partitioning, comm);
-    forcing_pressure = delta;
-  }
-
-  template <int dim>
   Tensor<1, dim>
   NavierStokesSolver<dim>::boundary_force(const types::boundary_id id) const
   {
@@ -1303,6 +1249,51 @@ namespace permeate
   }
 
   template <int dim>
+  double
+  NavierStokesSolver<dim>::rigid_motion_functional(
+    const types::boundary_id id,
+    const RigidMotion<dim>  &motion) const
+  {
+    // As boundary_force(), with the rigid motion as the boundary values of
+    // the test field.
+    AffineConstraints<double> hanging;
+    hanging.reinit(locally_relevant_dofs);
+    DoFTools::make_hanging_node_constraints(dof_handler, hanging);
+    hanging.close();
+    std::map<types::global_dof_index, double> values;
+    VectorTools::interpolate_boundary_values(*mapping,
+                                             dof_handler,
+                                             id,
+                                             RigidVelocity<dim>(motion),
+                                             values,
+                                             fe->component_mask(
+                                               FEValuesExtractors::Vector(0)));
+    BlockVector owned(owned_partitioning, comm);
+    for (const auto &[i, v] : values)
+      if (locally_owned_dofs.is_element(i))
+        owned(i) = v;
+    owned.compress(VectorOperation::insert);
+    hanging.distribute(owned);
+    BlockVector w(owned_partitioning, relevant_partitioning, comm);
+    w = owned;
+
+    ScratchData        scratch(*mapping, *fe);
+    const unsigned int nd = fe->n_dofs_per_cell();
+    Vector<double>     local_rhs(nd), local_w(nd);
+    double             result = 0;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+      {
+        cell->get_dof_values(w, local_w);
+        if (local_w.linfty_norm() == 0)
+          continue;
+        local_assemble(cell, scratch, nullptr, nullptr, nullptr, local_rhs);
+        result += local_rhs * local_w; // local_rhs = -R_K
+      }
+    return Utilities::MPI::sum(result, comm);
+  }
+
+  template <int dim>
   std::array<double, 3>
   NavierStokesSolver<dim>::manufactured_errors() const
   {
@@ -1350,27 +1341,58 @@ namespace permeate
                      update_values | update_gradients | update_JxW_values);
     const FEValuesExtractors::Vector     velocities(0);
     const FEValuesExtractors::Scalar     pressure(dim);
-    const unsigned int                   nq = quadrature.size();
     const unsigned int                   nd = fe->n_dofs_per_cell();
-    std::vector<Tensor<1, dim>>          u(nq);
-    std::vector<Tensor<2, dim>>          grad_u(nq);
-    std::vector<double>                  div_u(nq);
+    std::vector<Tensor<1, dim>>          u;
+    std::vector<Tensor<2, dim>>          grad_u;
+    std::vector<double>                  div_u;
     std::vector<types::global_dof_index> indices(nd);
     Vector<double>                       local_r(nd), local_m(nd);
-    BlockVector r(owned_partitioning, comm), m(owned_partitioning, comm);
+    BlockVector r(owned_partitioning, comm), m(owned_partitioning, comm),
+      near_body(owned_partitioning, comm);
     double      sums[3] = {0, 0, 0};
+    // With immersed bodies: over the fluid only (the field in extension
+    // and inactive cells is not part of the physical system).
+    std::unique_ptr<FEValues<dim>> cut_values;
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
       {
-        fv.reinit(cell);
-        fv[velocities].get_function_values(solution, u);
-        fv[velocities].get_function_gradients(solution, grad_u);
-        fv[velocities].get_function_divergences(solution, div_u);
+        const CellLocation location =
+          immersed ? immersed->location(cell) : CellLocation::fluid;
+        if (location != CellLocation::fluid)
+        {
+          // Pressure rows near a body also hold the Nitsche and ghost
+          // penalty terms: (psi_i, div u) alone is not their residual.
+          cell->get_dof_indices(indices);
+          for (const auto i : indices)
+            if (locally_owned_dofs.is_element(i))
+              near_body(i) = 1;
+        }
+        if (location == CellLocation::extension
+            || location == CellLocation::inactive)
+          continue;
+        FEValues<dim> *f = &fv;
+        if (location == CellLocation::cut)
+        {
+          cut_values = std::make_unique<FEValues<dim>>(
+            *mapping,
+            *fe,
+            immersed->cut_cell(cell).fluid,
+            update_values | update_gradients | update_JxW_values);
+          f = cut_values.get();
+        }
+        f->reinit(cell);
+        const unsigned int nq = f->n_quadrature_points;
+        u.resize(nq);
+        grad_u.resize(nq);
+        div_u.resize(nq);
+        (*f)[velocities].get_function_values(solution, u);
+        (*f)[velocities].get_function_gradients(solution, grad_u);
+        (*f)[velocities].get_function_divergences(solution, div_u);
         local_r = 0;
         local_m = 0;
         for (unsigned int q = 0; q < nq; ++q)
         {
-          const double w = fv.JxW(q);
+          const double w = f->JxW(q);
           sums[0] += 0.5 * u[q].norm_square() * w;
           const SymmetricTensor<2, dim> e = symmetrize(grad_u[q]);
           sums[1] += 2 * nu * (e * e) * w;
@@ -1378,7 +1400,7 @@ namespace permeate
           for (unsigned int i = 0; i < nd; ++i)
             if (fe->system_to_component_index(i).first == dim)
             {
-              const double psi = fv[pressure].value(i, q);
+              const double psi = (*f)[pressure].value(i, q);
               local_r[i] += psi * div_u[q] * w;
               local_m[i] += psi * w;
             }
@@ -1387,11 +1409,21 @@ namespace permeate
         zero_constraints.distribute_local_to_global(local_r, indices, r);
         zero_constraints.distribute_local_to_global(local_m, indices, m);
       }
+    // ... and so do those of the ghost-penalty faces' cells.
+    for (const auto &g : ghost_faces)
+      for (const auto &c : {g.cell, g.neighbor})
+      {
+        c->get_dof_indices(indices);
+        for (const auto i : indices)
+          if (locally_owned_dofs.is_element(i))
+            near_body(i) = 1;
+      }
     r.compress(VectorOperation::add);
     m.compress(VectorOperation::add);
+    near_body.compress(VectorOperation::insert);
     double weak = 0;
     for (const auto i : r.block(1).locally_owned_elements())
-      if (m.block(1)[i] > 0)
+      if (m.block(1)[i] > 0 && near_body.block(1)[i] == 0)
         weak = std::max(weak, std::abs(r.block(1)[i]) / m.block(1)[i]);
     Utilities::MPI::sum(sums, comm, sums);
     EnergyAndDivergence e;

@@ -1,6 +1,7 @@
 // Meshes of the permeate domains; see include/permeate/geometry/domain.h.
 #include <permeate/geometry/cell_box.h>
 #include <permeate/geometry/domain.h>
+#include <permeate/geometry/particle_mesh.h>
 
 #include <deal.II/base/table.h>
 
@@ -98,6 +99,15 @@ namespace permeate
       y0 = (prm.pore_centre - prm.pore_width / 2) / L_ref;
       y1 = (prm.pore_centre + prm.pore_width / 2) / L_ref;
     }
+    body_fitted_mesh = prm.run_mode == RunMode::body_fitted_particle
+                       || (prm.run_mode == RunMode::convergence_study
+                           && !prm.body_fitted.positions.empty());
+    if (body_fitted_mesh && !prm.body_fitted.positions.empty())
+    {
+      particle_centre   = Point<dim>(prm.body_fitted.positions[0][0] / L_ref,
+                                   prm.body_fitted.positions[0][1] / L_ref);
+      particle_diameter = prm.particles.dem.material.particle_diameter / L_ref;
+    }
   }
 
   template <int dim>
@@ -127,6 +137,12 @@ namespace permeate
     parallel::distributed::Triangulation<dim, dim> &tria) const
   {
     const double tol = 1e-10 * std::max(length, height);
+
+    if (body_fitted_mesh)
+    {
+      create_particle_mesh(*this, prm, tria);
+      return;
+    }
 
     if (prm.geometry_type == GeometryType::cylinder_in_channel)
     {

@@ -33,8 +33,6 @@ namespace permeate
     {
       case GeometryType::membrane_pore:
         n = {"tmp_corner", "tmp_vertex", "tmp_plane", "dp_total", "flux"};
-        if (prm.particles.active())
-          n.emplace_back("tmp_plane_forcing");
         break;
       case GeometryType::cylinder_in_channel:
         n = {"drag",
@@ -113,32 +111,85 @@ namespace permeate
     const double       b,
     const BlockVector *field) const
   {
-    const BlockVector          &v  = field ? *field : solver.get_solution();
-    const auto                 &dh = solver.get_dof_handler();
-    FEFaceValues<dim>           fv(solver.get_mapping(),
+    const BlockVector &v  = field ? *field : solver.get_solution();
+    const auto        &dh = solver.get_dof_handler();
+    const QGauss<dim - 1> face_rule(dh.get_fe().degree + 1);
+    FEFaceValues<dim>     fv(solver.get_mapping(),
                          dh.get_fe(),
-                         QGauss<dim - 1>(dh.get_fe().degree + 1),
+                         face_rule,
                          update_values | update_JxW_values);
-    const unsigned int          nq = fv.n_quadrature_points;
-    std::vector<double>         p(nq);
-    std::vector<Tensor<1, dim>> u(nq);
-    double                      integral_p = 0, integral_u = 0, measure = 0;
+    const auto *immersed = solver.get_immersed_boundary();
+    std::vector<double>         p;
+    std::vector<Tensor<1, dim>> u;
+    double integral_p = 0, integral_u = 0, measure = 0;
+    const auto integrate = [&](FEFaceValues<dim> &f)
+    {
+      p.resize(f.n_quadrature_points);
+      u.resize(f.n_quadrature_points);
+      f[FEValuesExtractors::Scalar(dim)].get_function_values(v, p);
+      f[FEValuesExtractors::Vector(0)].get_function_values(v, u);
+      for (unsigned int q = 0; q < f.n_quadrature_points; ++q)
+      {
+        integral_p += p[q] * f.JxW(q);
+        integral_u += u[q][0] * f.JxW(q);
+        measure += f.JxW(q);
+      }
+    };
     for (const auto &cell : dh.active_cell_iterators())
       if (cell->is_locally_owned() && cell->center()[0] < x_plane)
         for (const unsigned int f : cell->face_indices())
         {
-          const Point<dim> c = cell->face(f)->center();
-          if (std::abs(c[0] - x_plane) > 1e-6 * cell->diameter() || c[1] < a
-              || c[1] > b)
+          // A face of the plane has all its vertices on it (on an
+          // unstructured mesh a slanted face may have its centre there)
+          // and is interior (a body-fitted particle may cut the plane: the
+          // means are over its fluid part).
+          const auto       face     = cell->face(f);
+          const Point<dim> c        = face->center();
+          bool             on_plane = !face->at_boundary();
+          for (const unsigned int v : face->vertex_indices())
+            on_plane = on_plane
+                       && std::abs(face->vertex(v)[0] - x_plane)
+                            <= 1e-6 * cell->diameter();
+          if (!on_plane || c[1] < a || c[1] > b)
             continue;
-          fv.reinit(cell, f);
-          fv[FEValuesExtractors::Scalar(dim)].get_function_values(v, p);
-          fv[FEValuesExtractors::Vector(0)].get_function_values(v, u);
-          for (unsigned int q = 0; q < nq; ++q)
+          // With particles, only the fluid part of the face (a particle
+          // crossing the plane covers a chord of it).
+          const double y0 = std::min(cell->face(f)->vertex(0)[1],
+                                     cell->face(f)->vertex(1)[1]);
+          const double y1 = std::max(cell->face(f)->vertex(0)[1],
+                                     cell->face(f)->vertex(1)[1]);
+          const auto pieces = immersed ? immersed->fluid_intervals(
+                                           0, x_plane, y0, y1)
+                                       : std::vector<std::pair<double, double>>{
+                                           {y0, y1}};
+          if (pieces.size() == 1 && pieces[0].first == y0
+              && pieces[0].second == y1)
           {
-            integral_p += p[q] * fv.JxW(q);
-            integral_u += u[q][0] * fv.JxW(q);
-            measure += fv.JxW(q);
+            fv.reinit(cell, f);
+            integrate(fv);
+            continue;
+          }
+          for (const auto &[lo, hi] : pieces)
+          {
+            // The face's reference coordinate follows y (axis-aligned
+            // cells of the pore mesh).
+            const double s0 = y0;
+            const double ds = y1 - y0;
+            std::vector<Point<dim - 1>> points;
+            std::vector<double>         weights;
+            for (unsigned int q = 0; q < face_rule.size(); ++q)
+            {
+              const double y = lo + face_rule.point(q)[0] * (hi - lo);
+              points.emplace_back((y - s0) / ds);
+              weights.push_back(face_rule.weight(q) * (hi - lo)
+                                / std::abs(ds));
+            }
+            FEFaceValues<dim> piece(solver.get_mapping(),
+                                    dh.get_fe(),
+                                    Quadrature<dim - 1>(points, weights),
+                                    update_values | update_JxW_values);
+            piece.reinit(cell, f);
+            integrate(piece);
           }
         }
     const MPI_Comm comm = dh.get_communicator();
@@ -217,20 +268,6 @@ namespace permeate
         v.emplace_back("tmp_plane", in.first - out.first);
         v.emplace_back("dp_total", dp_total);
         v.emplace_back("flux", in.second);
-        if (prm.particles.active())
-        {
-          // The part of tmp_plane that the last forcing projection added
-          // (its Lagrange multiplier / dt).
-          const BlockVector *fp = solver.get_forcing_pressure();
-          v.emplace_back("tmp_plane_forcing",
-                         fp ? plane_mean_pressure_and_flux(
-                                domain.x0, domain.y0, domain.y1, fp)
-                                  .first
-                                - plane_mean_pressure_and_flux(
-                                    domain.x1, domain.y0, domain.y1, fp)
-                                    .first
-                            : 0.);
-        }
         break;
       }
       case GeometryType::cylinder_in_channel:

@@ -1,16 +1,14 @@
-"""The DFG 2D-1 cylinder as a fixed immersed particle on a channel mesh that
-does not fit it (coarse cells of H/8, three refinements within 0.05 of the
-particle): the steady drag coefficient from the immersed-boundary force must
-lie within 5% of the body-fitted reference C_D = 5.57953523384 with the
-smoothed indicator (measured: 2.9% high at 13k DOFs; it widens the body by
-about half its ramp) and within 1% with the exact cut-cell quadrature
-(measured 0.29%); the lift must stay small (|C_L| < 0.05; reference
-0.0106)."""
+"""The DFG 2D-1 cylinder (Schaefer & Turek 1996, Re = 20) as a held immersed
+particle on a channel mesh that does not fit it (coarse cells of H/8, three
+refinements within 0.05 of the particle: d/h = 15.6), run to its steady
+state: the drag coefficient from the Nitsche flux within 0.5% of the
+reference C_D = 5.57953523384 and the lift coefficient within 0.01 of
+C_L = 0.010618948146 (the lift is small and sensitive: 2e-3 of the drag)."""
 import sys
 sys.path.insert(0, sys.argv[1])
 from permeate_test import *
 
-for indicator, tol in [("smoothed", 0.05), ("cut cell", 0.01)]:
+for indicator, tol in [("cut cell", 0.005)]:
     out = "immersed_" + indicator.replace(" ", "_")
     run(scene(None, {
         "Simulation control/Run mode": "unsteady",
@@ -23,13 +21,12 @@ for indicator, tol in [("smoothed", 0.05), ("cut cell", 0.01)]:
         "Time stepping/Time step": 0.02, "Time stepping/End time": 3,
         "Output/Field format": "none", "Output/Time series interval": 10,
         "Particles/Initial particles": "0.2, 0.2", "Particles/Diameter": 0.1,
-        "Particles/Motion": "fixed", "Particles/DEM/Forces": "",
-        "Particles/Coupling/Indicator": indicator}, out))
+        "Particles/Motion": "fixed", "Particles/DEM/Forces": ""}, out))
     rows = read_csv(out + "/particles.csv")
     cd = [2 * r["fh_x"] / (1 * 0.2**2 * 0.1) for r in rows]
     cl = 2 * rows[-1]["fh_y"] / (1 * 0.2**2 * 0.1)
     check(f"{indicator}: immersed C_D", cd[-1], 5.57953523384, rel=tol)
-    check_true(f"{indicator}: immersed C_L small", abs(cl) < 0.05, f"(C_L = {cl:.4g})")
+    check(f"{indicator}: immersed C_L", cl, 0.010618948146, abs_tol=0.01)
     check_true(f"{indicator}: drag steady", abs(cd[-1] - cd[-2]) < 1e-3 * cd[-1],
                f"(last two C_D {cd[-2]:.6g}, {cd[-1]:.6g})")
 finish()

@@ -39,7 +39,15 @@ check_true("the band mesh is smaller than the static path region",
 
 pb, ps = res["band_1"][0][-1], res["static"][0][-1]
 check("particle x, band vs static", pb["x"], ps["x"], rel=1e-3)
-check("hydrodynamic force x, band vs static", pb["fh_x"], ps["fh_x"], rel=0.02)
+# The force along the whole path (at the end it passes through zero, so a
+# relative difference there says nothing): within 3% of its largest value
+# (measured 2.4%, where the particle enters the pore: the static region
+# also refines the pore corners near the path, the band does not).
+fb, fs = res["band_1"][0], res["static"][0]
+scale = max(abs(r["fh_x"]) for r in fs)
+worst = max(abs(a["fh_x"] - b["fh_x"]) for a, b in zip(fb, fs))
+check_true("hydrodynamic force x along the path, band vs static", worst <= 0.03 * scale,
+           f"(largest difference {worst:.3g} N/m = {worst / scale:.2%} of max |F_x| {scale:.3g} N/m)")
 tb, tst = res["band_1"][1], res["static"][1]
 check("tmp_plane at the end, band vs static", tb[-1]["tmp_plane"], tst[-1]["tmp_plane"], rel=2e-3)
 jump = lambda ts: max(abs(a["tmp_plane"] - b["tmp_plane"]) for a, b in zip(ts[1:], ts[:-1]))

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <permeate/coupling/particle_parameters.h>
+#include <permeate/reference/body_fitted_parameters.h>
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -29,7 +30,8 @@ namespace permeate
   {
     steady,
     unsteady,
-    convergence_study
+    convergence_study,
+    body_fitted_particle ///< reference/body_fitted_particle.h
   };
 
   enum class GeometryType
@@ -131,6 +133,10 @@ namespace permeate
     double              grad_div        = 0;
     LinearSolverType    linear_solver   = LinearSolverType::direct;
     std::string         direct_solver_package;
+    /// Particles: update the particle-free factorisation locally (FGMRES
+    /// with a patch preconditioner) rather than refactorise every step.
+    bool         particle_operator_update = true;
+    unsigned int particle_patch_layers    = 2;
     double              linear_tolerance;
     unsigned int        linear_max_iterations;
     double              nonlinear_tolerance;
@@ -164,6 +170,10 @@ namespace permeate
     // Particles (subsection `Particles'); inactive unless the scene names
     // particles or a feed.
     ParticleParameters particles;
+
+    // The body-fitted particle reference (subsection `Body-fitted
+    // particle').
+    BodyFittedParameters body_fitted;
 
     /// Declare every entry, with its documentation, unit and allowed range.
     static void

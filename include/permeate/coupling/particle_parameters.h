@@ -14,26 +14,22 @@
 
 namespace permeate
 {
-  enum class IndicatorType
-  {
-    sampled,  ///< chi = 1 inside the disk, 0 outside, at quadrature points
-    smoothed, ///< chi ramps from 1 to 0 over a width tied to the mesh size
-    cut_cell  ///< exact quadrature of the disk in each cut cell (NonMatching)
-  };
-
   struct ParticleParameters
   {
     /// Initial particles: x, y, vx, vy [m, m/s].
     std::vector<std::array<double, 4>> initial;
     std::string                        initial_file;
-    bool                               fixed = false;
+    bool                               fixed      = false;
+    bool                               prescribed = false;
     /// Distance [m] from the outlet at which particles are removed; < 0:
     /// one diameter (resolved into dem.feed.outlet_x by Parameters).
     double outlet_removal_distance = -1;
 
-    IndicatorType indicator          = IndicatorType::cut_cell;
-    double        smoothing_width    = 1.5; ///< in units of the smallest cell
-    double        penalty_time_ratio = 0;   ///< epsilon / dt
+    // The cut-cell immersed boundary (fluid/immersed_assembly.cc).
+    double nitsche_penalty        = 30;
+    double ghost_penalty_velocity = 0.1;
+    double ghost_penalty_pressure = 0.1;
+    double extension_factor       = 3;
 
     dem::Parameters dem;
 

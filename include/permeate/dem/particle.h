@@ -51,6 +51,16 @@ namespace permeate
       double inertia = 0.0;
       double density = 1050.0;
 
+      /// Whether the particle touched another particle or a wall (overlap)
+      /// at any sub-step of the last advance() call.
+      bool contacted = false;
+
+      /// Impulse of the DEM forces over the last advance() call [N s/m in
+      /// 2D] (the time integral the velocity-Verlet kicks applied): the
+      /// flow coupling divides it by the step to get the mean DEM force.
+      Vector<dim>        dem_impulse         = Vector<dim>::Zero();
+      AngularVector<dim> dem_angular_impulse = AngularVector<dim>::Zero();
+
       /// Hydrodynamic force and torque handed in by the flow coupling, held
       /// constant over one advance() call.
       Vector<dim>        hydrodynamic_force  = Vector<dim>::Zero();

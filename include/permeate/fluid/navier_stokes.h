@@ -25,6 +25,7 @@
 #pragma once
 
 #include <permeate/core/parameters.h>
+#include <permeate/fluid/immersed_boundary.h>
 #include <permeate/fluid/manufactured_solution.h>
 #include <permeate/geometry/domain.h>
 
@@ -40,9 +41,11 @@
 #include <deal.II/dofs/dof_handler.h>
 
 #include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q.h>
 
 #include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/trilinos_block_sparse_matrix.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
 #include <deal.II/lac/trilinos_precondition.h>
@@ -50,7 +53,9 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <array>
 #include <functional>
+#include <map>
 #include <memory>
 
 namespace permeate
@@ -77,86 +82,36 @@ namespace permeate
     double dissipation   = 0;
     double divergence_l2 = 0; ///< ||div u||_L2 (Taylor-Hood: not zero)
     /// max_i |(psi_i, div u)| / (psi_i, 1) over the pressure basis: the
-    /// residual of the discrete mass equation, zero to solver tolerance.
+    /// residual of the discrete mass equation, zero to solver tolerance
+    /// (away from immersed bodies, whose cells add Nitsche and ghost
+    /// penalty terms to the equation).
     double weak_divergence_max = 0;
   };
 
-  /// A velocity forcing inside immersed bodies, for
-  /// NavierStokesSolver::apply_forcing(): the velocity is driven toward
-  /// target(x) with weight g(x) in [0, 1].
-  template <int dim>
-  class VelocityForcing
+  /// Constants of the immersed-boundary terms (CutFEM, see
+  /// source/fluid/immersed_assembly.cc); non-dimensional.
+  struct ImmersedParameters
   {
-  public:
-    virtual ~VelocityForcing() = default;
-    /// Whether the box (a cell's bounding box, non-dimensional) may meet
-    /// the forcing region; cells for which this is false are skipped.
-    virtual bool
-    touches(const dealii::BoundingBox<dim> &box) const = 0;
-    /// g(x), and the target velocity at x (non-dimensional).
-    virtual double
-    weight(const dealii::Point<dim> &x,
-           dealii::Tensor<1, dim>   &target) const = 0;
-    /// Exact (cut-cell) integration: rules on the unit cell for the parts
-    /// of the cell inside each body, and the bodies' indices; returns false
-    /// when the forcing is to be sampled by weight() instead.
-    virtual bool
-    cut_quadrature(const dealii::BoundingBox<dim>       &box,
-                   std::vector<dealii::Quadrature<dim>> &rules,
-                   std::vector<unsigned int>            &bodies) const
-    {
-      (void)box;
-      (void)rules;
-      (void)bodies;
-      return false;
-    }
-    /// With cut-cell integration: the weight g inside a body and body b's
-    /// target velocity at x.
-    virtual double
-    inside_weight() const
-    {
-      return 1;
-    }
-    virtual dealii::Tensor<1, dim>
-    body_target(unsigned int b, const dealii::Point<dim> &x) const
-    {
-      (void)b;
-      (void)x;
-      return {};
-    }
+    /// Nitsche penalty gamma_N in gamma_N nu / h: above the constant of
+    /// the inverse inequality of the velocity space (deal.II step-85 uses
+    /// 5 k (k + 1) for degree k), so that the Nitsche form is coercive on
+    /// the ghost-penalty-stabilised space whatever the cut.
+    double nitsche_penalty = 30;
+    /// Ghost penalty of the velocity (gamma_u) and of the pressure
+    /// (gamma_p) on the faces of cut and extension cells.
+    double ghost_velocity = 0.1;
+    double ghost_pressure = 0.1;
   };
 
-  /// A body force density f(x) (non-dimensional acceleration) added to the
-  /// momentum equation's right-hand side; known at the start of a step, so
-  /// the flow operator does not change.
+  /// A rigid-body velocity V + omega e_z x (x - X) (non-dimensional), the
+  /// Dirichlet data of a body-fitted particle's surface
+  /// (BoundaryIds::particle) and the test fields of its force and torque.
   template <int dim>
-  class BodyForce
+  struct RigidMotion
   {
-  public:
-    virtual ~BodyForce() = default;
-    virtual bool
-    touches(const dealii::BoundingBox<dim> &box) const = 0;
-    virtual dealii::Tensor<1, dim>
-    value(const dealii::Point<dim> &x) const = 0;
-    /// Exact (cut-cell) integration, as VelocityForcing::cut_quadrature().
-    virtual bool
-    cut_quadrature(const dealii::BoundingBox<dim>       &box,
-                   std::vector<dealii::Quadrature<dim>> &rules,
-                   std::vector<unsigned int>            &bodies) const
-    {
-      (void)box;
-      (void)rules;
-      (void)bodies;
-      return false;
-    }
-    /// With cut-cell integration: the force density of body b at x.
-    virtual dealii::Tensor<1, dim>
-    body_value(unsigned int b, const dealii::Point<dim> &x) const
-    {
-      (void)b;
-      (void)x;
-      return {};
-    }
+    dealii::Point<dim>     centre;
+    dealii::Tensor<1, dim> velocity;
+    double                 spin = 0;
   };
 
   template <int dim>
@@ -169,6 +124,7 @@ namespace permeate
                        dealii::TimerOutput        &timer,
                        dealii::ConditionalOStream &pcout);
     ~NavierStokesSolver();
+    NavierStokesSolver(const NavierStokesSolver &) = delete;
 
     /// Coarse mesh plus the initial refinements, then the DoFs.
     void
@@ -187,38 +143,30 @@ namespace permeate
     void
     advance();
 
-    /// The fractional direct-forcing step of the immersed-boundary coupling:
-    /// replaces the velocity u by the discretely divergence-free L2
-    /// projection of u + g (w - u), and adds the pressure that this
-    /// projection implies (lambda / dt). Its operator [M B^T; B 0] does not
-    /// depend on the bodies' positions: it is factorised once per mesh.
+    /// Immersed rigid bodies (nullptr: none). From now on every solve
+    /// is on the fluid part of the mesh the geometry describes, with the
+    /// bodies' rigid motion imposed on their surfaces and free bodies'
+    /// velocities solved for (source/fluid/immersed_assembly.cc). The
+    /// geometry is read at each assembly; when its generation() changes,
+    /// the operator is rebuilt.
     void
-    apply_forcing(const VelocityForcing<dim> &forcing);
+    set_immersed_boundary(const ImmersedBoundary<dim> *ib,
+                          const ImmersedParameters    &parameters = {});
 
-    /// An additional body force of the following steps (nullptr: none).
-    void
-    set_body_force(const BodyForce<dim> *f)
+    const ImmersedBoundary<dim> *
+    get_immersed_boundary() const
     {
-      body_force = f;
+      return immersed;
     }
 
-    /// The pressure (lambda / dt, pressure block; velocity block zero) that
-    /// the last apply_forcing() added, with ghost entries; nullptr before
-    /// the first forcing step or after re-meshing.
-    const BlockVector *
-    get_forcing_pressure() const
+    /// Velocity, spin, force and torque of every immersed body after the
+    /// last solve (non-dimensional; see ImmersedBodyState).
+    const std::vector<ImmersedBodyState<dim>> &
+    immersed_body_states() const
     {
-      return forcing_pressure.n_blocks() > 0 && forcing_pressure.size() > 0
-               ? &forcing_pressure
-               : nullptr;
+      return body_states;
     }
 
-    /// The solution before the last time step, with ghost entries.
-    const BlockVector &
-    get_old_solution() const
-    {
-      return old_solution;
-    }
     double
     get_time_step() const
     {
@@ -246,6 +194,22 @@ namespace permeate
     /// than integrating the traction over the boundary).
     dealii::Tensor<1, dim>
     boundary_force(dealii::types::boundary_id id) const;
+
+    /// Body-fitted particle: the rigid motion imposed on
+    /// BoundaryIds::particle by the next solve (default: at rest).
+    void
+    set_particle_motion(const RigidMotion<dim> &m)
+    {
+      particle_motion = m;
+    }
+    /// -R(u_h; w) for the test field w = the rigid motion @p w on the
+    /// velocity DOFs of boundary @p id and zero elsewhere: F.V + T omega,
+    /// with F and T (about w.centre) the force and torque of the fluid on
+    /// that boundary (non-dimensional), in the volume form of
+    /// boundary_force().
+    double
+    rigid_motion_functional(dealii::types::boundary_id id,
+                            const RigidMotion<dim>    &w) const;
 
     /// L2 errors of velocity and pressure and the H1 semi-norm error of the
     /// velocity against the manufactured solution; zeros without one.
@@ -306,6 +270,18 @@ namespace permeate
     std::string
     description() const;
 
+    /// Whether the viscous term is in the stress form 2 nu eps(u) : eps(v)
+    /// (with a particle, immersed or body-fitted: the torque on a rotating
+    /// body needs the physical traction; the gradient form's traction
+    /// nu du/dn - p n gives half the torque of a rotating disk), else the
+    /// gradient form nu grad u : grad v. Both have the same do-nothing
+    /// outlet condition nu du/dn - p n = 0.
+    bool
+    stress_form() const
+    {
+      return immersed != nullptr || domain.has_particle();
+    }
+
   private:
     void
     setup_dofs();
@@ -333,7 +309,8 @@ namespace permeate
     /// -R_K, the cell residual of the momentum and mass equations at the
     /// current solution, and optionally the cell Jacobian and the pressure
     /// matrices of the preconditioner. Shared by the assembly and the force
-    /// functional, so that both see the same discrete equations.
+    /// functional, so that both see the same discrete equations. On a cut
+    /// cell only its fluid part is integrated.
     struct ScratchData;
     void
     local_assemble(
@@ -342,7 +319,104 @@ namespace permeate
       dealii::FullMatrix<double> *local_matrix,
       dealii::FullMatrix<double> *local_pressure_mass,
       dealii::FullMatrix<double> *local_pressure_laplace,
+      dealii::Vector<double>     &local_rhs,
+      bool                        ignore_bodies = false) const;
+    /// The volume terms of local_assemble() on the quadrature of @p fv
+    /// (the cell's, or the fluid part of a cut cell), already reinit'ed.
+    void
+    assemble_volume_terms(const dealii::FEValues<dim>  &fv,
+                          ScratchData                  &scratch,
+                          dealii::FullMatrix<double>   *local_matrix,
+                          dealii::FullMatrix<double>   *local_pressure_mass,
+                          dealii::FullMatrix<double>   *local_pressure_laplace,
+                          dealii::Vector<double>       &local_rhs) const;
+    /// Outlet faces: the manufactured traction, the stress form's outlet
+    /// term, the pressure Laplacian's Dirichlet penalty.
+    void
+    assemble_outlet_terms(
+      const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+      ScratchData                                                  &scratch,
+      dealii::FullMatrix<double> *local_matrix,
+      dealii::FullMatrix<double> *local_pressure_laplace,
       dealii::Vector<double>     &local_rhs) const;
+
+    // The immersed boundary (source/fluid/immersed_assembly.cc).
+    /// Nitsche terms of the surface pieces of a cut cell: into the cell
+    /// matrix and residual; the couplings to the free bodies' rigid
+    /// unknowns (columns B_k, equal to the rows by symmetry, the rigid
+    /// block and residual) are accumulated here directly.
+    void
+    assemble_immersed_surface(
+      const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+      const CutCell<dim>                                           &cut,
+      const std::vector<dealii::types::global_dof_index>           &indices,
+      dealii::FullMatrix<double>                                   *local_matrix,
+      dealii::Vector<double>                                       &local_rhs);
+    /// The faces that carry the ghost penalty: interior faces between two
+    /// active cells (not inactive), at least one of them cut or extension;
+    /// each face once over all ranks (from the finer side, else from the
+    /// lower index or rank). Returns whether the set changed.
+    bool
+    find_ghost_faces();
+    /// The operator's sparsity: cell couplings plus those of the ghost
+    /// faces.
+    void
+    make_monolithic_pattern();
+    /// After the immersed geometry changed: inactive DoFs, ghost faces,
+    /// the sparsity pattern; marks the operator for rebuilding.
+    void
+    update_immersed_operator();
+    /// The free bodies' unknowns and their initial values.
+    void
+    init_rigid_unknowns();
+    /// Before an assembly with immersed bodies: size and zero the rigid
+    /// accumulators.
+    void
+    start_rigid_assembly(bool with_matrix);
+    /// Ghost penalty on the faces of cut and extension cells, into the
+    /// global matrix (if @p with_matrix) and residual.
+    void
+    assemble_ghost_penalty(dealii::TrilinosWrappers::SparseMatrix *matrix);
+    /// On entry x = K^-1 f; on exit the fluid part of the solution of the
+    /// bordered system, with the rigid part in rigid_update.
+    void
+    eliminate_rigid_unknowns(dealii::TrilinosWrappers::MPI::Vector &x);
+    /// The rigid-body rows: inertia, external force; MPI reduction.
+    void
+    finish_rigid_rows(bool with_matrix);
+    /// Mark the degrees of freedom no equation reaches (inactive cells
+    /// only): they get identity rows and the body's rigid velocity.
+    void
+    mark_inactive_dofs();
+    void
+    set_inactive_dofs_to_rigid_motion();
+    // The local-update solver (source/fluid/immersed_solver.cc).
+    /// The particle-free operator A0 on the whole mesh (same form and time
+    /// coefficient), assembled and factorised when it is out of date.
+    void
+    assemble_base_operator();
+    /// The assembly pass of the local-update solver: the residual and
+    /// rigid rows everywhere and, with @p with_matrix, the change
+    /// dA = A - A0 on the cells the bodies modify and the patch solve.
+    void
+    assemble_with_local_update(bool with_matrix);
+    /// The patch of cells around the bodies, its DoFs, and the exact
+    /// factorisation of (A0 + dA - B D^-1 B^T) restricted to them.
+    void
+    build_patch();
+    /// FGMRES on the bordered system with the rigid unknowns eliminated by
+    /// D^-1; preconditioned by A0^-1 followed by the patch solve.
+    unsigned int
+    solve_with_local_update();
+    /// Hydrodynamic force, torque (and velocities) of the bodies from the
+    /// current solution.
+    void
+    compute_body_states();
+    /// The cell size h of the Nitsche and ghost penalties: the shortest
+    /// edge.
+    double
+    mesh_size(const typename dealii::DoFHandler<dim>::active_cell_iterator
+                &cell) const;
 
     const Parameters           &prm;
     const Domain<dim>          &domain;
@@ -372,12 +446,8 @@ namespace permeate
     dealii::TrilinosWrappers::BlockSparseMatrix pressure_laplace_matrix;
 
     BlockVector solution, old_solution, older_solution; // ghosted
-    BlockVector forcing_pressure; // ghosted; see get_forcing_pressure()
     BlockVector newton_update, system_rhs; // owned
 
-    dealii::TrilinosWrappers::SparseMatrix                  projection_matrix;
-    std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> projection_solver;
-    std::unique_ptr<dealii::SolverControl>                  projection_control;
     std::unique_ptr<dealii::TrilinosWrappers::SparsityPattern>
                                                             monolithic_pattern;
     std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> direct_solver;
@@ -398,9 +468,52 @@ namespace permeate
 
     // Key of the assembled Jacobian, to reuse it when it cannot change.
     bool   matrix_valid      = false;
+    /// Whether the factorisation (or preconditioner) was built from the
+    /// matrix as it is now (an assembly may come without a solve).
+    bool factorization_current = false;
     double matrix_time_coeff = -1;
 
-    SolverStatistics      stats;
-    const BodyForce<dim> *body_force = nullptr;
+    SolverStatistics stats;
+
+    // Immersed bodies (nullptr: none).
+    const ImmersedBoundary<dim> *immersed = nullptr;
+    ImmersedParameters           immersed_prm;
+    unsigned long                matrix_generation = 0;
+    /// Free bodies' unknowns: for body b, the first index (dim + 1 in 2D:
+    /// velocity, spin) into rigid_solution, or -1 (prescribed motion).
+    std::vector<int>    rigid_index;
+    std::vector<double> rigid_solution, rigid_residual, rigid_update;
+    /// The Jacobian's rigid columns B_k (= rows, by symmetry), in the
+    /// numbering of the direct solver, its rigid block D, and the Schur
+    /// complement (D - B^T K^-1 B)^-1 with K^-1 B_k, built with each
+    /// factorisation.
+    std::vector<BlockVector> rigid_column_assembly;
+    std::vector<dealii::TrilinosWrappers::MPI::Vector> rigid_columns,
+      rigid_k_inverse_columns;
+    dealii::FullMatrix<double> rigid_block, rigid_schur_inverse;
+    bool                       rigid_schur_valid = false;
+    struct GhostFace
+    {
+      typename dealii::DoFHandler<dim>::active_cell_iterator cell, neighbor;
+      unsigned int                                           face, subface,
+        neighbor_face, neighbor_subface;
+    };
+    std::vector<GhostFace> ghost_faces;
+    /// (level, index, face) of the ghost faces in the current pattern.
+    std::vector<std::array<int, 3>> pattern_faces;
+    /// Support points and components of the locally relevant DoFs (for the
+    /// rigid fill of inactive DoFs); built on first use after setup_dofs().
+    std::map<dealii::types::global_dof_index, dealii::Point<dim>>
+                                   support_points;
+    std::vector<unsigned int>      relevant_component; // by relevant index
+    /// Newton wants a fresh Jacobian (the local-update solver's A0).
+    bool jacobian_stale = false;
+    // Local-update solver state.
+    struct PatchSolver;
+    std::unique_ptr<PatchSolver> patch;
+    /// Locally owned DoFs with no equation (inside the bodies).
+    std::vector<dealii::types::global_dof_index> inactive_dofs;
+    std::vector<ImmersedBodyState<dim>>          body_states;
+    RigidMotion<dim> particle_motion; ///< on BoundaryIds::particle
   };
 } // namespace permeate

@@ -9,6 +9,9 @@
 // cylinder in channel: the DFG benchmark (Schaefer & Turek 1996), built by
 //   GridGenerator::channel_with_cylinder with a polar manifold on the
 //   cylinder, so that a higher-order mapping follows the curved boundary.
+// body-fitted particle (membrane pore or channel, run mode `body-fitted
+//   particle'): the same fluid region with one disk cut out, meshed by gmsh
+//   (geometry/particle_mesh.h).
 //
 // All coordinates handed to the solver are non-dimensional (divided by the
 // reference length, see core/scaling.h).
@@ -46,6 +49,8 @@ namespace permeate
     constexpr dealii::types::boundary_id lateral_top    = 4;
     constexpr dealii::types::boundary_id membrane       = 5;
     constexpr dealii::types::boundary_id obstacle       = 6;
+    /// The surface of a body-fitted particle (geometry/particle_mesh.h).
+    constexpr dealii::types::boundary_id particle = 7;
   } // namespace BoundaryIds
 
   template <int dim>
@@ -86,6 +91,18 @@ namespace permeate
     /// cylinder in channel: centre and diameter.
     dealii::Point<dim> obstacle_centre;
     double             obstacle_diameter = 0;
+    /// Body-fitted particle: the mesh comes from gmsh
+    /// (geometry/particle_mesh.h), with the disk of this centre and
+    /// diameter cut out when the diameter is > 0 (0: the particle-free
+    /// reference on a mesh of the same sizes).
+    bool               body_fitted_mesh = false;
+    dealii::Point<dim> particle_centre;
+    double             particle_diameter = 0;
+    bool
+    has_particle() const
+    {
+      return particle_diameter > 0;
+    }
 
     /// The four re-entrant corners of the pore (membrane pore only):
     /// lower inlet, upper inlet, lower outlet, upper outlet.

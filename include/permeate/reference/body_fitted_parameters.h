@@ -1,0 +1,61 @@
+// Parameters of the body-fitted particle reference (subsection `Body-fitted
+// particle'; run mode `body-fitted particle', or a convergence study of one
+// position): where the disk is cut out of the mesh, how it moves, and the
+// sizes of its gmsh mesh. All SI (m, m/s, rad/s, N/m, N m/m).
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <array>
+#include <vector>
+
+namespace permeate
+{
+  struct Parameters;
+
+  enum class BodyFittedMotion
+  {
+    held,       ///< V = omega = 0: drag, lift and torque on a fixed disk
+    prescribed, ///< the given V and omega
+    free        ///< force- and torque-free (with the external load)
+  };
+
+  struct BodyFittedParameters
+  {
+    /// Particle centres [m]; one mesh and one solve per position.
+    std::vector<std::array<double, 2>> positions;
+    BodyFittedMotion                   motion = BodyFittedMotion::held;
+    std::array<double, 2>              velocity{{0, 0}};       ///< [m/s]
+    double                             spin = 0;               ///< [rad/s]
+    std::array<double, 2>              external_force{{0, 0}}; ///< [N/m]
+    double                             external_torque = 0;    ///< [N m/m]
+
+    /// Mesh: cells per diameter on the particle surface (size d / N), the
+    /// cell size in and near the pore, the far-field size [m] (0: automatic),
+    /// and the growth rate of the size away from the particle.
+    unsigned int surface_cells  = 16;
+    double       pore_cell_size = 0;
+    double       far_cell_size  = 0;
+    double       size_growth    = 0.3;
+    /// The particle surface must keep this distance [m] from every wall.
+    double minimum_gap = 1e-8;
+
+    /// Also solve the particle-free problem on a mesh with the same sizes,
+    /// for the rise of the pressure drops caused by the particle.
+    bool particle_free_reference = true;
+
+    /// Navier-Stokes free mode: the outer quasi-Newton iteration on the
+    /// particle velocity (Stokes resistance matrix as the Jacobian).
+    unsigned int free_max_iterations = 20;
+    double       free_tolerance      = 1e-9;
+
+    static void
+    declare(dealii::ParameterHandler &prm);
+    void
+    parse(dealii::ParameterHandler &prm);
+    /// Checks against the scene (geometry, run mode); throws InputError
+    /// naming the entry.
+    void
+    validate(const Parameters &scene) const;
+  };
+} // namespace permeate

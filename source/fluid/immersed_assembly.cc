@@ -1,0 +1,804 @@
+// Immersed rigid bodies in the Taylor-Hood flow: a cut finite element method
+// (CutFEM) with Nitsche's method on the body surfaces, a ghost penalty, and
+// the free bodies' velocities as unknowns of the same system.
+//
+// Non-dimensional (core/scaling.h), nu = 1/Re, sigma(u, p) = 2 nu eps(u) - p I
+// (the stress form of the viscous term, see NavierStokesSolver::stress_form),
+// Omega_f the fluid part of the mesh, Gamma the body surfaces with the normal
+// n pointing out of the fluid, w = V + omega e_z x (x - X) a body's rigid
+// velocity, y = Y + theta e_z x (x - X) its test function, h the cell size.
+// For all (v, q, Y, theta), besides the volume terms of the flow over
+// Omega_f (navier_stokes.cc):
+//
+//   - (sigma(u, p) n, v - y)_Gamma                    consistency
+//   - (2 nu eps(v) n - q n, u - w)_Gamma              symmetry (adjoint)
+//   + gamma_N nu / h (u - w, v - y)_Gamma             Nitsche penalty
+//   + g_u(u, v) - g_p(p, q)                           ghost penalty
+//   + M (d V/dt) . Y + I (d omega/dt) theta - F_ext . Y - T_ext theta
+//                                                     free bodies' momentum
+//
+// (Nitsche 1971; for Stokes with cut elements: Burman & Hansbo 2014, ESAIM
+// M2AN 48:859; Massing, Larson, Logg & Rognes 2014, J. Sci. Comput. 61:604;
+// Taylor-Hood on cut meshes: Guzman & Olshanskii 2018, Math. Comp. 87:2091.)
+// The terms with y are the body's momentum balance with the hydrodynamic
+// force
+//
+//   F = int_Gamma ( -sigma(u, p) n + gamma_N nu / h (u - w) ) ds,
+//
+// the consistent flux of the discrete problem: at the solution, M dV/dt =
+// F + F_ext holds exactly (to the Newton tolerance), and the fluid sees the
+// body's velocity in the same solve. No sub-iteration between fluid and
+// particles: stable at any density ratio (the added mass is implicit).
+//
+// Ghost penalty on the set F_G of interior faces of cut and extension cells
+// (Burman 2010, C. R. Acad. Sci. 348:1217), with [.] the jump across the face
+// and d_n^j the j-th normal derivative:
+//
+//   g_u(u, v) = gamma_u (nu + a0 h^2 / dt) sum_F sum_{j=1..k_u}
+//                 h^(2j-1) / (j!)^2 ([d_n^j u], [d_n^j v])_F
+//   g_p(p, q) = gamma_p / (nu + a0 h^2 / dt) sum_F sum_{j=1..k_p}
+//                 h^(2j+1) / (j!)^2 ([d_n^j p], [d_n^j q])_F
+//
+// It extends the control of the fluid cells to the cut ones, so that the
+// conditioning and the Nitsche coercivity do not depend on how a cell is
+// cut, and it defines the solution in the extension cells (fluid/
+// immersed_boundary.h). On quadrilaterals the jumps of the normal
+// derivatives up to the element degree control the whole polynomial jump.
+//
+// The rigid unknowns W (dim + 1 per free body in 2D) are eliminated by a
+// Schur complement with the factorised fluid operator K:
+//   [K  B ] [x]   [f]      K Z = B (one back-substitution per unknown),
+//   [B^T D] [W] = [g],     (D - B^T Z) W = g - B^T K^-1 f,  x = K^-1 f - Z W,
+// the columns B equal the rows by the symmetry of the coupling terms.
+#include <permeate/fluid/navier_stokes.h>
+
+#include <deal.II/base/quadrature_lib.h>
+
+#include <deal.II/dofs/dof_tools.h>
+
+#include <deal.II/fe/fe_interface_values.h>
+
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+
+#include <cmath>
+
+namespace permeate
+{
+  using namespace dealii;
+
+  namespace
+  {
+    /// zeta_c(x): the rigid motion of unknown c of a body with centre X in
+    /// 2D: translation e_0, e_1 and rotation e_z x (x - X).
+    template <int dim>
+    Tensor<1, dim>
+    rigid_mode(const unsigned int c, const Tensor<1, dim> &r)
+    {
+      static_assert(dim == 2, "rigid modes: 2D");
+      Tensor<1, dim> z;
+      if (c < dim)
+        z[c] = 1;
+      else
+      {
+        z[0] = -r[1];
+        z[1] = r[0];
+      }
+      return z;
+    }
+
+    constexpr unsigned int rigid_modes = 3; // 2D: V_x, V_y, omega
+  } // namespace
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::set_immersed_boundary(
+    const ImmersedBoundary<dim> *ib,
+    const ImmersedParameters    &parameters)
+  {
+    if (ib && prm.linear_solver != LinearSolverType::direct)
+      throw std::runtime_error(
+        "immersed particles need `Fluid solver/Linear solver = direct' (the "
+        "rigid-body unknowns are eliminated with the factorised operator)");
+    const bool form_changes = (ib != nullptr) != (immersed != nullptr);
+    immersed                = ib;
+    immersed_prm            = parameters;
+    matrix_valid            = false;
+    if (form_changes)
+      ghost_faces.clear();
+  }
+
+  template <int dim>
+  double
+  NavierStokesSolver<dim>::mesh_size(
+    const typename DoFHandler<dim>::active_cell_iterator &cell) const
+  {
+    double h = cell->extent_in_direction(0);
+    for (unsigned int d = 1; d < dim; ++d)
+      h = std::min(h, cell->extent_in_direction(d));
+    return h;
+  }
+
+  template <int dim>
+  bool
+  NavierStokesSolver<dim>::find_ghost_faces()
+  {
+    ghost_faces.clear();
+    std::vector<std::array<int, 3>> keys;
+    if (immersed)
+    {
+      const auto needs = [&](const auto &c)
+      {
+        const CellLocation l = immersed->location(c);
+        return l == CellLocation::cut || l == CellLocation::extension;
+      };
+      const auto active = [&](const auto &c)
+      { return immersed->location(c) != CellLocation::inactive; };
+      for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        if (!cell->is_locally_owned() || !active(cell))
+          continue;
+        for (const unsigned int f : cell->face_indices())
+        {
+          // Across a periodic side the neighbour is the periodic one (a
+          // particle may straddle the side).
+          const bool periodic = cell->at_boundary(f);
+          if (periodic && !cell->has_periodic_neighbor(f))
+            continue;
+          const auto neighbor =
+            periodic ? cell->periodic_neighbor(f) : cell->neighbor(f);
+          if (neighbor->has_children())
+            continue; // the finer side handles the face
+          if (!active(neighbor) || !(needs(cell) || needs(neighbor)))
+            continue;
+          GhostFace g;
+          g.cell     = cell;
+          g.face     = f;
+          g.subface  = numbers::invalid_unsigned_int;
+          g.neighbor = neighbor;
+          const bool coarser = periodic ? cell->periodic_neighbor_is_coarser(f)
+                                        : cell->neighbor_is_coarser(f);
+          if (coarser)
+          {
+            const auto nf =
+              periodic ? cell->periodic_neighbor_of_coarser_periodic_neighbor(f)
+                       : cell->neighbor_of_coarser_neighbor(f);
+            g.neighbor_face    = nf.first;
+            g.neighbor_subface = nf.second;
+          }
+          else
+          {
+            // Same level: once, from the lower index or the lower rank.
+            if (neighbor->is_locally_owned()
+                  ? neighbor->index() < cell->index()
+                  : neighbor->subdomain_id() < cell->subdomain_id())
+              continue;
+            g.neighbor_face = periodic ? cell->periodic_neighbor_face_no(f)
+                                       : cell->neighbor_of_neighbor(f);
+            g.neighbor_subface = numbers::invalid_unsigned_int;
+          }
+          ghost_faces.push_back(g);
+          keys.push_back({{cell->level(), cell->index(), int(f)}});
+        }
+      }
+    }
+    const bool changed = keys != pattern_faces;
+    pattern_faces      = std::move(keys);
+    return Utilities::MPI::logical_or(changed, comm);
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::make_monolithic_pattern()
+  {
+    // The factorisation refers to the old matrix: release it first.
+    direct_solver.reset();
+    rigid_schur_valid = false;
+    Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1);
+    for (unsigned int c = 0; c < dim + 1; ++c)
+      for (unsigned int d = 0; d < dim + 1; ++d)
+        coupling[c][d]
+          = (c == dim && d == dim) ? DoFTools::none : DoFTools::always;
+    monolithic_pattern = std::make_unique<TrilinosWrappers::SparsityPattern>(
+      locally_owned_dofs, locally_owned_dofs, locally_relevant_dofs, comm);
+    DoFTools::make_sparsity_pattern(dof_handler,
+                                    coupling,
+                                    *monolithic_pattern,
+                                    zero_constraints,
+                                    false,
+                                    Utilities::MPI::this_mpi_process(comm));
+    std::vector<types::global_dof_index> a(fe->n_dofs_per_cell()),
+      b(fe->n_dofs_per_cell());
+    for (const auto &g : ghost_faces)
+    {
+      g.cell->get_dof_indices(a);
+      g.neighbor->get_dof_indices(b);
+      std::vector<types::global_dof_index> both = a;
+      both.insert(both.end(), b.begin(), b.end());
+      zero_constraints.add_entries_local_to_global(both,
+                                                   *monolithic_pattern,
+                                                   false);
+    }
+    // Identity rows of the inactive DoFs.
+    for (const auto i : inactive_dofs)
+      monolithic_pattern->add(i, i);
+    monolithic_pattern->compress();
+    monolithic_matrix.reinit(*monolithic_pattern);
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::mark_inactive_dofs()
+  {
+    inactive_dofs.clear();
+    if (!immersed)
+      return;
+    std::vector<bool> reached(locally_relevant_dofs.n_elements(), false);
+    std::vector<types::global_dof_index> indices(fe->n_dofs_per_cell());
+    const auto reach = [&](const types::global_dof_index i)
+    {
+      if (locally_relevant_dofs.is_element(i))
+        reached[locally_relevant_dofs.index_within_set(i)] = true;
+    };
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (!cell->is_artificial()
+          && immersed->location(cell) != CellLocation::inactive)
+      {
+        cell->get_dof_indices(indices);
+        for (const auto i : indices)
+        {
+          reach(i);
+          // The masters of a constrained DoF of an active cell receive its
+          // equation.
+          if (const auto *entries = zero_constraints.get_constraint_entries(i))
+            for (const auto &e : *entries)
+              reach(e.first);
+        }
+      }
+    for (const auto i : locally_owned_dofs)
+      if (!reached[locally_relevant_dofs.index_within_set(i)])
+        inactive_dofs.push_back(i);
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::set_inactive_dofs_to_rigid_motion()
+  {
+    // Collective (vector compress and ghost update below): every rank
+    // takes part if any has inactive DoFs.
+    if (!immersed
+        || !Utilities::MPI::logical_or(!inactive_dofs.empty(), comm))
+      return;
+    if (support_points.empty())
+    {
+      DoFTools::map_dofs_to_support_points(*mapping,
+                                           dof_handler,
+                                           support_points);
+      relevant_component.assign(locally_relevant_dofs.n_elements(), dim);
+      std::vector<types::global_dof_index> indices(fe->n_dofs_per_cell());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (!cell->is_artificial())
+        {
+          cell->get_dof_indices(indices);
+          for (unsigned int i = 0; i < indices.size(); ++i)
+            relevant_component[locally_relevant_dofs.index_within_set(
+              indices[i])] = fe->system_to_component_index(i).first;
+        }
+    }
+    const auto  &bodies = immersed->bodies();
+    const auto   disks  = immersed->disk_centres();
+    BlockVector  owned(owned_partitioning, comm);
+    owned = solution;
+    for (const auto i : inactive_dofs)
+    {
+      const unsigned int c
+        = relevant_component[locally_relevant_dofs.index_within_set(i)];
+      double value = 0;
+      if (c < dim)
+      {
+        const Point<dim> &x = support_points[i];
+        for (const auto &[b, centre] : disks)
+          if (x.distance(centre) <= bodies[b].radius)
+          {
+            Tensor<1, dim> v = bodies[b].velocity;
+            double         spin = bodies[b].spin;
+            if (rigid_index[b] >= 0)
+            {
+              for (unsigned int d = 0; d < dim; ++d)
+                v[d] = rigid_solution[rigid_index[b] + d];
+              spin = rigid_solution[rigid_index[b] + dim];
+            }
+            value = v[c] + spin * rigid_mode<dim>(dim, x - centre)[c];
+            break;
+          }
+      }
+      owned(i) = value;
+    }
+    owned.compress(VectorOperation::insert);
+    solution = owned;
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::init_rigid_unknowns()
+  {
+    // The free bodies' unknowns start from the velocities the coupling
+    // gives (the last step's, or a prediction).
+    const auto &bodies = immersed->bodies();
+    rigid_index.assign(bodies.size(), -1);
+    rigid_solution.clear();
+    rigid_update.clear();
+    for (unsigned int b = 0; b < bodies.size(); ++b)
+      if (bodies[b].free)
+      {
+        rigid_index[b] = rigid_solution.size();
+        for (unsigned int d = 0; d < dim; ++d)
+          rigid_solution.push_back(bodies[b].velocity[d]);
+        rigid_solution.push_back(bodies[b].spin);
+      }
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::start_rigid_assembly(const bool with_matrix)
+  {
+    const unsigned int n = rigid_solution.size();
+    rigid_residual.assign(n, 0.);
+    if (with_matrix)
+    {
+      rigid_block.reinit(n, n);
+      rigid_column_assembly.resize(n);
+      for (auto &c : rigid_column_assembly)
+      {
+        c.reinit(owned_partitioning, comm);
+        c = 0;
+      }
+    }
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::assemble_immersed_surface(
+    const typename DoFHandler<dim>::active_cell_iterator &cell,
+    const CutCell<dim>                                   &cut,
+    const std::vector<types::global_dof_index>           &indices,
+    FullMatrix<double>                                   *local_matrix,
+    Vector<double>                                       &local_rhs)
+  {
+    const unsigned int nd      = fe->n_dofs_per_cell();
+    const double       penalty = immersed_prm.nitsche_penalty * nu
+                           / mesh_size(cell);
+    const auto        &bodies  = immersed->bodies();
+    const FEValuesExtractors::Vector velocities(0);
+    const FEValuesExtractors::Scalar pressure(dim);
+    std::vector<unsigned int>        component(nd);
+    for (unsigned int i = 0; i < nd; ++i)
+      component[i] = fe->system_to_component_index(i).first;
+
+    for (const auto &piece : cut.surface)
+    {
+      const unsigned int nq = piece.quadrature.size();
+      FEValues<dim>      fs(*mapping,
+                       *fe,
+                       piece.quadrature,
+                       update_values | update_gradients
+                         | update_quadrature_points);
+      fs.reinit(cell);
+      std::vector<Tensor<1, dim>> u(nq);
+      std::vector<Tensor<2, dim>> grad_u(nq);
+      std::vector<double>         p(nq);
+      fs[velocities].get_function_values(solution, u);
+      fs[velocities].get_function_gradients(solution, grad_u);
+      fs[pressure].get_function_values(solution, p);
+
+      const auto    &body  = bodies[piece.body];
+      const int      first = rigid_index[piece.body];
+      Tensor<1, dim> V     = body.velocity;
+      double         spin  = body.spin;
+      if (first >= 0)
+      {
+        for (unsigned int d = 0; d < dim; ++d)
+          V[d] = rigid_solution[first + d];
+        spin = rigid_solution[first + dim];
+      }
+      std::array<Vector<double>, rigid_modes> columns;
+      for (auto &c : columns)
+        c.reinit(nd);
+
+      for (unsigned int q = 0; q < nq; ++q)
+      {
+        const double          JxW = piece.quadrature.weight(q);
+        const Tensor<1, dim> &n   = piece.normals[q];
+        const Tensor<1, dim>  r   = fs.quadrature_point(q) - piece.centre;
+        std::array<Tensor<1, dim>, rigid_modes> zeta;
+        for (unsigned int k = 0; k < rigid_modes; ++k)
+          zeta[k] = rigid_mode<dim>(k, r);
+        const Tensor<1, dim> w = V + spin * zeta[dim];
+        const Tensor<1, dim> sigma_n
+          = nu * ((grad_u[q] + transpose(grad_u[q])) * n) - p[q] * n;
+        const Tensor<1, dim> diff = u[q] - w;
+
+        for (unsigned int i = 0; i < nd; ++i)
+        {
+          const unsigned int    ci    = component[i];
+          const double          phi_i = fs.shape_value(i, q);
+          const Tensor<1, dim> &gi    = fs.shape_grad(i, q);
+          // 2 nu eps(v_i) n for v_i = phi_i e_ci.
+          Tensor<1, dim> eps_i_n;
+          double         R_i;
+          if (ci < dim)
+          {
+            eps_i_n = nu * gi * n[ci];
+            eps_i_n[ci] += nu * (gi * n);
+            R_i = -sigma_n[ci] * phi_i - eps_i_n * diff
+                  + penalty * diff[ci] * phi_i;
+            for (unsigned int k = 0; k < rigid_modes; ++k)
+              columns[k](i)
+                += (eps_i_n * zeta[k] - penalty * zeta[k][ci] * phi_i) * JxW;
+          }
+          else
+          {
+            R_i = phi_i * (n * diff);
+            for (unsigned int k = 0; k < rigid_modes; ++k)
+              columns[k](i) -= phi_i * (n * zeta[k]) * JxW;
+          }
+          local_rhs(i) -= R_i * JxW;
+
+          if (!local_matrix)
+            continue;
+          for (unsigned int j = 0; j < nd; ++j)
+          {
+            const unsigned int    cj    = component[j];
+            const double          phi_j = fs.shape_value(j, q);
+            const Tensor<1, dim> &gj    = fs.shape_grad(j, q);
+            double                a     = 0;
+            if (ci < dim && cj < dim)
+            {
+              // -(2 nu eps(phi_j) n)_ci phi_i - (2 nu eps(v_i) n)_cj phi_j
+              const double eps_j_n_ci
+                = nu * (gj[ci] * n[cj] + (ci == cj ? gj * n : 0.));
+              a = -eps_j_n_ci * phi_i - eps_i_n[cj] * phi_j
+                  + (ci == cj ? penalty * phi_i * phi_j : 0.);
+            }
+            else if (ci < dim)
+              a = phi_j * n[ci] * phi_i;
+            else if (cj < dim)
+              a = phi_i * n[cj] * phi_j;
+            (*local_matrix)(i, j) += a * JxW;
+          }
+        }
+
+        if (first >= 0)
+          for (unsigned int l = 0; l < rigid_modes; ++l)
+          {
+            // -R_Y: the hydrodynamic force (torque) on the body.
+            rigid_residual[first + l]
+              -= (sigma_n * zeta[l] - penalty * (diff * zeta[l])) * JxW;
+            if (local_matrix)
+              for (unsigned int k = 0; k < rigid_modes; ++k)
+                rigid_block(first + l, first + k)
+                  += penalty * (zeta[l] * zeta[k]) * JxW;
+          }
+      }
+      if (first >= 0 && local_matrix)
+        for (unsigned int k = 0; k < rigid_modes; ++k)
+          zero_constraints.distribute_local_to_global(
+            columns[k], indices, rigid_column_assembly[first + k]);
+    }
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::assemble_ghost_penalty(
+    TrilinosWrappers::SparseMatrix *matrix)
+  {
+    if (ghost_faces.empty())
+      return;
+    const QGauss<dim - 1>  quadrature(fe->degree + 1);
+    FEInterfaceValues<dim> fiv(*mapping,
+                               *fe,
+                               quadrature,
+                               update_gradients | update_hessians
+                                 | update_3rd_derivatives | update_JxW_values
+                                 | update_normal_vectors);
+    const unsigned int     ku = fe->degree, kp = fe->degree - 1;
+    const double           a0 = steady ? 0. : bdf_a[0] / dt;
+    // A: the parts acting on the new solution (velocity and pressure), M:
+    // the velocity part that acts on the BDF time derivative, so that a
+    // steady state does not depend on the time step.
+    FullMatrix<double> A, M;
+    Vector<double>     local_rhs, local_u, local_dudt, tmp;
+    // Normal derivatives of order 1..3 of each component of shape i.
+    std::vector<std::array<std::array<double, 3>, dim + 1>> d;
+    for (const auto &g : ghost_faces)
+    {
+      fiv.reinit(g.cell,
+                 g.face,
+                 g.subface,
+                 g.neighbor,
+                 g.neighbor_face,
+                 g.neighbor_subface);
+      const unsigned int n_if    = fiv.n_current_interface_dofs();
+      const auto         indices = fiv.get_interface_dof_indices();
+      A.reinit(n_if, n_if);
+      M.reinit(n_if, n_if);
+      local_rhs.reinit(n_if);
+      local_u.reinit(n_if);
+      local_dudt.reinit(n_if);
+      tmp.reinit(n_if);
+      d.resize(n_if);
+      // Scales (non-dimensional, U = 1): the viscous and convective
+      // velocity scale nu + h, the mass scale h^2 (times a0/dt), and the
+      // pressure 1/(nu + h).
+      const double h  = std::min(mesh_size(g.cell), mesh_size(g.neighbor));
+      const double sv = immersed_prm.ghost_velocity * (nu + h);
+      const double sm = immersed_prm.ghost_velocity * h * h;
+      const double sp = immersed_prm.ghost_pressure / (nu + h);
+      for (unsigned int q = 0; q < fiv.n_quadrature_points; ++q)
+      {
+        const Tensor<1, dim> n   = fiv.normal(q);
+        const double         JxW = fiv.JxW(q);
+        for (unsigned int i = 0; i < n_if; ++i)
+          for (unsigned int c = 0; c <= dim; ++c)
+          {
+            d[i][c][0] = fiv.jump_in_shape_gradients(i, q, c) * n;
+            const Tensor<2, dim> H = fiv.jump_in_shape_hessians(i, q, c);
+            d[i][c][1]             = n * (H * n);
+            const Tensor<3, dim> T = fiv.jump_in_shape_3rd_derivatives(i, q, c);
+            double               t = 0;
+            for (unsigned int a = 0; a < dim; ++a)
+              for (unsigned int b = 0; b < dim; ++b)
+                for (unsigned int e = 0; e < dim; ++e)
+                  t += T[a][b][e] * n[a] * n[b] * n[e];
+            d[i][c][2] = t;
+          }
+        // h^(2j-1)/(j!)^2 for the velocity, h^(2j+1)/(j!)^2 the pressure.
+        const double wu[3] = {h, h * h * h / 4, std::pow(h, 5) / 36};
+        const double wp[3] = {h * h * h, std::pow(h, 5) / 4, std::pow(h, 7) / 36};
+        for (unsigned int i = 0; i < n_if; ++i)
+          for (unsigned int j = 0; j < n_if; ++j)
+          {
+            double u = 0, p = 0;
+            for (unsigned int c = 0; c < dim; ++c)
+              for (unsigned int o = 0; o < ku && o < 3; ++o)
+                u += wu[o] * d[i][c][o] * d[j][c][o];
+            for (unsigned int o = 0; o < kp && o < 3; ++o)
+              p += wp[o] * d[i][dim][o] * d[j][dim][o];
+            A(i, j) += (sv * u - sp * p) * JxW;
+            M(i, j) += sm * u * JxW;
+          }
+      }
+      for (unsigned int i = 0; i < n_if; ++i)
+      {
+        local_u(i) = solution(indices[i]);
+        if (!steady)
+          local_dudt(i) = (bdf_a[0] * solution(indices[i])
+                           + bdf_a[1] * old_solution(indices[i])
+                           + bdf_a[2] * older_solution(indices[i]))
+                          / dt;
+      }
+      A.vmult(local_rhs, local_u);
+      if (!steady)
+      {
+        M.vmult(tmp, local_dudt);
+        local_rhs += tmp;
+        A.add(a0, M);
+      }
+      local_rhs *= -1.;
+      if (matrix)
+        zero_constraints.distribute_local_to_global(A, indices, *matrix);
+      zero_constraints.distribute_local_to_global(local_rhs,
+                                                  indices,
+                                                  system_rhs);
+    }
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::finish_rigid_rows(const bool with_matrix)
+  {
+    const unsigned int n = rigid_solution.size();
+    if (n == 0)
+      return;
+    Utilities::MPI::sum(rigid_residual, comm, rigid_residual);
+    if (with_matrix)
+    {
+      std::vector<double> block(rigid_block.begin(), rigid_block.end());
+      Utilities::MPI::sum(block, comm, block);
+      std::copy(block.begin(), block.end(), rigid_block.begin());
+    }
+    // Inertia and the other forces: M (a0 W + a1 W^n + a2 W^{n-1}) / dt
+    // - F_ext (steady: - F_ext, the force balance).
+    const auto &bodies = immersed->bodies();
+    for (unsigned int b = 0; b < bodies.size(); ++b)
+    {
+      const int first = rigid_index[b];
+      if (first < 0)
+        continue;
+      const auto &B = bodies[b];
+      for (unsigned int l = 0; l < rigid_modes; ++l)
+      {
+        const bool   spin = l == dim;
+        const double M    = spin ? B.inertia : B.mass;
+        const double W    = rigid_solution[first + l];
+        const double W1   = spin ? B.spin_old : B.velocity_old[l];
+        const double W2   = spin ? B.spin_older : B.velocity_older[l];
+        const double Fext = spin ? B.external_torque : B.external_force[l];
+        double       R    = -Fext;
+        if (!steady)
+        {
+          R += M * (bdf_a[0] * W + bdf_a[1] * W1 + bdf_a[2] * W2) / dt;
+          if (with_matrix)
+            rigid_block(first + l, first + l) += M * bdf_a[0] / dt;
+        }
+        rigid_residual[first + l] -= R;
+      }
+    }
+    if (with_matrix)
+    {
+      rigid_columns.resize(n);
+      for (unsigned int k = 0; k < n; ++k)
+      {
+        rigid_column_assembly[k].compress(VectorOperation::add);
+        rigid_columns[k].reinit(locally_owned_dofs, comm);
+        for (const auto i : owned_partitioning[0])
+          rigid_columns[k][i] = rigid_column_assembly[k].block(0)[i];
+        for (const auto i : owned_partitioning[1])
+          rigid_columns[k][n_velocity_dofs + i]
+            = rigid_column_assembly[k].block(1)[i];
+        rigid_columns[k].compress(VectorOperation::insert);
+      }
+      rigid_schur_valid = false;
+    }
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::eliminate_rigid_unknowns(
+    TrilinosWrappers::MPI::Vector &x)
+  {
+    // x = K^-1 f on entry; the Schur complement of the rigid unknowns is
+    // built with each factorisation (one back-substitution per unknown).
+    const unsigned int n = rigid_solution.size();
+    if (!rigid_schur_valid)
+    {
+      TimerOutput::Scope t(timer, "rigid-body Schur complement");
+      rigid_k_inverse_columns.resize(n);
+      FullMatrix<double> S(rigid_block);
+      for (unsigned int k = 0; k < n; ++k)
+      {
+        rigid_k_inverse_columns[k].reinit(locally_owned_dofs, comm);
+        direct_solver->solve(rigid_k_inverse_columns[k], rigid_columns[k]);
+      }
+      for (unsigned int l = 0; l < n; ++l)
+        for (unsigned int k = 0; k < n; ++k)
+          S(l, k) -= rigid_columns[l] * rigid_k_inverse_columns[k];
+      rigid_schur_inverse.reinit(n, n);
+      rigid_schur_inverse.invert(S);
+      rigid_schur_valid = true;
+    }
+    Vector<double> g(n), dW(n);
+    for (unsigned int l = 0; l < n; ++l)
+      g(l) = rigid_residual[l] - rigid_columns[l] * x;
+    rigid_schur_inverse.vmult(dW, g);
+    for (unsigned int k = 0; k < n; ++k)
+      x.add(-dW(k), rigid_k_inverse_columns[k]);
+    rigid_update.assign(dW.begin(), dW.end());
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::compute_body_states()
+  {
+    body_states.clear();
+    if (!immersed)
+      return;
+    const auto        &bodies = immersed->bodies();
+    const unsigned int nb     = bodies.size();
+    // Per body: F (dim), T.
+    std::vector<double>              sums(nb * (dim + 1), 0.);
+    const FEValuesExtractors::Vector velocities(0);
+    const FEValuesExtractors::Scalar pressure(dim);
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned()
+          && immersed->location(cell) == CellLocation::cut)
+      {
+        const double penalty
+          = immersed_prm.nitsche_penalty * nu / mesh_size(cell);
+        for (const auto &piece : immersed->cut_cell(cell).surface)
+        {
+          const unsigned int nq = piece.quadrature.size();
+          FEValues<dim>      fs(*mapping,
+                           *fe,
+                           piece.quadrature,
+                           update_values | update_gradients
+                             | update_quadrature_points);
+          fs.reinit(cell);
+          std::vector<Tensor<1, dim>> u(nq);
+          std::vector<Tensor<2, dim>> grad_u(nq);
+          std::vector<double>         p(nq);
+          fs[velocities].get_function_values(solution, u);
+          fs[velocities].get_function_gradients(solution, grad_u);
+          fs[pressure].get_function_values(solution, p);
+          const auto    &B     = bodies[piece.body];
+          const int      first = rigid_index.empty() ? -1 : rigid_index[piece.body];
+          Tensor<1, dim> V     = B.velocity;
+          double         spin  = B.spin;
+          if (first >= 0)
+          {
+            for (unsigned int d = 0; d < dim; ++d)
+              V[d] = rigid_solution[first + d];
+            spin = rigid_solution[first + dim];
+          }
+          double *s = &sums[piece.body * (dim + 1)];
+          for (unsigned int q = 0; q < nq; ++q)
+          {
+            const Tensor<1, dim> &n = piece.normals[q];
+            const Tensor<1, dim>  r = fs.quadrature_point(q) - piece.centre;
+            const Tensor<1, dim>  w = V + spin * rigid_mode<dim>(dim, r);
+            const Tensor<1, dim>  f
+              = -(nu * ((grad_u[q] + transpose(grad_u[q])) * n) - p[q] * n)
+                + penalty * (u[q] - w);
+            const double JxW = piece.quadrature.weight(q);
+            for (unsigned int d = 0; d < dim; ++d)
+              s[d] += f[d] * JxW;
+            s[dim] += (r[0] * f[1] - r[1] * f[0]) * JxW;
+          }
+        }
+      }
+    Utilities::MPI::sum(sums, comm, sums);
+    body_states.resize(nb);
+    for (unsigned int b = 0; b < nb; ++b)
+    {
+      auto &st = body_states[b];
+      st.velocity = bodies[b].velocity;
+      st.spin     = bodies[b].spin;
+      if (!rigid_index.empty() && rigid_index[b] >= 0)
+      {
+        for (unsigned int d = 0; d < dim; ++d)
+          st.velocity[d] = rigid_solution[rigid_index[b] + d];
+        st.spin = rigid_solution[rigid_index[b] + dim];
+      }
+      for (unsigned int d = 0; d < dim; ++d)
+        st.force[d] = sums[b * (dim + 1) + d];
+      st.torque = sums[b * (dim + 1) + dim];
+    }
+  }
+
+  // The members defined in this file (the class itself is instantiated in
+  // navier_stokes.cc).
+  template void
+  NavierStokesSolver<2>::set_immersed_boundary(const ImmersedBoundary<2> *,
+                                               const ImmersedParameters &);
+  template double
+  NavierStokesSolver<2>::mesh_size(
+    const DoFHandler<2>::active_cell_iterator &) const;
+  template bool
+  NavierStokesSolver<2>::find_ghost_faces();
+  template void
+  NavierStokesSolver<2>::make_monolithic_pattern();
+  template void
+  NavierStokesSolver<2>::mark_inactive_dofs();
+  template void
+  NavierStokesSolver<2>::set_inactive_dofs_to_rigid_motion();
+  template void
+  NavierStokesSolver<2>::init_rigid_unknowns();
+  template void
+  NavierStokesSolver<2>::start_rigid_assembly(bool);
+  template void
+  NavierStokesSolver<2>::assemble_immersed_surface(
+    const DoFHandler<2>::active_cell_iterator &,
+    const CutCell<2> &,
+    const std::vector<types::global_dof_index> &,
+    FullMatrix<double> *,
+    Vector<double> &);
+  template void
+  NavierStokesSolver<2>::assemble_ghost_penalty(
+    TrilinosWrappers::SparseMatrix *);
+  template void
+  NavierStokesSolver<2>::finish_rigid_rows(bool);
+  template void
+  NavierStokesSolver<2>::eliminate_rigid_unknowns(
+    TrilinosWrappers::MPI::Vector &);
+  template void
+  NavierStokesSolver<2>::compute_body_states();
+} // namespace permeate

@@ -1,0 +1,129 @@
+// Internals of the flow solver shared by its translation units
+// (navier_stokes.cc, immersed_assembly.cc, immersed_solver.cc): the cell
+// scratch data of the assembly and the local-update solver's state.
+#pragma once
+
+#include <permeate/fluid/navier_stokes.h>
+
+#include <deal.II/base/quadrature_lib.h>
+
+#include <deal.II/fe/fe_values.h>
+
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/sparse_direct.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/sparsity_pattern.h>
+#include <deal.II/lac/trilinos_solver.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+
+#include <memory>
+
+class Amesos_Mumps;
+class Epetra_LinearProblem;
+#include <vector>
+
+namespace permeate
+{
+  template <int dim>
+  struct NavierStokesSolver<dim>::ScratchData
+  {
+    ScratchData(const dealii::Mapping<dim> &mapping, const dealii::FESystem<dim> &fe)
+        : fe_values(mapping,
+                    fe,
+                    dealii::QGauss<dim>(fe.degree + 2),
+                    dealii::update_values | dealii::update_gradients | dealii::update_quadrature_points
+                      | dealii::update_JxW_values)
+        , fe_face_values(mapping,
+                         fe,
+                         dealii::QGauss<dim - 1>(fe.degree + 2),
+                         dealii::update_values | dealii::update_gradients
+                           | dealii::update_quadrature_points | dealii::update_normal_vectors
+                           | dealii::update_JxW_values)
+    {
+      const unsigned int nd = fe.n_dofs_per_cell();
+      resize(fe_values.n_quadrature_points);
+      face_grad_u.resize(fe_face_values.n_quadrature_points);
+      phi.resize(nd);
+      grad_phi.resize(nd);
+      component.resize(nd);
+      for (unsigned int i = 0; i < nd; ++i)
+        component[i] = fe.system_to_component_index(i).first;
+    }
+    /// Size the per-point arrays for a quadrature of @p nq points (cut
+    /// cells have their own).
+    void
+    resize(const unsigned int nq)
+    {
+      if (u.size() == nq)
+        return;
+      u.resize(nq);
+      u_old.resize(nq);
+      u_older.resize(nq);
+      grad_u.resize(nq);
+      grad_u_old.resize(nq);
+      grad_u_older.resize(nq);
+      div_u.resize(nq);
+      p.resize(nq);
+    }
+    ScratchData(const ScratchData &) = delete;
+
+    dealii::FEValues<dim>               fe_values;
+    dealii::FEFaceValues<dim>           fe_face_values;
+    std::vector<dealii::Tensor<1, dim>> u, u_old, u_older;
+    std::vector<dealii::Tensor<2, dim>> grad_u, grad_u_old, grad_u_older;
+    std::vector<double>         div_u, p;
+    std::vector<dealii::Tensor<2, dim>> face_grad_u;
+    std::vector<double>         phi;
+    std::vector<dealii::Tensor<1, dim>> grad_phi;
+    std::vector<unsigned int>   component;
+  };
+
+  /// A direct factorisation of a distributed Trilinos matrix with MUMPS
+  /// through Amesos, with the ordering chosen (deal.II's SolverDirect does
+  /// not expose it).
+  class DirectFactorization
+  {
+  public:
+    DirectFactorization();
+    ~DirectFactorization();
+    void
+    initialize(const dealii::TrilinosWrappers::SparseMatrix &A,
+               const std::string                            &package);
+    void
+    solve(dealii::TrilinosWrappers::MPI::Vector       &x,
+          const dealii::TrilinosWrappers::MPI::Vector &b);
+
+  private:
+    std::unique_ptr<Epetra_LinearProblem> problem;
+    std::unique_ptr<Amesos_Mumps>         mumps;
+  };
+
+  template <int dim>
+  struct NavierStokesSolver<dim>::PatchSolver
+  {
+    // The particle-free operator A0 and its factorisation, with the key
+    // they were built for.
+    dealii::TrilinosWrappers::SparseMatrix base_matrix;
+    DirectFactorization                    base_solver;
+    bool                                            base_valid = false;
+    double                                          base_time_coeff = -1;
+
+    // dA = A - A0 on the modified cells and ghost faces.
+    std::unique_ptr<dealii::TrilinosWrappers::SparsityPattern> delta_pattern;
+    dealii::TrilinosWrappers::SparseMatrix                     delta_matrix;
+
+    // D^-1 of the rigid block.
+    dealii::FullMatrix<double> rigid_block_inverse;
+
+    // The patch: its DoFs (sorted, global numbering of the direct
+    // solver), the patch matrix and its factorisation (every rank).
+    std::vector<dealii::types::global_dof_index> dofs;
+    dealii::SparsityPattern                      pattern;
+    dealii::SparseMatrix<double>                 matrix;
+    dealii::SparseDirectUMFPACK                  solver;
+
+    unsigned int iterations = 0; ///< of the last solve
+  };
+
+} // namespace permeate

@@ -1,0 +1,297 @@
+// The `Body-fitted particle' subsection of the parameter file; see
+// include/permeate/reference/body_fitted_parameters.h.
+#include <permeate/core/parameters.h>
+#include <permeate/reference/body_fitted_parameters.h>
+
+#include <deal.II/base/utilities.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace permeate
+{
+  using namespace dealii;
+  using dealii::Patterns::Anything;
+  using dealii::Patterns::Bool;
+  using dealii::Patterns::Double;
+  using dealii::Patterns::Integer;
+  using dealii::Patterns::Selection;
+
+  namespace
+  {
+    [[noreturn]] void
+    fail(const std::string &entry, const std::string &what)
+    {
+      throw InputError("invalid value of `Body-fitted particle/" + entry
+                       + "': " + what);
+    }
+
+    /// `a, b' as two numbers, or an InputError naming the entry.
+    std::array<double, 2>
+    pair_of(const std::string &text, const std::string &entry)
+    {
+      const auto v = Utilities::split_string_list(text, ',');
+      if (v.size() != 2)
+        fail(entry, "expected two numbers `a, b'; got `" + text + "'");
+      try
+      {
+        return {{Utilities::string_to_double(v[0]),
+                 Utilities::string_to_double(v[1])}};
+      }
+      catch (...)
+      {
+        fail(entry, "not a number in `" + text + "'");
+      }
+    }
+
+    /// Distance from p to the box [a0, a1] x [b0, b1].
+    double
+    distance_to_box(const std::array<double, 2> &p,
+                    double                       a0,
+                    double                       a1,
+                    double                       b0,
+                    double                       b1)
+    {
+      const double dx = std::max({a0 - p[0], 0., p[0] - a1});
+      const double dy = std::max({b0 - p[1], 0., p[1] - b1});
+      return std::hypot(dx, dy);
+    }
+  } // namespace
+
+  void
+  BodyFittedParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Body-fitted particle");
+    {
+      prm.declare_entry(
+        "Positions",
+        "",
+        Anything(),
+        "Particle centres [m] as `x, y' groups separated by semicolons (e.g. "
+        "`10.5e-6, 3e-6; 5e-6, 3e-6'). Run mode `body-fitted particle': one "
+        "mesh with this disk (diameter Particles/Diameter) cut out and one "
+        "steady solve per position; convergence study: exactly one "
+        "position. The disk must lie in the fluid, Minimum gap from every "
+        "wall and side.");
+      prm.declare_entry(
+        "Motion",
+        "held",
+        Selection("held|prescribed|free"),
+        "held: the disk is at rest (drag, lift, torque). prescribed: it "
+        "moves with Velocity and Spin. free: force- and torque-free (with "
+        "the external load): the velocity and spin that make the fluid's "
+        "force plus External force and its torque plus External torque "
+        "vanish.");
+      prm.declare_entry("Velocity",
+                        "0, 0",
+                        Anything(),
+                        "Prescribed motion: translational velocity V = `vx, "
+                        "vy' [m/s] of the disk.");
+      prm.declare_entry("Spin",
+                        "0",
+                        Double(),
+                        "Prescribed motion: angular velocity omega [rad/s] "
+                        "about e_z (counter-clockwise positive).");
+      prm.declare_entry("External force",
+                        "0, 0",
+                        Anything(),
+                        "Free motion: external force `Fx, Fy' [N/m per unit "
+                        "depth] on the disk (e.g. its buoyant weight).");
+      prm.declare_entry("External torque",
+                        "0",
+                        Double(),
+                        "Free motion: external torque [N m/m per unit "
+                        "depth] on the disk.");
+      prm.declare_entry("Surface cells per diameter",
+                        "16",
+                        Integer(4, 4096),
+                        "N, 4..4096: the cell size at the particle surface "
+                        "is d / N (before Mesh/Global refinements halve "
+                        "it).");
+      prm.declare_entry("Pore cell size",
+                        "0",
+                        Double(0),
+                        "Cell size [m] in the pore and within one pore "
+                        "width of its inlet and outlet planes (membrane "
+                        "pore), >= 0; 0: the pore width / 8.");
+      prm.declare_entry("Far-field cell size",
+                        "0",
+                        Double(0),
+                        "Cell size [m] away from the particle and the pore, "
+                        ">= 0; 0: half the pore width (membrane pore), an "
+                        "eighth of the height (channel).");
+      prm.declare_entry("Size growth",
+                        "0.3",
+                        Double(0.01, 10),
+                        "Growth of the cell size with the distance from the "
+                        "particle surface: h = d/N + growth x distance, in "
+                        "[0.01, 10].");
+      prm.declare_entry("Minimum gap",
+                        "1e-8",
+                        Double(0),
+                        "Smallest allowed distance [m] between the particle "
+                        "surface and any wall, side, inlet or outlet, "
+                        "> 0. The mesh is graded into narrower gaps (cells "
+                        "of about a quarter of the local gap).");
+      prm.declare_entry("Particle-free reference",
+                        "true",
+                        Bool(),
+                        "Also solve the scene without the particle on a "
+                        "mesh of the same sizes, and write its values as "
+                        "the first row of body_fitted.csv (x = y = nan), "
+                        "so that the rise caused by the particle is "
+                        "available.");
+      prm.declare_entry("Free iterations",
+                        "20",
+                        Integer(1, 1000),
+                        "Free motion with convection (Navier-Stokes): "
+                        "maximum outer quasi-Newton iterations on the "
+                        "particle velocity, 1..1000 (Stokes is solved "
+                        "exactly by linearity).");
+      prm.declare_entry("Free tolerance",
+                        "1e-9",
+                        Double(1e-16, 1),
+                        "Free motion with convection: stop when the "
+                        "non-dimensional net force and torque on the "
+                        "particle fall below this times the force on the "
+                        "held particle (or below it, if that is zero), in "
+                        "[1e-16, 1].");
+    }
+    prm.leave_subsection();
+  }
+
+  void
+  BodyFittedParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Body-fitted particle");
+    {
+      positions.clear();
+      for (const auto &group :
+           Utilities::split_string_list(prm.get("Positions"), ';'))
+        if (!group.empty())
+          positions.push_back(pair_of(group, "Positions"));
+      const std::string m = prm.get("Motion");
+      motion              = m == "held"         ? BodyFittedMotion::held
+                            : m == "prescribed" ? BodyFittedMotion::prescribed
+                                                : BodyFittedMotion::free;
+      velocity            = pair_of(prm.get("Velocity"), "Velocity");
+      spin                = prm.get_double("Spin");
+      external_force  = pair_of(prm.get("External force"), "External force");
+      external_torque = prm.get_double("External torque");
+      surface_cells   = prm.get_integer("Surface cells per diameter");
+      pore_cell_size  = prm.get_double("Pore cell size");
+      far_cell_size   = prm.get_double("Far-field cell size");
+      size_growth     = prm.get_double("Size growth");
+      minimum_gap     = prm.get_double("Minimum gap");
+      particle_free_reference = prm.get_bool("Particle-free reference");
+      free_max_iterations     = prm.get_integer("Free iterations");
+      free_tolerance          = prm.get_double("Free tolerance");
+    }
+    prm.leave_subsection();
+  }
+
+  void
+  BodyFittedParameters::validate(const Parameters &scene) const
+  {
+    const bool sweep = scene.run_mode == RunMode::body_fitted_particle;
+    if (!sweep
+        && !(scene.run_mode == RunMode::convergence_study
+             && !positions.empty()))
+      return;
+
+    if (sweep && positions.empty())
+      fail("Positions",
+           "run mode `body-fitted particle' needs at least one position "
+           "`x, y' [m]");
+    if (!sweep && positions.size() != 1)
+      fail("Positions",
+           "a convergence study of the body-fitted particle takes exactly "
+           "one position; got "
+             + std::to_string(positions.size()));
+    if (scene.geometry_type == GeometryType::cylinder_in_channel)
+      throw InputError(
+        "invalid value of `Geometry/Type': the body-fitted particle is "
+        "available in the membrane pore and channel scenes");
+    if (scene.lateral_boundary == LateralBoundary::periodic)
+      throw InputError("invalid value of `Geometry/Lateral boundary': the "
+                       "body-fitted particle mesh has no periodic sides; use "
+                       "slip or no-slip");
+    if (scene.manufactured_solution != "none")
+      throw InputError("invalid value of `Manufactured solution/Name': the "
+                       "body-fitted particle needs none");
+    if (scene.particles.active())
+      throw InputError(
+        "invalid value of `Particles/Initial particles': the body-fitted "
+        "particle is given by Body-fitted particle/Positions; the immersed "
+        "particles (Initial particles, Feed) must be empty");
+    if (!(scene.convection == ConvectionTreatment::off
+          || scene.convection == ConvectionTreatment::implicit))
+      throw InputError("invalid value of `Fluid solver/Convection': the "
+                       "body-fitted particle is a steady problem: use off "
+                       "(Stokes) or implicit (Navier-Stokes)");
+    if (sweep && scene.adaptive_cycles > 0)
+      throw InputError("invalid value of `Mesh/Adaptive refinement/Cycles': "
+                       "the body-fitted particle runs on its gmsh mesh with "
+                       "global refinements only; use 0");
+    if (!(minimum_gap > 0))
+      fail("Minimum gap", "must be > 0 m");
+
+    // The disk in the fluid, at least the minimum gap from every wall.
+    const double d = scene.particles.dem.material.particle_diameter;
+    const double r = d / 2;
+    for (const auto &p : positions)
+    {
+      const double L = scene.length, H = scene.height;
+      double gap = std::min({p[0] - r, L - p[0] - r, p[1] - r, H - p[1] - r});
+      std::string where = "the domain's boundary";
+      if (scene.has_membrane())
+      {
+        const double x0
+          = scene.membrane_position - scene.membrane_thickness / 2;
+        const double x1
+          = scene.membrane_position + scene.membrane_thickness / 2;
+        const double y0 = scene.pore_centre - scene.pore_width / 2;
+        const double y1 = scene.pore_centre + scene.pore_width / 2;
+        const bool   inside_solid
+          = p[0] >= x0 && p[0] <= x1 && (p[1] <= y0 || p[1] >= y1);
+        const double g = inside_solid
+                           ? -r
+                           : std::min(distance_to_box(p, x0, x1, -1e300, y0),
+                                      distance_to_box(p, x0, x1, y1, 1e300))
+                               - r;
+        if (g < gap)
+        {
+          gap   = g;
+          where = "the membrane";
+        }
+      }
+      if (!(gap >= minimum_gap))
+      {
+        std::ostringstream s;
+        s << "the particle at (" << p[0] << ", " << p[1] << ") m, diameter "
+          << d << " m (Particles/Diameter), "
+          << (gap <= 0 ? "overlaps " + where + " or lies outside the fluid"
+                       : "comes closer to " + where + " than Minimum gap = "
+                           + std::to_string(minimum_gap) + " m")
+          << " (surface distance " << gap << " m)";
+        fail("Positions", s.str());
+      }
+    }
+
+    if (pore_cell_size > 0 && scene.has_membrane()
+        && pore_cell_size > scene.pore_width)
+      fail("Pore cell size", "must not exceed the pore width");
+    const double h_far = far_cell_size;
+    if (h_far > 0 && h_far > std::max(scene.length, scene.height))
+      fail("Far-field cell size", "must not exceed the domain size");
+    if (h_far > 0 && std::max(scene.length, scene.height) / h_far > 4000)
+      fail("Far-field cell size",
+           "gives more than 4000 cells along the domain; use a larger value "
+           "and Mesh/Global refinements");
+    if (std::max(scene.length, scene.height) / (d / surface_cells) > 1e5)
+      fail("Surface cells per diameter",
+           "the particle cells are more than 1e5 times smaller than the "
+           "domain");
+  }
+} // namespace permeate
