@@ -5,7 +5,10 @@
 #include <deal.II/base/utilities.h>
 
 #include <cmath>
+#include <algorithm>
 #include <iomanip>
+#include <sstream>
+#include <stdexcept>
 
 namespace permeate
 {
@@ -128,6 +131,45 @@ namespace permeate
 
   template <int dim>
   void
+  ParticleCoupling<dim>::check_not_sealing(const Point<dim> &centre,
+                                           const double      radius,
+                                           const unsigned int id) const
+  {
+    // In 2D a disk that overlaps both pore walls closes the slit: the fluid
+    // region falls apart into an upstream and a downstream part, and a
+    // constant-flux inflow has no solution (the TMP needed to push the
+    // flux through the vanishing gaps grows without bound as they close).
+    // Stop with the cause instead of letting the solver fail on a singular
+    // system. The distance of the centre to each solid block of the
+    // membrane, {x0 <= x <= x1, y <= y0} and {x0 <= x <= x1, y >= y1}, is
+    // that of a point to an axis-aligned box (non-dimensional lengths).
+    if (domain.type() != GeometryType::membrane_pore)
+      return;
+    const double dx = std::max({domain.x0 - centre[0], 0., centre[0] - domain.x1});
+    const double below = std::max(centre[1] - domain.y0, 0.);
+    const double above = std::max(domain.y1 - centre[1], 0.);
+    const double d_lower = std::hypot(dx, below);
+    const double d_upper = std::hypot(dx, above);
+    if (d_lower < radius && d_upper < radius)
+    {
+      const Scaling     &sc = domain.scaling();
+      std::ostringstream s;
+      s << std::setprecision(10) << "particle " << id << " (diameter "
+        << 2 * radius * sc.length << " m) at (" << centre[0] * sc.length
+        << ", " << centre[1] * sc.length
+        << ") m seals the pore: it overlaps both pore walls (pore width "
+        << (domain.y1 - domain.y0) * sc.length
+        << " m). With the constant-flux inflow of this scene the flow "
+           "problem has then no solution (in 2D a disk resting on both "
+           "corners closes the slit). Particles wider than `Geometry/"
+           "Membrane/Pore width' cannot be filtered at constant flux; a "
+           "constant-pressure inlet is not implemented yet.";
+      throw std::runtime_error(s.str());
+    }
+  }
+
+  template <int dim>
+  void
   ParticleCoupling<dim>::update_geometry(const bool mesh_changed)
   {
     TimerOutput::Scope t(timer, "cut cells");
@@ -187,6 +229,7 @@ namespace permeate
                                           / (F * sc.length)
                                       : 0.;
       }
+      check_not_sealing(b.centre, b.radius, p.id);
       bodies.push_back(b);
 
       // The cells within delta of the surface stay active: the fluid the

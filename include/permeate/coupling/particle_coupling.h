@@ -98,6 +98,14 @@ namespace permeate
     force_budget() const;
 
   private:
+    /// Throws (a run-time error naming the cause) when a particle overlaps
+    /// both pore walls: the slit is then closed and a constant-flux inflow
+    /// has no solution.
+    void
+    check_not_sealing(const dealii::Point<dim> &centre,
+                      double                    radius,
+                      unsigned int              id) const;
+
     const Parameters                         &prm;
     const Domain<dim>                        &domain;
     NavierStokesSolver<dim>                  &flow;
