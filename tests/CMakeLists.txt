@@ -47,15 +47,11 @@ permeate_scene_test(coupling.energy coupling/energy.py quick)
 set_tests_properties(coupling.mpi_particle PROPERTIES PROCESSORS 2)
 permeate_scene_test(paper.single_particle paper/single_particle.py quick)
 permeate_scene_test(paper.sieving paper/sieving.py quick)
-permeate_scene_test(paper.trends paper/trends.py quick)
+permeate_scene_test(paper.trends paper/trends.py long)
 permeate_scene_test(paper.drag_re paper/drag_re.py quick)
 permeate_scene_test(paper.full_runs paper/full_runs.py long)
 permeate_scene_test(coupling.settling coupling/settling.py long)
-permeate_scene_test(coupling.small_dt_cut_cell coupling/small_time_step.py long "cut cell")
-# Known failure: with the smoothed indicator the lateral force grows at
-# small time steps (doc/paper-reproduction.md, single-particle study).
-permeate_scene_test(coupling.small_dt_smoothed coupling/small_time_step.py long smoothed)
-set_tests_properties(coupling.small_dt_smoothed PROPERTIES WILL_FAIL TRUE)
+permeate_scene_test(coupling.passage_time_step coupling/passage_time_step.py long)
 # The body-fitted particle reference (reference/body_fitted_particle.h).
 permeate_scene_test(reference.translating_cylinder reference/translating_cylinder.py quick quick)
 permeate_scene_test(reference.translating_cylinder_study reference/translating_cylinder.py long long)

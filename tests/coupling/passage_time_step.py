@@ -1,0 +1,53 @@
+"""Time-step convergence of a moving particle: the single-particle passage
+(parameters/paper/fig08-single-particle.prm on the uniform 0.25 um mesh of
+paper.single_particle, d/h = 4) at the paper's dt = 1.88e-8 s, dt/2 and dt/4.
+The TMP signature's numbers (the inlet and outlet peak of tmp_plane / TMP0 - 1,
+its value in the middle of the pore, the time the particle reaches x = 15 um)
+are extrapolated to dt -> 0 from dt/2 and dt/4 with the order observed from
+the three runs (BDF2 and the second-order coupling: about 2). Checked:
+* every quantity at the paper's dt within 2 % of the extrapolated value (the
+  TMP rises relative to the rise, not to TMP0);
+* the observed order of the arrival time between 1 and 3;
+* the particle stays on the centre line: |F_y| below 1e-5 N/m (round-off on
+  a symmetric mesh; the smoothed indicator of the direct-forcing scheme gave
+  5.6e-4 N/m at dt/8, growing as dt fell)."""
+import math
+import sys
+sys.path.insert(0, sys.argv[1])
+from permeate_test import *
+
+dt0 = 1.88e-8
+results = []
+for k in [1, 2, 4]:
+    out = f"dt_{k}"
+    run(scene(sys.argv[2] + "/parameters/paper/fig08-single-particle.prm", {
+        "Mesh/Coarse cell size": 0.25e-6, "Mesh/Global refinements": 0,
+        "Mesh/Pore refinements": 0, "Time stepping/Time step": dt0 / k,
+        "Output/Time series interval": k, "Output/Field format": "none"}, out))
+    ts = read_csv(out + "/time_series.csv")
+    ps = read_csv(out + "/particles.csv")
+    check_true(f"dt/{k}: finite", all(math.isfinite(v) for r in ps + ts for v in r.values()))
+    t0 = ts[0]["tmp_plane"]
+    rel = [(p["x"], r["tmp_plane"] / t0 - 1) for r, p in zip(ts, ps)]
+    crossing = next((p0["time"] + (15e-6 - p0["x"]) / (p1["x"] - p0["x"]) * (p1["time"] - p0["time"])
+                     for p0, p1 in zip(ps, ps[1:]) if p0["x"] < 15e-6 <= p1["x"]), float("nan"))
+    results.append({
+        "inlet peak": max(v for x, v in rel if 3.5e-6 < x < 9e-6),
+        "outlet peak": max(v for x, v in rel if 12e-6 < x < 19e-6),
+        "middle": sum(v for x, v in rel if 9.5e-6 < x < 10.5e-6)
+                  / max(1, sum(1 for x, v in rel if 9.5e-6 < x < 10.5e-6)),
+        "arrival at x = 15 um": crossing})
+    check_true(f"dt/{k}: on the centre line", max(abs(p["fh_y"]) for p in ps) < 1e-5,
+               f"(max |F_y| = {max(abs(p['fh_y']) for p in ps):.3g} N/m)")
+
+for q in results[0]:
+    a, b, c = (r[q] for r in results)
+    order = math.log(abs((a - b) / (b - c)), 2) if (b - c) != 0 and (a - b) != 0 else float("nan")
+    p = order if 0.5 < order < 4 else 2.0
+    limit = c + (c - b) / (2**p - 1)
+    print(f"     {q}: dt {a:.6g}, dt/2 {b:.6g}, dt/4 {c:.6g}; order {order:.2f}, "
+          f"dt -> 0: {limit:.6g}")
+    check(f"{q} at the paper's dt against dt -> 0", a, limit, rel=0.02)
+    if q == "arrival at x = 15 um":
+        check_true(f"{q}: observed order in [1, 3]", 1 <= order <= 3, f"({order:.2f})")
+finish()
