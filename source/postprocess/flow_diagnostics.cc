@@ -196,6 +196,31 @@ namespace permeate
     integral_p          = Utilities::MPI::sum(integral_p, comm);
     integral_u          = Utilities::MPI::sum(integral_u, comm);
     measure             = Utilities::MPI::sum(measure, comm);
+    // The volume flux through the plane is the fluid's plus that of the
+    // particles crossing it: a rigid body moving at V_x through the chord
+    // [c_y - s, c_y + s] of the plane, s = sqrt(r^2 - (c_x - x_plane)^2),
+    // carries V_x times the chord's length inside [a, b]. Only with both is
+    // the flux through the pore the conserved inflow Q of the dead-end,
+    // constant-flux scene while a particle crosses the plane.
+    if (immersed && field == nullptr)
+    {
+      const auto &bodies = immersed->bodies();
+      const auto &states = solver.immersed_body_states();
+      for (unsigned int k = 0; k < bodies.size(); ++k)
+      {
+        const auto  &body = bodies[k];
+        const double dx   = body.centre[0] - x_plane;
+        if (std::abs(dx) >= body.radius)
+          continue;
+        const double s  = std::sqrt(body.radius * body.radius - dx * dx);
+        const double lo = std::max(a, body.centre[1] - s);
+        const double hi = std::min(b, body.centre[1] + s);
+        const double vx
+          = k < states.size() ? states[k].velocity[0] : body.velocity[0];
+        if (hi > lo)
+          integral_u += vx * (hi - lo);
+      }
+    }
     return {integral_p / measure * domain.scaling().pressure(),
             integral_u * domain.scaling().flux_per_depth()};
   }
