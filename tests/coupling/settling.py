@@ -1,54 +1,56 @@
-"""A free disk (d = 100 um) settling under gravity across a channel of
-width 10 d (no-slip walls, a weak axial flow U = 1e-3 m/s), from the centre,
-for density ratios 1.05, 1.5 and 10 (the `gravity' force model: weight minus
-buoyancy; ratio 10 with g/180, see below). Checks: stable (finite, no growth) at every ratio, including the
-nearly neutrally buoyant 1.05; the lateral velocity approaches a plateau
-(its change over the last fifth of the run below 0.15 of that over the first
-fifth; measured 0.03-0.10 — a 2D disk approaches its terminal velocity
-slowly, so the plateau is not fully reached in these runs); and the
-settling velocity at the end converges under mesh refinement (levels 1 and 2
-agree within 5%; measured 1.7-3.1%). Velocities are printed for
-doc/coupling.md."""
+"""A free disk settling midway between two no-slip walls, along them
+(channel of half gap l = 1, closed inlet: fluid at rest far away; gravity
+along x; Stokes: rho_f = 1, nu = 1; non-dimensional units), for k = a/l = 0.3
+and density ratios 0.5 (it rises: moves along -x), 1.05, 2 and 10. The net
+weight (rho_p - rho_f) g pi a^2 is chosen so that the terminal velocity is
+about 0.01 (Re = U 2a / nu ~ 0.006). Reference: the same confined drag from
+the body-fitted mode (run mode `body-fitted particle', prescribed velocity,
+gmsh mesh fitted to the disk): F = mu U K(k), so U_T = (rho_p - rho_f) g pi
+a^2 / (mu K). Checked for every ratio:
+* stable: finite; from the impulsive start (dt = 0.05, ten times the
+  particle relaxation time m / (mu K) at ratio 0.5) the first step may
+  overshoot (measured +25 % / +17 % / +6 % / 0 % at ratios 0.5 / 1.05 / 2 /
+  10), after step 5 the velocity stays within 1 % of U_T;
+* the velocity at the end (t = 3, three viscous times l^2/nu) within 1 % of
+  U_T (measured 2e-4; the direct-forcing scheme settled about five times too
+  fast here);
+* the 2D confined drag itself is in coupling.confined (k = 0.1 ... 0.5)."""
 import math
 import sys
 sys.path.insert(0, sys.argv[1])
 from permeate_test import *
 
-d, H = 1e-4, 1e-3
-results = {}
-# Ratio 10 with g / 180: the same net weight as ratio 1.05 (a terminal
-# velocity reached well before the walls), but ten times the inertia.
-for ratio, end, dt, g in [(1.05, 0.05, 5e-4, 9.81), (1.5, 0.02, 2e-4, 9.81),
-                          (10.0, 0.08, 5e-4, 9.81 / 180)]:
-    for level in [1, 2]:
-        out = f"settle_{ratio}_{level}"
-        run(scene(None, {
-            "Simulation control/Run mode": "unsteady",
-            "Geometry/Type": "channel", "Geometry/Length": 2e-3, "Geometry/Height": H,
-            "Geometry/Lateral boundary": "no-slip",
-            "Mesh/Coarse cell size": d / 2, "Mesh/Global refinements": level,
-            "Inflow/Profile": "parabolic", "Inflow/Mean velocity": 1e-3,
-            "Fluid solver/Convection": "implicit",
-            "Time stepping/Time step": dt, "Time stepping/End time": end,
-            "Output/Field format": "none",
-            "Particles/Initial particles": f"1e-3, {H / 2}, 0, 0", "Particles/Diameter": d,
-            "Particles/Density": 1000 * ratio, "Particles/DEM/Forces": "gravity",
-            "Particles/DEM/Depth": d, "Particles/DEM/Gravity": f"0, {-g}"}, out))
-        rows = read_csv(out + "/particles.csv")
-        check_true(f"ratio {ratio}, level {level}: finite",
-                   all(math.isfinite(v) for r in rows for v in r.values()))
-        vy = [r["vy"] for r in rows]
-        n = len(vy)
-        first, last = vy[n // 5] - vy[0], vy[-1] - vy[4 * n // 5]
-        check_true(f"ratio {ratio}, level {level}: approaches a plateau",
-                   abs(last) < 0.15 * abs(first),
-                   f"(change over the first fifth {first:.3g}, over the last {last:.3g} m/s)")
-        check_true(f"ratio {ratio}, level {level}: settles, no growth",
-                   vy[-1] < 0 and max(abs(v) for v in vy) <= 1.02 * abs(vy[-1]))
-        results[(ratio, level)] = vy[-1]
-    check(f"ratio {ratio}: terminal velocity level 2 vs level 1", results[(ratio, 2)],
-          results[(ratio, 1)], rel=0.05)
-for k, v in sorted(results.items()):
-    print(f"settling velocity at the end, density ratio {k[0]}, mesh level {k[1]}: {v:.5g} m/s, "
-          f"Re = {abs(v) * d / 1e-6:.3g}")
+k = 0.3
+a = k
+run(scene(sys.argv[1] + "/reference/translating_cylinder.prm", {
+    "Particles/Diameter": 2 * a, "Body-fitted particle/Positions": "4, 1"}, "bf"))
+K = -read_csv("bf/body_fitted.csv")[-1]["drag"]  # F / (mu U) at U = 1
+print(f"     body-fitted K(k = {k}) = F / (mu U) = {K:.6g}")
+target = 0.01
+for ratio in [0.5, 1.05, 2, 10]:
+    net = target * K / (math.pi * a * a)            # (rho_p - rho_f) g
+    g = net / abs(ratio - 1)
+    u_t = (ratio - 1) * g * math.pi * a * a / K      # +-0.01
+    out = f"settle_{ratio}"
+    run(scene(None, {
+        "Simulation control/Run mode": "unsteady",
+        "Physical properties/Fluid density": 1, "Physical properties/Kinematic viscosity": 1,
+        "Geometry/Type": "channel", "Geometry/Length": 8, "Geometry/Height": 2,
+        "Geometry/Lateral boundary": "no-slip",
+        "Mesh/Coarse cell size": 0.25, "Mesh/Global refinements": 0,
+        "Mesh/Particle refinements": 2, "Mesh/Particle refinement margin": 0.6,
+        "Inflow/Mean velocity": 0, "Inflow/Reference velocity": 0.01,
+        "Fluid solver/Convection": "off",
+        "Time stepping/Time step": 0.05, "Time stepping/End time": 3,
+        "Time stepping/Initial condition": "rest", "Output/Field format": "none",
+        "Particles/Initial particles": "4, 1, 0, 0", "Particles/Diameter": 2 * a,
+        "Particles/Density": ratio, "Particles/DEM/Forces": "gravity",
+        "Particles/DEM/Depth": 1, "Particles/DEM/Gravity": f"{g}, 0"}, out))
+    rows = read_csv(out + "/particles.csv")
+    check_true(f"ratio {ratio}: finite", all(math.isfinite(v) for r in rows for v in r.values()))
+    vx = [r["vx"] for r in rows]
+    late = max(abs(v / u_t - 1) for v in vx[5:])
+    check_true(f"ratio {ratio}: within 1 % of U_T after step 5", late < 0.01,
+               f"(first step {vx[1] / u_t:.3f} U_T, after step 5 within {late:.2e})")
+    check(f"ratio {ratio}: terminal velocity against the body-fitted drag", vx[-1], u_t, rel=0.01)
 finish()
