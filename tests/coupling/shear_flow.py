@@ -61,7 +61,7 @@ for (name, y), ref in zip(positions, reference):
           rel=0.005)
     check(f"{name}, Stokes: velocity against the body-fitted reference", p["vx"], ref["vx"],
           rel=0.005, abs_tol=0.005 * U)
-    check_true(f"{name}, Stokes: spin / (-shear/2) = {p['omega'] / (-shear / 2):.5f}", True)
+    print(f"     {name}, Stokes: spin / (-shear/2) = {p['omega'] / (-shear / 2):.5f}")
 
 # From rest, explicit convection.
 run(scene(None, {**base, "Simulation control/Run mode": "unsteady",
