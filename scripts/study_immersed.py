@@ -2,8 +2,7 @@
 """Accuracy and cost of the immersed-boundary coupling on the DFG 2D-1
 cylinder held as a fixed particle in a channel mesh not fitted to it:
 C_D and C_L against the reference for refinement levels around the
-particle, penalty strengths eps/dt and both indicators; DOFs and wall time
-beside each. Prints a markdown table (doc/coupling.md) and draws
+particle; DOFs and wall time beside each. Prints a markdown table (doc/coupling.md) and draws
 doc/figures/immersed_dfg_work_precision.png (error against DOFs and wall
 time, beside the body-fitted solver of benchmarks/results/dfg-2d-1-q2).
 --plot-only redraws from the last runs. Not a test."""
@@ -28,16 +27,9 @@ base = {
     "Output/Field format": "none", "Output/Time series interval": 10,
     "Particles/Initial particles": "0.2, 0.2", "Particles/Diameter": 0.1,
     "Particles/Motion": "fixed", "Particles/DEM/Forces": ""}
-cases = [(f"level {l}, smoothed, eps/dt 0", {"Mesh/Particle refinements": l}) for l in [2, 3, 4]]
-cases += [(f"level 3, smoothed, eps/dt {e}", {"Mesh/Particle refinements": 3,
-                                               "Particles/Coupling/Penalty time ratio": e})
-          for e in [0.1, 1]]
-cases += [(f"level 3, {ind}, eps/dt 0", {"Mesh/Particle refinements": 3,
-                                          "Particles/Coupling/Indicator": ind})
-          for ind in ["sampled", "cut cell"]]
-cases += [(f"level {l}, cut cell, eps/dt 0", {"Mesh/Particle refinements": l,
-                                               "Particles/Coupling/Indicator": "cut cell"})
-          for l in [2, 4]]
+# The cut-cell immersed boundary (Nitsche, doc/coupling.md) at three
+# refinement levels around the particle (d/h = 7.8, 15.6, 31.2).
+cases = [(f"level {l}, cut cell", {"Mesh/Particle refinements": l}) for l in [2, 3, 4]]
 plot_only = "--plot-only" in sys.argv
 results = {}
 print("| case | DOFs | C_D | error C_D | C_L | wall time [s] |")
@@ -72,10 +64,7 @@ body = list(csv.DictReader(open(os.path.join(root, "benchmarks", "results", "dfg
                                              "convergence.csv"))))
 series = {"body-fitted Q2/Q1 (steady)": [(int(r["dofs"]), float(r["wall_time"]),
                                           float(r["drag_coefficient_error"])) for r in body]}
-for label, key in [("immersed, smoothed", "smoothed, eps/dt 0"),
-                   ("immersed, cut cell", "cut cell, eps/dt 0"),
-                   ("immersed, sampled", "sampled, eps/dt 0")]:
-    series[label] = sorted(v for k, v in results.items() if k.endswith(key))
+series["immersed, cut cell (Nitsche)"] = sorted(results.values())
 for label, pts in series.items():
     style = "ks-" if label.startswith("body") else "o-"
     ax[0].loglog([p[0] for p in pts], [p[2] for p in pts], style, label=label)
