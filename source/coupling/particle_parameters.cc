@@ -75,15 +75,22 @@ namespace permeate
                           "as deal.II's step-85 (doc/coupling.md: the drag "
                           "changes by < 1e-3 between 20 and 80).");
         prm.declare_entry("Ghost penalty velocity",
-                          "0.1",
+                          "0.3",
                           Double(0),
                           "gamma_u of the velocity ghost penalty on the "
                           "faces of cut cells (jumps of the normal "
-                          "derivatives, fluid/immersed_assembly.cc), >= 0.");
+                          "derivatives, fluid/immersed_assembly.cc), >= 0. "
+                          "0.3 (with the pressure's 0.3): no spurious "
+                          "pressure jumps when a moving particle's surface "
+                          "crosses mesh vertices at small time steps (0.1 "
+                          "gave jumps of 5% of the TMP at dt/4 of the "
+                          "paper's), drag within 2e-4 (doc/coupling.md).");
         prm.declare_entry("Ghost penalty pressure",
-                          "0.1",
+                          "0.3",
                           Double(0),
-                          "gamma_p of the pressure ghost penalty, >= 0.");
+                          "gamma_p of the pressure ghost penalty, >= 0. "
+                          "Mainly this one removes the pressure jumps; "
+                          "alone at 1 (velocity 0.1) it costs 2% of drag.");
         prm.declare_entry("Extension factor",
                           "3",
                           Double(1),
