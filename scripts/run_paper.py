@@ -15,6 +15,9 @@ import math
 import os
 import subprocess
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from prm_overrides import apply_overrides  # noqa: E402
 import time
 
 import matplotlib
@@ -37,15 +40,9 @@ STUDIES = {
 
 
 def write_scene(base, overrides, outdir, path):
-    lines = [open(base).read(), "\n# run_paper.py overrides\n"]
-    for key, value in overrides.items():
-        parts = key.split("/")
-        lines += [f"subsection {s}\n" for s in parts[:-1]]
-        lines.append(f"  set {parts[-1]} = {value}\n")
-        lines.append("end\n" * (len(parts) - 1))
-    lines.append(f"subsection Simulation control\n  set Output directory = {outdir}\n"
-                 "  set Progress = off\nend\n")
-    open(path, "w").write("".join(lines))
+    over = {**overrides, "Simulation control/Output directory": outdir,
+            "Simulation control/Progress": "off"}
+    open(path, "w").write(apply_overrides(open(base).read(), over))
 
 
 def read(path):

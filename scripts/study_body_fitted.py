@@ -29,6 +29,9 @@ import shutil
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from prm_overrides import apply_overrides  # noqa: E402
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PORE = os.path.join(ROOT, "parameters", "body-fitted-particle.prm")
 FAXEN = os.path.join(ROOT, "tests", "reference", "translating_cylinder.prm")
@@ -43,15 +46,10 @@ def faxen(k):
 
 
 def write_scene(base, overrides, path, out):
-    text = open(base).read() + "\n# study overrides\n"
-    for key, value in overrides.items():
-        parts = key.split("/")
-        text += "".join(f"subsection {s}\n" for s in parts[:-1])
-        text += f"  set {parts[-1]} = {value}\n" + "end\n" * (len(parts) - 1)
-    text += (f"subsection Simulation control\n  set Output directory = {out}\n"
-             "  set Progress = off\nend\n")
+    over = {**overrides, "Simulation control/Output directory": out,
+            "Simulation control/Progress": "off"}
     with open(path, "w") as f:
-        f.write(text)
+        f.write(apply_overrides(open(base).read(), over))
 
 
 def run(permeate, base, overrides, out):

@@ -10,8 +10,13 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
+#include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <sstream>
+#include <thread>
 
 namespace
 {
@@ -54,6 +59,165 @@ namespace
     }
     return out;
   }
+
+  std::string
+  trim(const std::string &s)
+  {
+    const auto b = s.find_first_not_of(" \t\r\n");
+    if (b == std::string::npos)
+      return "";
+    return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
+  }
+
+  /// Collapses runs of white space to one blank, as deal.II does for names.
+  std::string
+  collapse(const std::string &s)
+  {
+    std::string out;
+    for (const char c : trim(s))
+      if (!(c == ' ' || c == '\t') || out.empty() || out.back() != ' ')
+        out += (c == '\t' ? ' ' : c);
+    return out;
+  }
+
+  /// deal.II's ParameterHandler keeps the last of two `set' lines of the
+  /// same entry without a word; a duplicated entry is almost always a
+  /// mistake (an override appended to a scene), so it is refused, naming
+  /// the entry and both lines.
+  void
+  check_duplicate_entries(const std::string &file)
+  {
+    std::ifstream                      in(file);
+    std::vector<std::string>           path;
+    std::map<std::string, std::size_t> seen;
+    std::string                        line, joined;
+    std::size_t                        number = 0, first = 0;
+    while (std::getline(in, line))
+    {
+      ++number;
+      if (joined.empty())
+        first = number;
+      // Continuation lines end in a backslash.
+      const std::string t = trim(line);
+      if (!t.empty() && t.back() == '\\')
+      {
+        joined += t.substr(0, t.size() - 1) + " ";
+        continue;
+      }
+      joined += line;
+      std::string text = joined;
+      joined.clear();
+      const auto hash = text.find('#');
+      if (hash != std::string::npos)
+        text = text.substr(0, hash);
+      text = collapse(text);
+      if (text.rfind("subsection ", 0) == 0)
+        path.push_back(collapse(text.substr(11)));
+      else if (text == "end")
+      {
+        if (!path.empty())
+          path.pop_back();
+      }
+      else if (text.rfind("set ", 0) == 0)
+      {
+        const auto eq = text.find('=');
+        if (eq == std::string::npos)
+          continue; // deal.II reports the malformed line
+        std::string key;
+        for (const auto &s : path)
+          key += s + "/";
+        key += collapse(text.substr(4, eq - 4));
+        const auto it = seen.find(key);
+        if (it != seen.end())
+          throw permeate::InputError(
+            "invalid value of `" + key + "': set twice, on lines "
+            + std::to_string(it->second) + " and " + std::to_string(first)
+            + "; each entry may be set once (deal.II would silently keep "
+              "the last value)");
+        seen[key] = first;
+      }
+    }
+  }
+
+  /// The names of the files permeate writes into the output directory.
+  bool
+  is_permeate_output(const std::string &name)
+  {
+    for (const char *n : {"time_series.csv",
+                          "particles.csv",
+                          "run_summary.txt",
+                          "convergence.csv",
+                          "body_fitted.csv",
+                          "solution.pvd",
+                          "solution.xdmf",
+                          "particle_mesh.geo",
+                          "particle_mesh.msh",
+                          "particle_mesh.log"})
+      if (name == n)
+        return true;
+    const auto ends = [&](const std::string &e)
+    {
+      return name.size() > e.size()
+             && name.compare(name.size() - e.size(), e.size(), e) == 0;
+    };
+    return (name.rfind("solution_", 0) == 0 && (ends(".vtu") || ends(".pvtu")))
+           || (name.rfind("solution-", 0) == 0 && ends(".h5"));
+  }
+
+  /// Creates the output directory and removes the files of an earlier run
+  /// (only the names permeate writes), on the root rank; every rank learns
+  /// the outcome, so that a failure ends all ranks with the message.
+  std::string
+  prepare_output_directory(const std::string &directory, const bool root)
+  {
+    std::string error;
+    if (root)
+    {
+      try
+      {
+        namespace fs = std::filesystem;
+        fs::create_directories(directory);
+        if (!fs::is_directory(directory))
+          throw std::runtime_error("it is not a directory");
+        std::vector<fs::path> stale;
+        for (const auto &e : fs::directory_iterator(directory))
+          if (e.is_regular_file()
+              && is_permeate_output(e.path().filename().string()))
+            stale.push_back(e.path());
+        for (const auto &f : stale)
+          fs::remove(f);
+        // Writable?
+        const std::string probe = directory + "/.permeate_write_test";
+        if (!std::ofstream(probe))
+          throw std::runtime_error("it is not writable");
+        fs::remove(probe);
+      }
+      catch (const std::exception &e)
+      {
+        error = "invalid value of `Simulation control/Output directory': "
+                "cannot use `"
+                + directory + "': " + e.what();
+      }
+    }
+    return dealii::Utilities::MPI::broadcast(MPI_COMM_WORLD, error, 0);
+  }
+
+  /// A run-time stop: the reason, into run_summary.txt (if the directory
+  /// exists) and on the terminal.
+  void
+  report_stop(const std::string &directory, const std::string &message)
+  {
+    std::cerr << "permeate: the run stopped: " << message << std::endl;
+    if (std::filesystem::is_directory(directory))
+    {
+      std::ofstream s(directory + "/run_summary.txt");
+      s << "permeate run summary\n"
+        << "status: the run STOPPED with an error before its end\n"
+        << "reason: " << message << "\n"
+        << "(time_series.csv and particles.csv hold the steps before the "
+           "stop)\n";
+    }
+  }
 } // namespace
 
 int
@@ -95,6 +259,7 @@ main(int argc, char *argv[])
     if (!std::ifstream(arg))
       throw permeate::InputError("cannot open the parameter file `" + arg
                                  + "'");
+    check_duplicate_entries(arg);
     handler.parse_input(arg);
     prm.parse(handler);
   }
@@ -113,14 +278,35 @@ main(int argc, char *argv[])
     return 2;
   }
 
+  // All input is checked (on every rank alike): only now is anything
+  // written.
+  const std::string dir_error
+    = prepare_output_directory(prm.output_directory, root);
+  if (!dir_error.empty())
+  {
+    if (root)
+      std::cerr << "permeate: error in " << arg << ": " << dir_error
+                << std::endl;
+    return 2;
+  }
+
   try
   {
     permeate::run_simulation<2>(prm, arg, MPI_COMM_WORLD);
   }
   catch (const std::exception &e)
   {
-    std::cerr << "permeate: the run stopped: " << short_message(e.what())
-              << std::endl;
+    const unsigned int n_ranks
+      = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+    // An error may arise on one rank only, while the others wait in a
+    // collective operation: report it and end all ranks. When every rank
+    // stops alike, the root reports first (the others wait a moment and
+    // are normally ended by its MPI_Abort before they print).
+    if (!root)
+      std::this_thread::sleep_for(std::chrono::seconds(2));
+    report_stop(prm.output_directory, short_message(e.what()));
+    if (n_ranks > 1)
+      MPI_Abort(MPI_COMM_WORLD, 1);
     return 1;
   }
   return 0;

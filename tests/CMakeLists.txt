@@ -24,6 +24,12 @@ endfunction()
 
 permeate_scene_test(program.cli program/cli.py quick)
 permeate_scene_test(program.bad_input program/bad_input.py quick)
+# Input fuzzing (tests/program/fuzz_corpus.py): the whole corpus, and a small
+# deterministic subset in the quick suite.
+permeate_scene_test(program.fuzz program/fuzz.py fuzz)
+permeate_scene_test(program.fuzz_quick program/fuzz.py quick --quick)
+permeate_scene_test(program.run_stops program/run_stops.py quick)
+set_tests_properties(program.fuzz program.fuzz_quick program.run_stops PROPERTIES PROCESSORS 2)
 permeate_scene_test(fluid.poiseuille fluid/poiseuille.py quick)
 permeate_scene_test(fluid.manufactured fluid/manufactured.py quick)
 permeate_scene_test(fluid.bdf_order fluid/bdf_order.py quick)

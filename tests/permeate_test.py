@@ -9,30 +9,27 @@ import shutil
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
+from prm_overrides import apply_overrides  # noqa: E402
+
 PERMEATE = os.environ.get("PERMEATE")
 MPIEXEC = os.environ.get("PERMEATE_MPIEXEC", "mpirun")
 failures = []
 
 
 def scene(base, overrides, name):
-    """Write NAME.prm: the lines of BASE (a path, or None) with `set` lines
-    of OVERRIDES appended in their subsections. OVERRIDES maps
+    """Write NAME.prm: the lines of BASE (a path, or None) with OVERRIDES
+    set (in place where BASE sets the entry, else appended: permeate
+    refuses an entry set twice). OVERRIDES maps
     'Subsection/Entry' (or 'Entry' at top level) to a value. Returns the
     path; the run's output directory is NAME/."""
     text = open(base).read() if base else ""
-    out = [text, "\n# test overrides\n"]
-    for key, value in overrides.items():
-        parts = key.split("/")
-        for s in parts[:-1]:
-            out.append(f"subsection {s}\n")
-        out.append(f"  set {parts[-1]} = {value}\n")
-        out.append("end\n" * (len(parts) - 1))
-    progress = "" if "Simulation control/Progress" in overrides else "  set Progress = off\n"
-    out.append(f"subsection Simulation control\n  set Output directory = {name}\n"
-               f"{progress}end\n")
+    over = dict(overrides)
+    over.setdefault("Simulation control/Output directory", name)
+    over.setdefault("Simulation control/Progress", "off")
     path = name + ".prm"
     with open(path, "w") as f:
-        f.write("".join(out))
+        f.write(apply_overrides(text, over))
     if os.path.isdir(name):
         shutil.rmtree(name)
     return path

@@ -1,10 +1,14 @@
 // Declaration, parsing and validation of the scene parameters (SI units).
 #include <permeate/core/parameters.h>
+#include <permeate/dem/particle_system.h>
 
 #include <deal.II/base/utilities.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
+#include <stdexcept>
 
 namespace permeate
 {
@@ -23,6 +27,57 @@ namespace permeate
     {
       throw InputError("invalid value of `" + entry + "': " + what);
     }
+
+    std::string
+    num(const double v)
+    {
+      std::ostringstream s;
+      s << std::setprecision(10) << v;
+      return s.str();
+    }
+
+    /// Refuses @p v unless it is finite and in the interval from @p lo to
+    /// @p hi (open or closed ends), naming the entry and the allowed range.
+    void
+    require_range(const std::string &entry,
+                  const double       v,
+                  const double       lo,
+                  const double       hi,
+                  const std::string &unit,
+                  const bool         lo_open = false,
+                  const bool         hi_open = false,
+                  const std::string &why     = "")
+    {
+      const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo)
+                      && (hi_open ? v < hi : v <= hi);
+      if (!ok)
+        fail(entry,
+             num(v) + " is out of range; allowed range " + (lo_open ? "(" : "[")
+               + num(lo) + ", " + num(hi) + (hi_open ? ")" : "]")
+               + (unit.empty() ? "" : " " + unit) + (why.empty() ? "" : why));
+    }
+
+    /// A particle of the initial list, the initial file or the feed, for the
+    /// common checks (SI).
+    struct Candidate
+    {
+      double      x, y, vx, vy, r, density;
+      std::string entry; ///< the entry it comes from
+      std::string label; ///< e.g. "particle 2 (x, y) = ..."
+    };
+
+    std::string
+    describe(const Candidate &c)
+    {
+      std::ostringstream s;
+      s << std::setprecision(10) << c.label << " at (" << c.x << ", " << c.y
+        << ") m with diameter " << 2 * c.r << " m";
+      return s.str();
+    }
+
+    /// Relative tolerance (of the diameter) of the wall and overlap checks:
+    /// a particle exactly touching a wall or another particle is accepted.
+    constexpr double contact_tolerance = 1e-9;
   } // namespace
 
   std::string
@@ -103,7 +158,12 @@ namespace permeate
                         Anything(),
                         "Directory for time_series.csv, fields and "
                         "run_summary.txt. Created at start (after all input "
-                        "is checked).");
+                        "is checked); the files an earlier run of permeate "
+                        "wrote there (time_series.csv, particles.csv, "
+                        "run_summary.txt, convergence.csv, body_fitted.csv, "
+                        "solution.pvd/.xdmf, solution_*.vtu/.pvtu, "
+                        "solution-*.h5, particle_mesh.*) are removed first; "
+                        "other files are left alone.");
       prm.declare_entry("Progress",
                         "auto",
                         Selection("auto|on|off"),
@@ -118,12 +178,13 @@ namespace permeate
       prm.declare_entry("Fluid density",
                         "1000",
                         Double(0),
-                        "Fluid density rho [kg/m^3], > 0. Water: 1000.");
+                        "Fluid density rho [kg/m^3], in [1e-6, 1e9]. Water: 1000.");
       prm.declare_entry("Kinematic viscosity",
                         "1e-6",
                         Double(0),
-                        "Kinematic viscosity nu [m^2/s], > 0. Water at "
-                        "20 C: 1e-6.");
+                        "Kinematic viscosity nu [m^2/s], in [1e-12, 1e6], "
+                        "and the Reynolds number U L / nu of the reference "
+                        "scales in [1e-9, 1e6]. Water at 20 C: 1e-6.");
     }
     prm.leave_subsection();
 
@@ -142,12 +203,14 @@ namespace permeate
       prm.declare_entry("Length",
                         "21e-6",
                         Double(0),
-                        "Streamwise length L of the domain [m], > 0. Paper: "
+                        "Streamwise length L of the domain [m], > 0, within a "
+                        "factor 1e6 of the reference length. Paper: "
                         "21 d = 21 um.");
       prm.declare_entry("Height",
                         "6e-6",
                         Double(0),
-                        "Lateral height H of the domain [m], > 0. Paper: "
+                        "Lateral height H of the domain [m], > 0, within a "
+                        "factor 1e6 of the reference length. Paper: "
                         "6 d = 6 um.");
       prm.declare_entry("Lateral boundary",
                         "slip",
@@ -160,7 +223,7 @@ namespace permeate
                         "0",
                         Double(0),
                         "Length scale [m] of the internal non-dimensional "
-                        "problem; >= 0. 0 chooses it from the geometry (pore "
+                        "problem; 0 or within a factor 1e6 of the domain size. 0 chooses it from the geometry (pore "
                         "scene: 1 um, channel: the height, DFG: 1 m).");
       prm.enter_subsection("Membrane");
       {
@@ -195,7 +258,8 @@ namespace permeate
                         "0",
                         Double(0),
                         "Target edge length [m] of the coarse mesh before "
-                        "refinement; >= 0. 0: automatic (half the pore "
+                        "refinement; 0 or in (0, domain size], at most 4000 "
+                        "coarse cells along the domain. 0: automatic (half the pore "
                         "width; a quarter of the height for a channel).");
       prm.declare_entry("Global refinements",
                         "2",
@@ -211,7 +275,7 @@ namespace permeate
                         "1e-6",
                         Double(0),
                         "Radius R [m] of the outermost corner-refinement "
-                        "disk, > 0.");
+                        "disk, in (0, domain size].");
       prm.declare_entry("Pore refinements",
                         "1",
                         Integer(0, 10),
@@ -223,7 +287,7 @@ namespace permeate
                         Double(0),
                         "Distance [m] upstream of the pore inlet and "
                         "downstream of its outlet included in the pore "
-                        "refinement, >= 0.");
+                        "refinement, in [0, domain size].");
       prm.declare_entry("Obstacle refinements",
                         "0",
                         Integer(0, 10),
@@ -241,7 +305,8 @@ namespace permeate
                         "1e-6",
                         Double(0),
                         "Distance [m] from the initial particles' surfaces "
-                        "within which the particle refinements apply.");
+                        "within which the particle refinements apply, in [0, "
+                        "domain size].");
       prm.declare_entry("Particle refinement region",
                         "initial positions",
                         Selection("initial positions|moving band"),
@@ -300,14 +365,15 @@ namespace permeate
       prm.declare_entry("Mean velocity",
                         "1.0",
                         Double(0),
-                        "Mean inflow velocity U [m/s], > 0. Paper: Re = U "
+                        "Mean inflow velocity U [m/s], in [0, 1e6] (0 needs "
+                        "a Reference velocity). Paper: Re = U "
                         "d / nu = 1 with d = 1 um: 1 m/s. DFG 2D-1: 0.2 "
                         "(U_max = 0.3).");
       prm.declare_entry("Reference velocity",
                         "0",
                         Double(0),
                         "Velocity scale U [m/s] of the non-dimensional "
-                        "problem (Re = U L / nu), >= 0. 0: the mean inflow "
+                        "problem (Re = U L / nu), in [0, 1e6]. 0: the mean inflow "
                         "velocity. Needed (> 0) when the mean velocity is 0: "
                         "a closed inlet, e.g. a particle released in fluid "
                         "at rest.");
@@ -351,7 +417,7 @@ namespace permeate
                         "gamma >= 0 of the consistent term gamma "
                         "(div u, div v), relative to the non-dimensional "
                         "viscosity scale (gamma = 1: as strong as the "
-                        "viscous term at Re = 1).");
+                        "viscous term at Re = 1); in [0, 1e6].");
       prm.declare_entry("Linear solver",
                         "direct",
                         Selection("direct|iterative"),
@@ -437,7 +503,8 @@ namespace permeate
       prm.declare_entry("Time step",
                         "1.88e-8",
                         Double(0),
-                        "Time step [s], > 0. Paper: 1.88e-8 s.");
+                        "Time step [s], > 0 and within 1e-12..1e6 reference "
+                        "times L / U. Paper: 1.88e-8 s.");
       prm.declare_entry("End time",
                         "1e-6",
                         Double(0),
@@ -481,7 +548,8 @@ namespace permeate
       prm.declare_entry("Corner probe distance",
                         "7.5e-8",
                         Double(0),
-                        "delta [m] > 0: tmp_corner is p(inlet corner + "
+                        "delta [m] > 0, below half the pore width and the "
+                        "membrane's distance from the inlet: tmp_corner is p(inlet corner + "
                         "delta along its bisector) - p(outlet corner + "
                         "delta along its bisector), at the lower pore "
                         "corners. Default: the paper's grid spacing 21 "
@@ -693,58 +761,415 @@ namespace permeate
     validate();
   }
 
+  namespace
+  {
+    /// The scene's reference length and velocity as the domain chooses them
+    /// (geometry/domain.cc) and its extent: the scales the ranges of the
+    /// other entries are relative to.
+    struct SceneScales
+    {
+      double length, velocity, extent;
+    };
+
+    SceneScales
+    scene_scales(const Parameters &p)
+    {
+      SceneScales s;
+      s.velocity = p.reference_velocity > 0 ? p.reference_velocity
+                                            : p.mean_inflow_velocity;
+      s.length   = p.reference_length;
+      if (p.manufactured_solution != "none")
+        s.length = s.velocity = 1;
+      else if (s.length == 0)
+        s.length = p.geometry_type == GeometryType::membrane_pore ? 1e-6
+                   : p.geometry_type == GeometryType::channel     ? p.height
+                                                                  : 1.;
+      s.extent = p.geometry_type == GeometryType::cylinder_in_channel
+                   ? 2.2
+                   : std::max(p.length, p.height);
+      return s;
+    }
+
+    void
+    require_positive(const std::string &entry,
+                     const double       v,
+                     const std::string &unit)
+    {
+      if (!(std::isfinite(v) && v > 0))
+        fail(entry, num(v) + " must be finite and > 0 " + unit);
+    }
+
+    /// Single entries against the ranges their help texts state, and
+    /// physically absurd magnitudes (more than about 1e6 away from the
+    /// scene's scales), before any cross-entry check.
+    void
+    check_entries(const Parameters &p)
+    {
+      const bool dfg = p.geometry_type == GeometryType::cylinder_in_channel;
+      require_range("Physical properties/Fluid density",
+                    p.fluid_density,
+                    1e-6,
+                    1e9,
+                    "kg/m^3 (water: 1000)");
+      require_range("Physical properties/Kinematic viscosity",
+                    p.kinematic_viscosity,
+                    1e-12,
+                    1e6,
+                    "m^2/s (water: 1e-6)");
+      require_range(
+        "Inflow/Mean velocity", p.mean_inflow_velocity, 0, 1e6, "m/s");
+      require_range(
+        "Inflow/Reference velocity", p.reference_velocity, 0, 1e6, "m/s");
+      require_positive("Inflow/Period", p.inflow_period, "s");
+      require_range("Fluid solver/Grad-div stabilization",
+                    p.grad_div,
+                    0,
+                    1e6,
+                    "(non-dimensional)");
+
+      if (!dfg)
+      {
+        require_positive("Geometry/Length", p.length, "m");
+        require_positive("Geometry/Height", p.height, "m");
+      }
+      const SceneScales sc = scene_scales(p);
+      const double      E  = sc.extent;
+      if (p.reference_length != 0)
+        require_range("Geometry/Reference length",
+                      p.reference_length,
+                      1e-6 * E,
+                      1e6 * E,
+                      "m (0: automatic), within a factor 1e6 of the domain "
+                      "size "
+                        + num(E) + " m");
+      if (!dfg && p.manufactured_solution == "none")
+        for (const auto &[entry, v] :
+             {std::pair<std::string, double>{"Geometry/Length", p.length},
+              {"Geometry/Height", p.height}})
+          require_range(entry,
+                        v,
+                        1e-6 * sc.length,
+                        1e6 * sc.length,
+                        "m, within a factor 1e6 of the reference length "
+                          + num(sc.length) + " m");
+
+      // Mesh lengths: relative to the domain.
+      require_range("Mesh/Coarse cell size",
+                    p.coarse_cell_size,
+                    0,
+                    E,
+                    "m (0: automatic), at most the domain size");
+      require_range("Mesh/Corner refinement radius",
+                    p.corner_refinement_radius,
+                    0,
+                    E,
+                    "m, at most the domain size",
+                    true);
+      require_range("Mesh/Pore refinement margin",
+                    p.pore_refinement_margin,
+                    0,
+                    E,
+                    "m, at most the domain size");
+      require_range("Mesh/Particle refinement margin",
+                    p.particle_refinement_margin,
+                    0,
+                    E,
+                    "m, at most the domain size");
+      require_range("Output/Corner probe distance",
+                    p.corner_probe_distance,
+                    0,
+                    E,
+                    "m, at most the domain size",
+                    true);
+
+      // The velocity scale and the Reynolds number.
+      if (sc.velocity > 0)
+      {
+        const double re = sc.velocity * sc.length / p.kinematic_viscosity;
+        if (!(re >= 1e-9 && re <= 1e6))
+          fail("Physical properties/Kinematic viscosity",
+               "with `Inflow/Mean velocity' (or `Inflow/Reference "
+               "velocity') U = "
+                 + num(sc.velocity) + " m/s and the reference length L = "
+                 + num(sc.length) + " m the Reynolds number U L / nu is "
+                 + num(re) + "; allowed range [1e-09, 1e+06]");
+      }
+
+      // Time stepping: positive, and the time step within 1e-12..1e6
+      // reference times L / U.
+      require_positive("Time stepping/Time step", p.time_step, "s");
+      require_positive("Time stepping/End time", p.end_time, "s");
+      if (sc.velocity > 0
+          && (p.run_mode == RunMode::unsteady
+              || (p.run_mode == RunMode::convergence_study
+                  && p.convergence_parameter
+                       == ConvergenceParameter::time_step)))
+      {
+        const double T = sc.length / sc.velocity;
+        require_range("Time stepping/Time step",
+                      p.time_step,
+                      1e-12 * T,
+                      1e6 * T,
+                      "s, 1e-12 to 1e6 reference times L / U = " + num(T)
+                        + " s");
+      }
+
+      // Particles (the entries are checked even in a scene without
+      // particles: they must still make sense).
+      const auto  &pp = p.particles;
+      const auto  &m  = pp.dem.material;
+      const double d  = m.particle_diameter;
+      require_range("Particles/Diameter",
+                    d,
+                    1e-6 * E,
+                    E,
+                    "m, from 1e-6 times to once the domain size",
+                    true);
+      require_range("Particles/Density",
+                    m.particle_density,
+                    1e-6 * p.fluid_density,
+                    1e6 * p.fluid_density,
+                    "kg/m^3, within a factor 1e6 of the fluid density");
+      if (pp.outlet_removal_distance != -1)
+        require_range("Particles/Outlet removal distance",
+                      pp.outlet_removal_distance,
+                      d * (1 - contact_tolerance),
+                      std::numeric_limits<double>::max(),
+                      "m, or -1 (one diameter): at least one particle "
+                      "diameter, so that the immersed forcing never reaches "
+                      "the open outlet");
+      require_range(
+        "Particles/Coupling/Nitsche penalty", pp.nitsche_penalty, 1, 1e6, "");
+      require_range("Particles/Coupling/Ghost penalty velocity",
+                    pp.ghost_penalty_velocity,
+                    0,
+                    1e6,
+                    "");
+      require_range("Particles/Coupling/Ghost penalty pressure",
+                    pp.ghost_penalty_pressure,
+                    0,
+                    1e6,
+                    "");
+      require_range(
+        "Particles/Coupling/Extension factor", pp.extension_factor, 1, 1e3, "");
+      require_range(
+        "Particles/DEM/Young's modulus", m.youngs_modulus, 1e3, 1e13, "Pa");
+      require_range("Particles/DEM/Poisson ratio",
+                    m.poisson_ratio,
+                    0,
+                    0.5,
+                    "",
+                    false,
+                    true);
+      require_range("Particles/DEM/Friction coefficient",
+                    pp.dem.contact.friction_coefficient,
+                    0,
+                    100,
+                    "");
+      require_range("Particles/DEM/Damping ratio",
+                    pp.dem.contact.damping_ratio,
+                    0,
+                    100,
+                    "");
+      require_range("Particles/DEM/Depth",
+                    m.depth,
+                    1e-6 * d,
+                    1e6 * d,
+                    "m, within a factor 1e6 of the particle diameter");
+      require_range("Particles/DEM/Hamaker constant",
+                    pp.dem.dlvo.hamaker_constant,
+                    0,
+                    1e-17,
+                    "J",
+                    false,
+                    true);
+      require_range("Particles/DEM/Zeta potential",
+                    pp.dem.dlvo.zeta_potential,
+                    -1,
+                    1,
+                    "V",
+                    true,
+                    true);
+      require_range("Particles/DEM/Electrolyte concentration",
+                    pp.dem.dlvo.electrolyte_concentration,
+                    0,
+                    10,
+                    "mol/L",
+                    true);
+      for (const double g : pp.dem.gravity.gravity)
+        require_range("Particles/DEM/Gravity", g, -1e6, 1e6, "m/s^2");
+      require_range("Particles/DEM/Contact time fraction",
+                    pp.dem.integrator.contact_time_fraction,
+                    0,
+                    0.5,
+                    "",
+                    true);
+      require_range("Particles/Feed/Volume fraction",
+                    pp.dem.feed.volume_fraction,
+                    0,
+                    0.5,
+                    "",
+                    true,
+                    true);
+    }
+
+    /// Every particle (initial list, initial file, feed) is checked the same
+    /// way: finite, inside the fluid, not overlapping a wall, the membrane
+    /// or another particle by more than contact_tolerance of the diameter.
+    void
+    check_particles(const Parameters &p)
+    {
+      const auto       &pp  = p.particles;
+      const double      d   = pp.dem.material.particle_diameter;
+      const SceneScales sc  = scene_scales(p);
+      const bool periodic   = p.lateral_boundary == LateralBoundary::periodic;
+      const double      H   = p.height;
+      const double      x0  = p.membrane_position - p.membrane_thickness / 2;
+      const double      x1  = p.membrane_position + p.membrane_thickness / 2;
+      const double      py0 = p.pore_centre - p.pore_width / 2;
+      const double      py1 = p.pore_centre + p.pore_width / 2;
+
+      std::vector<Candidate> all;
+      for (std::size_t i = 0; i < pp.initial.size(); ++i)
+      {
+        const auto &q = pp.initial[i];
+        all.push_back({q[0],
+                       q[1],
+                       q[2],
+                       q[3],
+                       d / 2,
+                       pp.dem.material.particle_density,
+                       "Particles/Initial particles",
+                       "particle " + std::to_string(i + 1) + " of the list"});
+      }
+      if (!pp.initial_file.empty())
+      {
+        std::vector<dem::Particle<2>> file;
+        try
+        {
+          file = dem::read_particles_csv<2>(pp.initial_file,
+                                            pp.dem.material);
+        }
+        catch (const std::exception &e)
+        {
+          fail("Particles/Initial particle file", e.what());
+        }
+        for (std::size_t i = 0; i < file.size(); ++i)
+        {
+          const auto &q = file[i];
+          all.push_back({q.position(0),
+                         q.position(1),
+                         q.velocity(0),
+                         q.velocity(1),
+                         q.radius,
+                         q.density,
+                         "Particles/Initial particle file",
+                         "particle " + std::to_string(i + 1) + " of `"
+                           + pp.initial_file + "'"});
+        }
+      }
+
+      for (const auto &c : all)
+      {
+        if (!(std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.vx)
+              && std::isfinite(c.vy)))
+          fail(c.entry,
+               describe(c) + ": the position and velocity must be finite");
+        if (!(std::isfinite(c.r) && c.r > 0 && 2 * c.r <= sc.extent))
+          fail(c.entry,
+               describe(c)
+                 + ": the diameter must be > 0 and at most the domain size");
+        require_range(c.entry,
+                      c.density,
+                      1e-6 * p.fluid_density,
+                      1e6 * p.fluid_density,
+                      "kg/m^3 (density of " + c.label
+                        + "), within a factor 1e6 of the fluid density");
+        const double v_max = 1e6 * sc.velocity;
+        if (!(std::hypot(c.vx, c.vy) <= v_max))
+          fail(c.entry,
+               describe(c) + ": its speed is more than 1e6 times the "
+                             "velocity scale; allowed at most "
+                 + num(v_max) + " m/s");
+        const double tol = contact_tolerance * 2 * c.r;
+        // Periodic sides: a particle may straddle them (its image is forced
+        // across), its centre must lie in [0, H].
+        bool inside = c.x - c.r >= -tol && c.x + c.r <= p.length + tol
+                      && (periodic ? c.y >= 0 && c.y <= H
+                                   : c.y - c.r >= -tol && c.y + c.r <= H + tol);
+        if (inside && p.has_membrane())
+        {
+          // Distance of the centre to the solid blocks of the membrane,
+          // [x0, x1] x (-inf, y0] and [x0, x1] x [y1, inf).
+          const double dx = std::max({x0 - c.x, 0., c.x - x1});
+          const double dl = std::hypot(dx, std::max(c.y - py0, 0.));
+          const double du = std::hypot(dx, std::max(py1 - c.y, 0.));
+          if (std::min(dl, du) < c.r - tol)
+            inside = false;
+        }
+        if (!inside)
+          fail(c.entry,
+               describe(c)
+                 + " does not lie in the fluid: it overlaps a boundary or "
+                   "the membrane (tolerance 1e-9 of the diameter)");
+      }
+      for (std::size_t i = 0; i < all.size(); ++i)
+        for (std::size_t j = i + 1; j < all.size(); ++j)
+        {
+          const auto &a  = all[i];
+          const auto &b  = all[j];
+          const double dx = a.x - b.x;
+          double       dy = std::abs(a.y - b.y);
+          if (periodic)
+            dy = std::min(dy, H - dy);
+          const double reach = a.r + b.r;
+          const double dist  = std::hypot(dx, dy);
+          if (dist < reach * (1 - contact_tolerance))
+          {
+            std::string entry = a.entry;
+            if (b.entry != a.entry)
+              entry += "' and `" + b.entry;
+            fail(entry,
+                 describe(a) + " and " + describe(b) + " overlap by "
+                   + num(reach - dist)
+                   + " m; particles may touch but not overlap (tolerance "
+                     "1e-9 of the diameter)");
+          }
+        }
+
+      if (pp.dem.feed.enabled)
+      {
+        const double r   = d / 2;
+        const double tol = contact_tolerance * d;
+        const double xf  = pp.dem.feed.feed_x;
+        const double hi  = p.has_membrane() ? x0 - r : p.length - r;
+        if (!(xf >= r - tol && xf <= hi + tol))
+          fail("Particles/Feed/Feed position",
+               num(xf) + " m puts the fed particles (diameter " + num(d)
+                 + " m) outside the fluid"
+                 + (p.has_membrane() ? " upstream of the membrane" : "")
+                 + "; allowed range [" + num(r) + ", " + num(hi)
+                 + "] m (one radius from the inlet"
+                 + (p.has_membrane() ? " and from the membrane face)"
+                                     : " and from the outlet)"));
+        if (!periodic && !(d < H))
+          fail("Particles/Diameter",
+               "the fed particles (diameter " + num(d)
+                 + " m) must be narrower than the channel (Geometry/Height "
+                   "= "
+                 + num(H) + " m)");
+      }
+    }
+  } // namespace
+
   void
   Parameters::validate() const
   {
-    if (particles.active())
-    {
-      if (run_mode == RunMode::convergence_study)
-        fail("Simulation control/Run mode",
-             "a convergence study of a particle scene is not available; "
-             "run `steady' (particles held at their initial velocities) or "
-             "`unsteady' at each resolution");
-      if (geometry_type == GeometryType::cylinder_in_channel)
-        fail("Geometry/Type",
-             "particles are available in the membrane pore and channel "
-             "scenes");
-      const double r  = particles.dem.material.particle_diameter / 2;
-      const double x0 = membrane_position - membrane_thickness / 2;
-      const double x1 = membrane_position + membrane_thickness / 2;
-      if (!(particles.dem.feed.outlet_x
-            > particles.dem.feed.feed_x
-                + particles.dem.material.particle_diameter))
-        fail("Particles/Outlet removal distance",
-             "removes particles before they pass the feed position plus one "
-             "diameter; must be below Geometry/Length - Particles/Feed/Feed "
-             "position - one diameter");
-      for (const auto &p : particles.initial)
-      {
-        // Periodic sides: a particle may straddle them (its image is
-        // forced across), its centre must lie in [0, H].
-        const bool periodic = lateral_boundary == LateralBoundary::periodic;
-        bool       inside   = p[0] - r > 0 && p[0] + r < length
-                      && (periodic ? p[1] >= 0 && p[1] <= height
-                                   : p[1] - r >= 0 && p[1] + r <= height);
-        if (has_membrane() && p[0] + r > x0 && p[0] - r < x1
-            && (p[1] - r < pore_centre - pore_width / 2
-                || p[1] + r > pore_centre + pore_width / 2))
-          inside = false;
-        if (!inside)
-        {
-          std::ostringstream s;
-          s << "the particle at (" << p[0] << ", " << p[1]
-            << ") m with diameter " << 2 * r
-            << " m does not lie in the fluid (it overlaps a boundary "
-               "or the membrane)";
-          fail("Particles/Initial particles", s.str());
-        }
-      }
-    }
-
     if (dimension != 2)
       fail("Dimension",
            "only 2 is available in this version (3D is planned); got "
              + std::to_string(dimension));
+    check_entries(*this);
 
     if (!(fluid_density > 0))
       fail("Physical properties/Fluid density", "must be > 0 kg/m^3");
@@ -801,7 +1226,8 @@ namespace permeate
           << height << ") m";
         fail("Geometry/Membrane/Pore centre", s.str());
       }
-      if (!(corner_probe_distance < 0.5 * std::min(pore_width, x0)))
+      if (!(corner_probe_distance > 0
+            && corner_probe_distance < 0.5 * std::min(pore_width, x0)))
         fail("Output/Corner probe distance",
              "must be > 0 and below half the pore width and the membrane's "
              "distance from the inlet");
@@ -820,14 +1246,19 @@ namespace permeate
            "the cylinder-in-channel (DFG) scene has channel walls: use "
            "no-slip");
 
-    if (coarse_cell_size > 0
-        && geometry_type != GeometryType::cylinder_in_channel)
+    if (geometry_type != GeometryType::cylinder_in_channel)
     {
-      const double n = std::max(length, height) / coarse_cell_size;
-      if (n > 4000)
+      // The automatic size as the domain chooses it (geometry/domain.cc).
+      const double h = coarse_cell_size > 0 ? coarse_cell_size
+                       : has_membrane()     ? pore_width / 2
+                                            : height / 4;
+      const double n = std::max(length, height) / h;
+      if (!(n <= 4000))
         fail("Mesh/Coarse cell size",
-             "gives more than 4000 coarse cells along the domain; use a "
-             "larger value and Global refinements");
+             "gives more than 4000 coarse cells along the domain ("
+               + std::string(coarse_cell_size > 0 ? "" : "automatic size, ")
+               + num(h) + " m for a domain of " + num(std::max(length, height))
+               + " m); use a larger value and Global refinements");
     }
 
     if (run_mode == RunMode::steady
@@ -886,6 +1317,40 @@ namespace permeate
           && convection == ConvectionTreatment::off)
         fail("Fluid solver/Convection",
              "the `navier-stokes trig' solution needs convection on");
+    }
+
+    if (particles.active())
+    {
+      if (run_mode == RunMode::convergence_study)
+        fail("Simulation control/Run mode",
+             "a convergence study of a particle scene is not available; "
+             "run `steady' (particles held at their initial velocities) or "
+             "`unsteady' at each resolution");
+      if (geometry_type == GeometryType::cylinder_in_channel)
+        fail("Geometry/Type",
+             "particles are available in the membrane pore and channel "
+             "scenes");
+      if (linear_solver != LinearSolverType::direct)
+        fail("Fluid solver/Linear solver",
+             "immersed particles need `direct' (the rigid-body unknowns are "
+             "eliminated with the factorised operator)");
+      if (!(particles.dem.feed.outlet_x
+            > particles.dem.feed.feed_x
+                + particles.dem.material.particle_diameter))
+        fail("Particles/Outlet removal distance",
+             "removes particles before they pass the feed position plus one "
+             "diameter; must be below Geometry/Length - Particles/Feed/Feed "
+             "position - one diameter");
+      check_particles(*this);
+    }
+
+    try
+    {
+      particles.dem.validate();
+    }
+    catch (const std::invalid_argument &e)
+    {
+      throw InputError(std::string("invalid DEM parameter: ") + e.what());
     }
 
     body_fitted.validate(*this);

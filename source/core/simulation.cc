@@ -435,7 +435,11 @@ namespace permeate
 
     std::ostringstream timer_text;
     ConditionalOStream timer_stream(timer_text, root);
-    TimerOutput        timer(comm,
+    // The timer is local to each rank (MPI_COMM_SELF): its sections then
+    // never synchronise the ranks, so an error on one rank cannot hang the
+    // others in a timer, and its destructor stays silent when an exception
+    // ends the run (rank 0's times are reported).
+    TimerOutput        timer(MPI_COMM_SELF,
                       timer_stream,
                       TimerOutput::never,
                       TimerOutput::wall_times);

@@ -123,7 +123,20 @@ namespace permeate
   {
     TimerOutput::Scope t(timer, "DEM");
     dt_si = dt;
-    system->advance(dt);
+    try
+    {
+      system->advance(dt);
+    }
+    catch (const std::runtime_error &e)
+    {
+      // Name the step: the DEM does not know it.
+      const double       t_si = flow.get_time() * domain.scaling().time();
+      std::ostringstream s;
+      s << std::setprecision(10) << "time step "
+        << std::llround(t_si / dt) + 1 << " (from t = " << t_si
+        << " s, dt = " << dt << " s): " << e.what();
+      throw std::runtime_error(s.str());
+    }
     for (unsigned int m = 1; m < budget.size(); ++m)
       for (const auto &f : system->model_forces(m - 1))
         budget[m].second = std::max(budget[m].second, f.norm());
@@ -286,6 +299,25 @@ namespace permeate
       for (unsigned int i = 0; i < dim; ++i)
         force(i) = s.force[i] * F;
       torque(0) = s.torque * F * sc.length;
+      const bool finite_velocity
+        = std::isfinite(s.velocity[0]) && std::isfinite(s.velocity[1])
+          && std::isfinite(s.spin);
+      if (!force.allFinite() || !std::isfinite(torque(0)) || !finite_velocity)
+      {
+        const double       t_si = flow.get_time() * sc.time();
+        std::ostringstream m;
+        m << std::setprecision(10) << "particle " << p.id << " at ("
+          << p.position(0) << ", " << p.position(1)
+          << ") m: the hydrodynamic "
+          << (!force.allFinite()        ? "force"
+              : !std::isfinite(torque(0)) ? "torque"
+                                          : "velocity")
+          << " from the flow solve is not finite (NaN or Inf) at t = " << t_si
+          << " s (time step "
+          << (dt_si > 0 ? std::llround(t_si / dt_si) : 0) << "); force ("
+          << force.transpose() << ") N/m";
+        throw std::runtime_error(m.str());
+      }
       if (released && p.motion == dem::MotionType::free && !p.contacted)
       {
         for (unsigned int i = 0; i < dim; ++i)

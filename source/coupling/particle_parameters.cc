@@ -26,20 +26,27 @@ namespace permeate
                         Anything(),
                         "Particles present at t = 0, as `x, y' or `x, y, "
                         "vx, vy' [m, m/s] groups separated by semicolons "
-                        "(e.g. `3e-6, 3e-6; 4e-6, 2e-6'). Empty: none. A "
+                        "(e.g. `3e-6, 3e-6; 4e-6, 2e-6'). Empty: none. Each "
+                        "must be finite and lie in the fluid, touching but "
+                        "not overlapping walls, the membrane or another "
+                        "particle (tolerance 1e-9 of the diameter). A "
                         "scene with no particle and no feed runs no particle "
                         "code.");
       prm.declare_entry("Initial particle file",
                         "",
                         Anything(),
                         "CSV file of initial particles (columns as the DEM "
-                        "reader documents: x,y[,vx,vy,...]); empty: none.");
+                        "reader documents: x,y[,vx,vy,...]); empty: none. "
+                        "Read and checked before the run as `Initial "
+                        "particles' are: finite, in the fluid, not "
+                        "overlapping a wall, the membrane or each other "
+                        "(beyond 1e-9 of the diameter).");
       prm.declare_entry("Outlet removal distance",
                         "-1",
                         Double(-1),
                         "Particles are removed when their centre comes "
                         "within this distance [m] of the outlet x = L; -1: "
-                        "one diameter. The immersed forcing must not reach "
+                        "one diameter; otherwise >= one diameter. The immersed forcing must not reach "
                         "the open (do-nothing) outlet, where it drives a "
                         "spurious flow: keep it >= one diameter plus a cell "
                         "(measured: a phi = 0.15 run at dt/2 blew up with "
@@ -47,11 +54,13 @@ namespace permeate
       prm.declare_entry("Diameter",
                         "1e-6",
                         Double(0),
-                        "Particle diameter d [m], > 0. Paper: 1 um.");
+                        "Particle diameter d [m], > 0 (from 1e-6 times to "
+                        "once the domain size). Paper: 1 um.");
       prm.declare_entry("Density",
                         "1050",
                         Double(0),
-                        "Particle density [kg/m^3], > 0. Not in the paper; "
+                        "Particle density [kg/m^3], > 0, within a factor "
+                        "1e6 of the fluid density. Not in the paper; "
                         "1050 (polystyrene latex, nearly neutrally "
                         "buoyant in water).");
       prm.declare_entry("Motion",
@@ -69,7 +78,7 @@ namespace permeate
                           Double(1),
                           "gamma_N of the Nitsche term gamma_N nu / h "
                           "(u - u_p, v) that imposes the particle's rigid "
-                          "motion on its surface, >= 1 (non-dimensional). "
+                          "motion on its surface, in [1, 1e6] (non-dimensional). "
                           "It must exceed the inverse-inequality constant of "
                           "the velocity element: 30 = 5 k (k + 1) for Q2, "
                           "as deal.II's step-85 (doc/coupling.md: the drag "
@@ -79,11 +88,11 @@ namespace permeate
                           Double(0),
                           "gamma_u of the velocity ghost penalty on the "
                           "faces of cut cells (jumps of the normal "
-                          "derivatives, fluid/immersed_assembly.cc), >= 0.");
+                          "derivatives, fluid/immersed_assembly.cc), in [0, 1e6].");
         prm.declare_entry("Ghost penalty pressure",
                           "0.1",
                           Double(0),
-                          "gamma_p of the pressure ghost penalty, >= 0.");
+                          "gamma_p of the pressure ghost penalty, in [0, 1e6].");
         prm.declare_entry("Extension factor",
                           "3",
                           Double(1),
@@ -91,7 +100,7 @@ namespace permeate
                           "a particle's surface stay active (their solution "
                           "is the ghost-penalty extension of the flow), so "
                           "that the fluid the particle uncovers in the next "
-                          "two steps has a BDF history; >= 1 (2 covers BDF2 "
+                          "two steps has a BDF history; in [1, 1000] (2 covers BDF2 "
                           "at constant velocity).");
       }
       prm.leave_subsection();
@@ -107,7 +116,7 @@ namespace permeate
         prm.declare_entry("Young's modulus",
                           "3.83e9",
                           Double(0),
-                          "E [Pa], > 0. Paper Table 1: 3.83e9.");
+                          "E [Pa], in [1e3, 1e13]. Paper Table 1: 3.83e9.");
         prm.declare_entry("Poisson ratio",
                           "0.34",
                           Double(0, 0.5),
@@ -115,43 +124,43 @@ namespace permeate
         prm.declare_entry("Friction coefficient",
                           "0.1",
                           Double(0),
-                          "Coulomb friction >= 0. Paper Table 1: 0.1.");
+                          "Coulomb friction in [0, 100]. Paper Table 1: 0.1.");
         prm.declare_entry("Damping ratio",
                           "1.0",
                           Double(0),
-                          "Dashpot zeta >= 0 relative to critical damping "
+                          "Dashpot zeta in [0, 100] relative to critical damping "
                           "(paper eq 18: eta = 2 sqrt(m K), zeta = 1).");
         prm.declare_entry("Depth",
                           "1e-6",
                           Double(0),
                           "2D: depth b [m] of the cylinder a disk stands "
                           "for (contact line length, eq 17; DLVO per unit "
-                          "depth), > 0. Default: d (not in the paper).");
+                          "depth), > 0, within a factor 1e6 of d. Default: d (not in the paper).");
         prm.declare_entry("Hamaker constant",
                           "1.4e-20",
                           Double(0),
-                          "A [J] >= 0. Paper: 1.4e-20.");
+                          "A [J], in [0, 1e-17). Paper: 1.4e-20.");
         prm.declare_entry("Zeta potential",
                           "-0.040",
                           Double(),
-                          "zeta [V]. Paper: -40 mV.");
+                          "zeta [V], in (-1, 1). Paper: -40 mV.");
         prm.declare_entry("Electrolyte concentration",
                           "1e-7",
                           Double(0),
-                          "1:1 electrolyte [mol/L], > 0; sets the Debye "
+                          "1:1 electrolyte [mol/L], in (0, 10]; sets the Debye "
                           "length (eq 23). Not in the paper; the default "
                           "puts the van der Waals/double layer crossover at "
                           "about 20 nm (paper Fig. 3), see doc/dem.md.");
         prm.declare_entry("Gravity",
                           "0, -9.81",
                           List(Double(), 2, 3),
-                          "g [m/s^2], used by the `gravity' force model "
+                          "g [m/s^2], each component in [-1e6, 1e6], used by the `gravity' force model "
                           "(with buoyancy).");
         prm.declare_entry("Contact time fraction",
                           "0.05",
                           Double(0, 1),
                           "DEM sub-step as a fraction of the contact "
-                          "duration, in (0, 1].");
+                          "duration, in (0, 0.5].");
       }
       prm.leave_subsection();
       prm.enter_subsection("Feed");
@@ -275,14 +284,6 @@ namespace permeate
       prm.leave_subsection();
     }
     prm.leave_subsection();
-
-    try
-    {
-      dem.validate();
-    }
-    catch (const std::invalid_argument &e)
-    {
-      throw InputError(std::string("invalid DEM parameter: ") + e.what());
-    }
+    // The ranges (and dem.validate()) are checked in Parameters::validate.
   }
 } // namespace permeate

@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -456,6 +457,47 @@ namespace permeate
       timing_stats.integration += seconds_now() - clock;
     }
 
+    namespace
+    {
+    template <int dim>
+    void
+    check_finite(const std::vector<Particle<dim>> &particle_list)
+    {
+      // A NaN or Inf in any particle state would make the particle vanish
+      // silently (no comparison holds for NaN): stop, naming the particle
+      // and the first non-finite quantity.
+      for (const auto &P : particle_list)
+      {
+        const char *what = nullptr;
+        if (!P.dem_force.allFinite())
+          what = "DEM force";
+        else if (!P.hydrodynamic_force.allFinite())
+          what = "hydrodynamic force";
+        else if (!P.dem_torque.allFinite())
+          what = "DEM torque";
+        else if (!P.hydrodynamic_torque.allFinite())
+          what = "hydrodynamic torque";
+        else if (!P.velocity.allFinite())
+          what = "velocity";
+        else if (!P.angular_velocity.allFinite())
+          what = "angular velocity";
+        else if (!P.position.allFinite())
+          what = "position";
+        if (what)
+        {
+          std::ostringstream s;
+          s << std::setprecision(10) << "particle " << P.id << ": its " << what
+            << " is not finite (NaN or Inf) after the DEM step; DEM force ("
+            << P.dem_force.transpose() << ") N/m, hydrodynamic force ("
+            << P.hydrodynamic_force.transpose() << ") N/m, position ("
+            << P.position.transpose() << ") m, velocity ("
+            << P.velocity.transpose() << ") m/s";
+          throw std::runtime_error(s.str());
+        }
+      }
+    }
+    } // namespace
+
     template <int dim>
     void
     ParticleSystem<dim>::substeps(const double h, const std::uint64_t k)
@@ -550,6 +592,7 @@ namespace permeate
               "fluid step; particles too fast or contacts too stiff.");
         }
         forces_valid = true;
+        check_finite(particle_list);
       }
       remove_and_feed(dt);
     }
@@ -607,7 +650,16 @@ namespace permeate
         else if (x > outlet)
           ++feed.n_removed_outlet;
         else
-          ++feed.n_removed_inlet;
+        {
+          // Only the outlet removes particles; anything else is an error,
+          // never a silent loss.
+          std::ostringstream m;
+          m << std::setprecision(10) << "particle " << particle_list[i].id
+            << " left the domain through the inlet (x = " << x
+            << " m < 0, velocity (" << particle_list[i].velocity.transpose()
+            << ") m/s); only the outlet removes particles";
+          throw std::runtime_error(m.str());
+        }
       }
       if (kept != n_old)
       {

@@ -27,6 +27,7 @@
 
 #include <cmath>
 #include <limits>
+#include <iomanip>
 #include <sstream>
 
 namespace permeate
@@ -1026,10 +1027,15 @@ namespace permeate
       for (const double r : rigid_residual)
         residual = std::sqrt(residual * residual + r * r);
       if (!std::isfinite(residual))
-        throw std::runtime_error(
-          "the flow residual is not finite (NaN or Inf) at t = "
-          + std::to_string(time * domain.scaling().time())
-          + " s; reduce `Time stepping/Time step' or use implicit convection");
+      {
+        std::ostringstream s;
+        s << std::setprecision(10)
+          << "the flow residual is not finite (NaN or Inf) at t = "
+          << time * domain.scaling().time()
+          << " s; reduce `Time stepping/Time step' or use implicit "
+             "convection";
+        throw std::runtime_error(s.str());
+      }
       if (nonlinear && residual < prm.nonlinear_tolerance)
       {
         stats.nonlinear_iterations += it;
