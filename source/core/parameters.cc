@@ -175,10 +175,11 @@ namespace permeate
 
     prm.enter_subsection("Physical properties");
     {
-      prm.declare_entry("Fluid density",
-                        "1000",
-                        Double(0),
-                        "Fluid density rho [kg/m^3], in [1e-6, 1e9]. Water: 1000.");
+      prm.declare_entry(
+        "Fluid density",
+        "1000",
+        Double(0),
+        "Fluid density rho [kg/m^3], in [1e-6, 1e9]. Water: 1000.");
       prm.declare_entry("Kinematic viscosity",
                         "1e-6",
                         Double(0),
@@ -223,7 +224,8 @@ namespace permeate
                         "0",
                         Double(0),
                         "Length scale [m] of the internal non-dimensional "
-                        "problem; 0 or within a factor 1e6 of the domain size. 0 chooses it from the geometry (pore "
+                        "problem; 0 or within a factor 1e6 of the domain size. "
+                        "0 chooses it from the geometry (pore "
                         "scene: 1 um, channel: the height, DFG: 1 m).");
       prm.enter_subsection("Membrane");
       {
@@ -254,13 +256,14 @@ namespace permeate
 
     prm.enter_subsection("Mesh");
     {
-      prm.declare_entry("Coarse cell size",
-                        "0",
-                        Double(0),
-                        "Target edge length [m] of the coarse mesh before "
-                        "refinement; 0 or in (0, domain size], at most 4000 "
-                        "coarse cells along the domain. 0: automatic (half the pore "
-                        "width; a quarter of the height for a channel).");
+      prm.declare_entry(
+        "Coarse cell size",
+        "0",
+        Double(0),
+        "Target edge length [m] of the coarse mesh before "
+        "refinement; 0 or in (0, domain size], at most 4000 "
+        "coarse cells along the domain. 0: automatic (half the pore "
+        "width; a quarter of the height for a channel).");
       prm.declare_entry("Global refinements",
                         "2",
                         Integer(0, 12),
@@ -369,14 +372,15 @@ namespace permeate
                         "a Reference velocity). Paper: Re = U "
                         "d / nu = 1 with d = 1 um: 1 m/s. DFG 2D-1: 0.2 "
                         "(U_max = 0.3).");
-      prm.declare_entry("Reference velocity",
-                        "0",
-                        Double(0),
-                        "Velocity scale U [m/s] of the non-dimensional "
-                        "problem (Re = U L / nu), in [0, 1e6]. 0: the mean inflow "
-                        "velocity. Needed (> 0) when the mean velocity is 0: "
-                        "a closed inlet, e.g. a particle released in fluid "
-                        "at rest.");
+      prm.declare_entry(
+        "Reference velocity",
+        "0",
+        Double(0),
+        "Velocity scale U [m/s] of the non-dimensional "
+        "problem (Re = U L / nu), in [0, 1e6]. 0: the mean inflow "
+        "velocity. Needed (> 0) when the mean velocity is 0: "
+        "a closed inlet, e.g. a particle released in fluid "
+        "at rest.");
       prm.declare_entry("Time dependence",
                         "constant",
                         Selection("constant|sine"),
@@ -545,15 +549,16 @@ namespace permeate
         "weak_divergence_max = max_i |(psi_i, div u)| / "
         "(psi_i, 1) over the pressure basis [1/s] (the "
         "discrete mass residual).");
-      prm.declare_entry("Corner probe distance",
-                        "7.5e-8",
-                        Double(0),
-                        "delta [m] > 0, below half the pore width and the "
-                        "membrane's distance from the inlet: tmp_corner is p(inlet corner + "
-                        "delta along its bisector) - p(outlet corner + "
-                        "delta along its bisector), at the lower pore "
-                        "corners. Default: the paper's grid spacing 21 "
-                        "um / 280.");
+      prm.declare_entry(
+        "Corner probe distance",
+        "7.5e-8",
+        Double(0),
+        "delta [m] > 0, below half the pore width and the "
+        "membrane's distance from the inlet: tmp_corner is p(inlet corner + "
+        "delta along its bisector) - p(outlet corner + "
+        "delta along its bisector), at the lower pore "
+        "corners. Default: the paper's grid spacing 21 "
+        "um / 280.");
     }
     prm.leave_subsection();
 
@@ -930,14 +935,16 @@ namespace permeate
                     1e-6 * p.fluid_density,
                     1e6 * p.fluid_density,
                     "kg/m^3, within a factor 1e6 of the fluid density");
-      if (pp.outlet_removal_distance != -1)
-        require_range("Particles/Outlet removal distance",
-                      pp.outlet_removal_distance,
-                      d * (1 - contact_tolerance),
-                      std::numeric_limits<double>::max(),
-                      "m, or -1 (one diameter): at least one particle "
-                      "diameter, so that the immersed forcing never reaches "
-                      "the open outlet");
+      if (pp.outlet_removal_distance != -1
+          && !(std::isfinite(pp.outlet_removal_distance)
+               && pp.outlet_removal_distance >= d * (1 - contact_tolerance)))
+        fail("Particles/Outlet removal distance",
+             num(pp.outlet_removal_distance)
+               + " m; allowed: -1 (one diameter) or at least one particle "
+                 "diameter (d = "
+               + num(d)
+               + " m), so that the immersed forcing never reaches the open "
+                 "outlet");
       require_range(
         "Particles/Coupling/Nitsche penalty", pp.nitsche_penalty, 1, 1e6, "");
       require_range("Particles/Coupling/Ghost penalty velocity",
@@ -1022,12 +1029,12 @@ namespace permeate
       const auto       &pp  = p.particles;
       const double      d   = pp.dem.material.particle_diameter;
       const SceneScales sc  = scene_scales(p);
-      const bool periodic   = p.lateral_boundary == LateralBoundary::periodic;
-      const double      H   = p.height;
-      const double      x0  = p.membrane_position - p.membrane_thickness / 2;
-      const double      x1  = p.membrane_position + p.membrane_thickness / 2;
-      const double      py0 = p.pore_centre - p.pore_width / 2;
-      const double      py1 = p.pore_centre + p.pore_width / 2;
+      const bool   periodic = p.lateral_boundary == LateralBoundary::periodic;
+      const double H        = p.height;
+      const double x0       = p.membrane_position - p.membrane_thickness / 2;
+      const double x1       = p.membrane_position + p.membrane_thickness / 2;
+      const double py0      = p.pore_centre - p.pore_width / 2;
+      const double py1      = p.pore_centre + p.pore_width / 2;
 
       std::vector<Candidate> all;
       for (std::size_t i = 0; i < pp.initial.size(); ++i)
@@ -1047,8 +1054,7 @@ namespace permeate
         std::vector<dem::Particle<2>> file;
         try
         {
-          file = dem::read_particles_csv<2>(pp.initial_file,
-                                            pp.dem.material);
+          file = dem::read_particles_csv<2>(pp.initial_file, pp.dem.material);
         }
         catch (const std::exception &e)
         {
@@ -1088,8 +1094,9 @@ namespace permeate
         const double v_max = 1e6 * sc.velocity;
         if (!(std::hypot(c.vx, c.vy) <= v_max))
           fail(c.entry,
-               describe(c) + ": its speed is more than 1e6 times the "
-                             "velocity scale; allowed at most "
+               describe(c)
+                 + ": its speed is more than 1e6 times the "
+                   "velocity scale; allowed at most "
                  + num(v_max) + " m/s");
         const double tol = contact_tolerance * 2 * c.r;
         // Periodic sides: a particle may straddle them (its image is forced
@@ -1116,8 +1123,8 @@ namespace permeate
       for (std::size_t i = 0; i < all.size(); ++i)
         for (std::size_t j = i + 1; j < all.size(); ++j)
         {
-          const auto &a  = all[i];
-          const auto &b  = all[j];
+          const auto  &a  = all[i];
+          const auto  &b  = all[j];
           const double dx = a.x - b.x;
           double       dy = std::abs(a.y - b.y);
           if (periodic)

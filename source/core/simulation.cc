@@ -439,7 +439,7 @@ namespace permeate
     // never synchronise the ranks, so an error on one rank cannot hang the
     // others in a timer, and its destructor stays silent when an exception
     // ends the run (rank 0's times are reported).
-    TimerOutput        timer(MPI_COMM_SELF,
+    TimerOutput timer(MPI_COMM_SELF,
                       timer_stream,
                       TimerOutput::never,
                       TimerOutput::wall_times);

@@ -132,9 +132,8 @@ namespace permeate
       // Name the step: the DEM does not know it.
       const double       t_si = flow.get_time() * domain.scaling().time();
       std::ostringstream s;
-      s << std::setprecision(10) << "time step "
-        << std::llround(t_si / dt) + 1 << " (from t = " << t_si
-        << " s, dt = " << dt << " s): " << e.what();
+      s << std::setprecision(10) << "time step " << std::llround(t_si / dt) + 1
+        << " (from t = " << t_si << " s, dt = " << dt << " s): " << e.what();
       throw std::runtime_error(s.str());
     }
     for (unsigned int m = 1; m < budget.size(); ++m)
@@ -299,23 +298,21 @@ namespace permeate
       for (unsigned int i = 0; i < dim; ++i)
         force(i) = s.force[i] * F;
       torque(0) = s.torque * F * sc.length;
-      const bool finite_velocity
-        = std::isfinite(s.velocity[0]) && std::isfinite(s.velocity[1])
-          && std::isfinite(s.spin);
+      const bool finite_velocity = std::isfinite(s.velocity[0])
+                                   && std::isfinite(s.velocity[1])
+                                   && std::isfinite(s.spin);
       if (!force.allFinite() || !std::isfinite(torque(0)) || !finite_velocity)
       {
         const double       t_si = flow.get_time() * sc.time();
         std::ostringstream m;
         m << std::setprecision(10) << "particle " << p.id << " at ("
-          << p.position(0) << ", " << p.position(1)
-          << ") m: the hydrodynamic "
-          << (!force.allFinite()        ? "force"
+          << p.position(0) << ", " << p.position(1) << ") m: the hydrodynamic "
+          << (!force.allFinite()          ? "force"
               : !std::isfinite(torque(0)) ? "torque"
                                           : "velocity")
           << " from the flow solve is not finite (NaN or Inf) at t = " << t_si
-          << " s (time step "
-          << (dt_si > 0 ? std::llround(t_si / dt_si) : 0) << "); force ("
-          << force.transpose() << ") N/m";
+          << " s (time step " << (dt_si > 0 ? std::llround(t_si / dt_si) : 0)
+          << "); force (" << force.transpose() << ") N/m";
         throw std::runtime_error(m.str());
       }
       if (released && p.motion == dem::MotionType::free && !p.contacted)

@@ -46,7 +46,8 @@ namespace permeate
                         Double(-1),
                         "Particles are removed when their centre comes "
                         "within this distance [m] of the outlet x = L; -1: "
-                        "one diameter; otherwise >= one diameter. The immersed forcing must not reach "
+                        "one diameter; otherwise >= one diameter. The immersed "
+                        "forcing must not reach "
                         "the open (do-nothing) outlet, where it drives a "
                         "spurious flow: keep it >= one diameter plus a cell "
                         "(measured: a phi = 0.15 run at dt/2 blew up with "
@@ -73,35 +74,39 @@ namespace permeate
                         "(forces computed and reported).");
       prm.enter_subsection("Coupling");
       {
-        prm.declare_entry("Nitsche penalty",
-                          "30",
-                          Double(1),
-                          "gamma_N of the Nitsche term gamma_N nu / h "
-                          "(u - u_p, v) that imposes the particle's rigid "
-                          "motion on its surface, in [1, 1e6] (non-dimensional). "
-                          "It must exceed the inverse-inequality constant of "
-                          "the velocity element: 30 = 5 k (k + 1) for Q2, "
-                          "as deal.II's step-85 (doc/coupling.md: the drag "
-                          "changes by < 1e-3 between 20 and 80).");
-        prm.declare_entry("Ghost penalty velocity",
-                          "0.1",
-                          Double(0),
-                          "gamma_u of the velocity ghost penalty on the "
-                          "faces of cut cells (jumps of the normal "
-                          "derivatives, fluid/immersed_assembly.cc), in [0, 1e6].");
-        prm.declare_entry("Ghost penalty pressure",
-                          "0.1",
-                          Double(0),
-                          "gamma_p of the pressure ghost penalty, in [0, 1e6].");
-        prm.declare_entry("Extension factor",
-                          "3",
-                          Double(1),
-                          "The cells within delta = factor x |V| dt inside "
-                          "a particle's surface stay active (their solution "
-                          "is the ghost-penalty extension of the flow), so "
-                          "that the fluid the particle uncovers in the next "
-                          "two steps has a BDF history; in [1, 1000] (2 covers BDF2 "
-                          "at constant velocity).");
+        prm.declare_entry(
+          "Nitsche penalty",
+          "30",
+          Double(1),
+          "gamma_N of the Nitsche term gamma_N nu / h "
+          "(u - u_p, v) that imposes the particle's rigid "
+          "motion on its surface, in [1, 1e6] (non-dimensional). "
+          "It must exceed the inverse-inequality constant of "
+          "the velocity element: 30 = 5 k (k + 1) for Q2, "
+          "as deal.II's step-85 (doc/coupling.md: the drag "
+          "changes by < 1e-3 between 20 and 80).");
+        prm.declare_entry(
+          "Ghost penalty velocity",
+          "0.1",
+          Double(0),
+          "gamma_u of the velocity ghost penalty on the "
+          "faces of cut cells (jumps of the normal "
+          "derivatives, fluid/immersed_assembly.cc), in [0, 1e6].");
+        prm.declare_entry(
+          "Ghost penalty pressure",
+          "0.1",
+          Double(0),
+          "gamma_p of the pressure ghost penalty, in [0, 1e6].");
+        prm.declare_entry(
+          "Extension factor",
+          "3",
+          Double(1),
+          "The cells within delta = factor x |V| dt inside "
+          "a particle's surface stay active (their solution "
+          "is the ghost-penalty extension of the flow), so "
+          "that the fluid the particle uncovers in the next "
+          "two steps has a BDF history; in [1, 1000] (2 covers BDF2 "
+          "at constant velocity).");
       }
       prm.leave_subsection();
       prm.enter_subsection("DEM");
@@ -125,17 +130,19 @@ namespace permeate
                           "0.1",
                           Double(0),
                           "Coulomb friction in [0, 100]. Paper Table 1: 0.1.");
-        prm.declare_entry("Damping ratio",
-                          "1.0",
-                          Double(0),
-                          "Dashpot zeta in [0, 100] relative to critical damping "
-                          "(paper eq 18: eta = 2 sqrt(m K), zeta = 1).");
+        prm.declare_entry(
+          "Damping ratio",
+          "1.0",
+          Double(0),
+          "Dashpot zeta in [0, 100] relative to critical damping "
+          "(paper eq 18: eta = 2 sqrt(m K), zeta = 1).");
         prm.declare_entry("Depth",
                           "1e-6",
                           Double(0),
                           "2D: depth b [m] of the cylinder a disk stands "
                           "for (contact line length, eq 17; DLVO per unit "
-                          "depth), > 0, within a factor 1e6 of d. Default: d (not in the paper).");
+                          "depth), > 0, within a factor 1e6 of d. Default: d "
+                          "(not in the paper).");
         prm.declare_entry("Hamaker constant",
                           "1.4e-20",
                           Double(0),
@@ -154,7 +161,8 @@ namespace permeate
         prm.declare_entry("Gravity",
                           "0, -9.81",
                           List(Double(), 2, 3),
-                          "g [m/s^2], each component in [-1e6, 1e6], used by the `gravity' force model "
+                          "g [m/s^2], each component in [-1e6, 1e6], used by "
+                          "the `gravity' force model "
                           "(with buoyancy).");
         prm.declare_entry("Contact time fraction",
                           "0.05",

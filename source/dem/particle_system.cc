@@ -459,43 +459,44 @@ namespace permeate
 
     namespace
     {
-    template <int dim>
-    void
-    check_finite(const std::vector<Particle<dim>> &particle_list)
-    {
-      // A NaN or Inf in any particle state would make the particle vanish
-      // silently (no comparison holds for NaN): stop, naming the particle
-      // and the first non-finite quantity.
-      for (const auto &P : particle_list)
+      template <int dim>
+      void
+      check_finite(const std::vector<Particle<dim>> &particle_list)
       {
-        const char *what = nullptr;
-        if (!P.dem_force.allFinite())
-          what = "DEM force";
-        else if (!P.hydrodynamic_force.allFinite())
-          what = "hydrodynamic force";
-        else if (!P.dem_torque.allFinite())
-          what = "DEM torque";
-        else if (!P.hydrodynamic_torque.allFinite())
-          what = "hydrodynamic torque";
-        else if (!P.velocity.allFinite())
-          what = "velocity";
-        else if (!P.angular_velocity.allFinite())
-          what = "angular velocity";
-        else if (!P.position.allFinite())
-          what = "position";
-        if (what)
+        // A NaN or Inf in any particle state would make the particle vanish
+        // silently (no comparison holds for NaN): stop, naming the particle
+        // and the first non-finite quantity.
+        for (const auto &P : particle_list)
         {
-          std::ostringstream s;
-          s << std::setprecision(10) << "particle " << P.id << ": its " << what
-            << " is not finite (NaN or Inf) after the DEM step; DEM force ("
-            << P.dem_force.transpose() << ") N/m, hydrodynamic force ("
-            << P.hydrodynamic_force.transpose() << ") N/m, position ("
-            << P.position.transpose() << ") m, velocity ("
-            << P.velocity.transpose() << ") m/s";
-          throw std::runtime_error(s.str());
+          const char *what = nullptr;
+          if (!P.dem_force.allFinite())
+            what = "DEM force";
+          else if (!P.hydrodynamic_force.allFinite())
+            what = "hydrodynamic force";
+          else if (!P.dem_torque.allFinite())
+            what = "DEM torque";
+          else if (!P.hydrodynamic_torque.allFinite())
+            what = "hydrodynamic torque";
+          else if (!P.velocity.allFinite())
+            what = "velocity";
+          else if (!P.angular_velocity.allFinite())
+            what = "angular velocity";
+          else if (!P.position.allFinite())
+            what = "position";
+          if (what)
+          {
+            std::ostringstream s;
+            s << std::setprecision(10) << "particle " << P.id << ": its "
+              << what
+              << " is not finite (NaN or Inf) after the DEM step; DEM force ("
+              << P.dem_force.transpose() << ") N/m, hydrodynamic force ("
+              << P.hydrodynamic_force.transpose() << ") N/m, position ("
+              << P.position.transpose() << ") m, velocity ("
+              << P.velocity.transpose() << ") m/s";
+            throw std::runtime_error(s.str());
+          }
         }
       }
-    }
     } // namespace
 
     template <int dim>

@@ -26,8 +26,8 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <cmath>
-#include <limits>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace permeate

@@ -48,7 +48,7 @@ for i, case in enumerate(corpus):
             f.write(text)
     over = {**fuzz_corpus.BASE, **case["over"]}
     over.setdefault("Simulation control/Output directory", out)
-    over["Simulation control/Progress"] = "off"
+    over.setdefault("Simulation control/Progress", "off")
     outdir = over["Simulation control/Output directory"]
     text = apply_overrides(base_text, over) + case["raw"]
     prm = f"fz_{i}.prm"
