@@ -919,8 +919,10 @@ namespace permeate
                         + " s");
       }
 
-      // Particles (the entries are checked even in a scene without
-      // particles: they must still make sense).
+      // Particles: their entries are relative to the scene's scales, and
+      // checked when the scene has particles (or a feed).
+      if (!p.particles.active())
+        return;
       const auto  &pp = p.particles;
       const auto  &m  = pp.dem.material;
       const double d  = m.particle_diameter;
