@@ -1,5 +1,6 @@
 # Test labels: every test carries `quick` (the default suite, run by CI, a few
-# minutes in all) or `long` (validation runs: `ctest -L long`).
+# minutes in all), `long` (validation runs: `ctest -L long`) or `fuzz` (the
+# whole input fuzz corpus, about 10 minutes: `ctest -L fuzz`).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dem/CMakeLists.txt)
   add_subdirectory(dem)
 endif()
