@@ -1,5 +1,6 @@
 # Test labels: every test carries `quick` (the default suite, run by CI, a few
-# minutes in all) or `long` (validation runs: `ctest -L long`).
+# minutes in all), `long` (validation runs: `ctest -L long`) or `fuzz` (the
+# whole input fuzz corpus, about 10 minutes: `ctest -L fuzz`).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dem/CMakeLists.txt)
   add_subdirectory(dem)
 endif()
@@ -24,6 +25,12 @@ endfunction()
 
 permeate_scene_test(program.cli program/cli.py quick)
 permeate_scene_test(program.bad_input program/bad_input.py quick)
+# Input fuzzing (tests/program/fuzz_corpus.py): the whole corpus, and a small
+# deterministic subset in the quick suite.
+permeate_scene_test(program.fuzz program/fuzz.py fuzz)
+permeate_scene_test(program.fuzz_quick program/fuzz.py quick --quick)
+permeate_scene_test(program.run_stops program/run_stops.py quick)
+set_tests_properties(program.fuzz program.fuzz_quick program.run_stops PROPERTIES PROCESSORS 2)
 permeate_scene_test(fluid.poiseuille fluid/poiseuille.py quick)
 permeate_scene_test(fluid.manufactured fluid/manufactured.py quick)
 permeate_scene_test(fluid.bdf_order fluid/bdf_order.py quick)
