@@ -34,16 +34,12 @@ repeat = int(sys.argv[sys.argv.index("--repeat") + 1]) if "--repeat" in sys.argv
 
 
 def write(base, overrides, name):
-    lines = [open(base).read(), "\n"]
-    for key, value in overrides.items():
-        parts = key.split("/")
-        lines += [f"subsection {s}\n" for s in parts[:-1]]
-        lines.append(f"  set {parts[-1]} = {value}\n")
-        lines.append("end\n" * (len(parts) - 1))
-    lines.append(f"subsection Simulation control\n  set Output directory = {out}/{name}\n"
-                 "  set Progress = off\nend\n")
+    sys.path.insert(0, os.path.join(root, "scripts"))
+    from prm_overrides import apply_overrides  # permeate refuses an entry set twice
+    over = dict(overrides, **{"Simulation control/Output directory": f"{out}/{name}",
+                              "Simulation control/Progress": "off"})
     path = os.path.join(out, name + ".prm")
-    open(path, "w").write("".join(lines))
+    open(path, "w").write(apply_overrides(open(base).read(), over))
     return path
 
 

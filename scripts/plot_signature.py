@@ -46,9 +46,9 @@ fig, ax = plt.subplots(1, 2, figsize=(11, 3.8))
 for a, k in zip(ax, ("tmp_plane", "dp_total")):
     a.plot(xi * 1e6, imm[k] * 100, "-", label="immersed, unsteady (U = 0.01 m/s)")
     a.plot(xb * 1e6, ref[k] * 100, "ko", ms=4, label="body-fitted, quasi-steady")
-    for x in (5, 15):
+    for x in (5.5, 15.5):
         a.axvline(x, color="grey", lw=0.8)
-    a.set_xlabel("particle centre x [um] (membrane 5 ... 15 um)")
+    a.set_xlabel("particle centre x [um] (membrane 5.5 ... 15.5 um)")
     a.set_ylabel(f"{k} rise / particle-free value [%]")
     a.grid(alpha=0.3)
     a.legend(fontsize=8)

@@ -4,21 +4,21 @@ gmsh mesh fitted to the disk, doc/validation.md), at d/h = 8 for the
 immersed (cut-cell) particle:
 
 * held disk at the centre of the D = 2 um pore (tests/coupling/
-  pore_particle.prm): drag within 1% (measured 0.09%), the rise of dp_total
-  over the particle-free flow within 1% (measured 0.2%);
+  pore_particle.prm): drag within 1% (measured 0.02%), the rise of dp_total
+  over the particle-free flow within 1% (measured 0.05%);
 * cylinder translating midway between two walls, fluid at rest far away,
   k = a/l = 0.1, 0.3, 0.5 (immersed: prescribed velocity on the channel
   mesh, refined around the particle to d/h >= 8): F/(mu U) within 1%
-  (measured 1e-4 .. 3e-4; the old direct forcing was 5x too low here);
+  (measured 4e-5 .. 6e-4; the old direct forcing was 5x too low here);
 * force-free particle on the pore's centre line before (x = 4.5 um), at
   the inlet plane (5.5), inside (10.5) and after the pore (16.0): velocity
   within 0.5% (measured < 0.05%) and the rise of dp_total within 3%
-  (measured < 0.5%) of the body-fitted level-0 run; the rise of tmp_plane
+  (measured < 1.9%) of the body-fitted level-0 run; the rise of tmp_plane
   against the body-fitted extrapolated values of doc/validation.md (the
   level-0 values are not converged in tmp_plane: 530 / 1461 Pa against
   493 +- 16 / 1436 +- 10 Pa extrapolated at 4.5 / 10.5 um) within 3% at the
-  inlet and outlet planes (measured 0.7% / 2.3%), and within 6% or 50 Pa
-  before and inside the pore (measured -33 Pa / -5.2%): there the rise is
+  inlet and outlet planes (measured 0.7% / 0.6%), and within 6% or 50 Pa
+  before and inside the pore (measured -32 Pa / -5.1%): there the rise is
   small and the plane mean converges only slowly with the corner
   refinement, for both methods (the plane ends on the corner singularities
   whose strength the particle changes). Inside the pore the immersed value
