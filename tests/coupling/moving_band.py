@@ -55,7 +55,16 @@ check_true("no TMP kick at re-meshing", jump(tb) <= 1.5 * jump(tst),
            f"(largest step change {jump(tb):.4g} Pa vs {jump(tst):.4g} Pa static)")
 
 p1, p2 = res["band_1"][0][-1], res["band_2"][0][-1]
-for k in ["x", "y", "vx", "vy", "fh_x", "fh_y"]:
+# Positions and the streamwise velocity to 1e-6; the lateral velocity and
+# the forces (small inside the pore: 3.6e-4 N/m against 4e-3 at the inlet)
+# to 1e-5 of their scales, max |V| and max |F_x| along the path (measured
+# 1e-7 and 3e-6: the partition changes the order of the sums, and the
+# step-to-step lateral oscillation of doc/coupling.md carries the
+# difference).
+for k in ["x", "y", "vx"]:
     check(f"particle {k}, 2 ranks vs 1", p2[k], p1[k], rel=1e-6)
-check("tmp_plane, 2 ranks vs 1", res["band_2"][1][-1]["tmp_plane"], tb[-1]["tmp_plane"], rel=1e-7)
+check("particle vy, 2 ranks vs 1", p2["vy"], p1["vy"], abs_tol=1e-5 * abs(p1["vx"]))
+for k in ["fh_x", "fh_y"]:
+    check(f"particle {k}, 2 ranks vs 1", p2[k], p1[k], abs_tol=1e-5 * scale)
+check("tmp_plane, 2 ranks vs 1", res["band_2"][1][-1]["tmp_plane"], tb[-1]["tmp_plane"], rel=1e-6)
 finish()

@@ -15,7 +15,7 @@ the qualitative signature of the TMP (tmp_plane) during the passage.
 * after it has been removed the TMP is back within 1e-3;
 * the volume flux through the pore inlet plane (the fluid's plus the
   particle's V_x times its chord while it crosses the plane) stays within
-  0.5% of the particle-free inflow Q (measured: 0.23% while the particle
+  0.5% of the particle-free inflow Q (measured: 0.39% while the particle
   crosses the plane: the cut faces' velocity is rigid only weakly, through
   the Nitsche term; the direct-forcing scheme before the cut-cell one: 2.35%);
 * the numbers of the signature (TMP0, the peak heights and times, the value
