@@ -137,11 +137,11 @@ namespace permeate
           return false;
       return true;
     }();
-    const bool unchanged =
-      !mesh_changed && generation_counter > 0 && same_motion
-      && disks.size() == disk_list.size()
-      && std::equal(disks.begin(), disks.end(), disk_list.begin(), same_disk)
-      && locations.size() == tria.n_active_cells();
+    const bool unchanged
+      = !mesh_changed && generation_counter > 0 && same_motion
+        && disks.size() == disk_list.size()
+        && std::equal(disks.begin(), disks.end(), disk_list.begin(), same_disk)
+        && locations.size() == tria.n_active_cells();
     body_list = bodies;
     if (unchanged)
       return;
@@ -173,7 +173,7 @@ namespace permeate
     {
       if (cell->is_artificial())
         continue;
-      const BoundingBox<dim> box = cell_bounding_box<dim>(cell);
+      const BoundingBox<dim> box      = cell_bounding_box<dim>(cell);
       bool                   inactive = false, extension = false;
       cutting.clear();
       for (unsigned int k = 0; k < disks.size(); ++k)
@@ -223,8 +223,8 @@ namespace permeate
             fluid_weights.push_back(outside.weight(q));
           }
         // Surface: real ds = w det(J) |J^-T n_xi| for the diagonal map J.
-        const auto         &surface = generator.get_surface_quadrature();
-        SurfacePiece<dim>   piece;
+        const auto             &surface = generator.get_surface_quadrature();
+        SurfacePiece<dim>       piece;
         std::vector<Point<dim>> points;
         std::vector<double>     weights;
         piece.body   = disk.body;
@@ -255,10 +255,10 @@ namespace permeate
       // the same region again.
       if (cutting.size() > 1)
       {
-        generator.generate(
-          UnitCellDisk<dim>(box, disks[cutting[0]].centre,
-                            disks[cutting[0]].radius),
-          unit);
+        generator.generate(UnitCellDisk<dim>(box,
+                                             disks[cutting[0]].centre,
+                                             disks[cutting[0]].radius),
+                           unit);
         const auto &outside = generator.get_outside_quadrature();
         fluid_points.clear();
         fluid_weights.clear();

@@ -4,8 +4,8 @@
 
 #include <deal.II/base/utilities.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
@@ -143,8 +143,8 @@ namespace permeate
 
   template <int dim>
   void
-  ParticleCoupling<dim>::check_not_sealing(const Point<dim> &centre,
-                                           const double      radius,
+  ParticleCoupling<dim>::check_not_sealing(const Point<dim>  &centre,
+                                           const double       radius,
                                            const unsigned int id) const
   {
     // In 2D a disk that overlaps both pore walls closes the slit: the fluid
@@ -157,9 +157,10 @@ namespace permeate
     // that of a point to an axis-aligned box (non-dimensional lengths).
     if (domain.type() != GeometryType::membrane_pore)
       return;
-    const double dx = std::max({domain.x0 - centre[0], 0., centre[0] - domain.x1});
-    const double below = std::max(centre[1] - domain.y0, 0.);
-    const double above = std::max(domain.y1 - centre[1], 0.);
+    const double dx
+      = std::max({domain.x0 - centre[0], 0., centre[0] - domain.x1});
+    const double below   = std::max(centre[1] - domain.y0, 0.);
+    const double above   = std::max(domain.y1 - centre[1], 0.);
     const double d_lower = std::hypot(dx, below);
     const double d_upper = std::hypot(dx, above);
     if (d_lower < radius && d_upper < radius)
@@ -167,8 +168,8 @@ namespace permeate
       const Scaling     &sc = domain.scaling();
       std::ostringstream s;
       s << std::setprecision(10) << "particle " << id << " (diameter "
-        << 2 * radius * sc.length << " m) at (" << centre[0] * sc.length
-        << ", " << centre[1] * sc.length
+        << 2 * radius * sc.length << " m) at (" << centre[0] * sc.length << ", "
+        << centre[1] * sc.length
         << ") m seals the pore: it overlaps both pore walls (pore width "
         << (domain.y1 - domain.y0) * sc.length
         << " m). With the constant-flux inflow of this scene the flow "
@@ -185,11 +186,11 @@ namespace permeate
   ParticleCoupling<dim>::update_geometry(const bool mesh_changed)
   {
     TimerOutput::Scope t(timer, "cut cells");
-    const Scaling &sc = domain.scaling();
-    const double   M  = sc.density * sc.length * sc.length; // kg/m
-    const double   I  = M * sc.length * sc.length;
-    const double   F  = sc.force_per_depth();
-    const double   dt = dt_si / sc.time();
+    const Scaling     &sc = domain.scaling();
+    const double       M  = sc.density * sc.length * sc.length; // kg/m
+    const double       I  = M * sc.length * sc.length;
+    const double       F  = sc.force_per_depth();
+    const double       dt = dt_si / sc.time();
 
     std::vector<ImmersedBody<dim>> bodies;
     std::vector<Disk<dim>>         disks;
@@ -219,12 +220,12 @@ namespace permeate
         b.inertia    = p.inertia / I;
         const auto h = history.find(p.id);
         // A new particle (fed, or the first step) has a constant history.
-        const dem::Vector<dim> v1 =
-          h != history.end() ? h->second.velocity_old : p.velocity;
-        const dem::Vector<dim> v2 =
-          h != history.end() ? h->second.velocity_older : v1;
-        const double w1 = h != history.end() ? h->second.spin_old(0)
-                                             : p.angular_velocity(0);
+        const dem::Vector<dim> v1
+          = h != history.end() ? h->second.velocity_old : p.velocity;
+        const dem::Vector<dim> v2
+          = h != history.end() ? h->second.velocity_older : v1;
+        const double w1
+          = h != history.end() ? h->second.spin_old(0) : p.angular_velocity(0);
         const double w2 = h != history.end() ? h->second.spin_older(0) : w1;
         for (unsigned int i = 0; i < dim; ++i)
         {
@@ -232,23 +233,20 @@ namespace permeate
           b.velocity_older[i] = v2(i) / sc.velocity;
           // The mean DEM force over the step (contact, DLVO, gravity with
           // buoyancy).
-          b.external_force[i]
-            = dt_si > 0 ? p.dem_impulse(i) / dt_si / F : 0.;
+          b.external_force[i] = dt_si > 0 ? p.dem_impulse(i) / dt_si / F : 0.;
         }
-        b.spin_old        = w1 * sc.time();
-        b.spin_older      = w2 * sc.time();
-        b.external_torque = dt_si > 0 ? p.dem_angular_impulse(0) / dt_si
-                                          / (F * sc.length)
-                                      : 0.;
+        b.spin_old   = w1 * sc.time();
+        b.spin_older = w2 * sc.time();
+        b.external_torque
+          = dt_si > 0 ? p.dem_angular_impulse(0) / dt_si / (F * sc.length) : 0.;
       }
       check_not_sealing(b.centre, b.radius, p.id);
       bodies.push_back(b);
 
       // The cells within delta of the surface stay active: the fluid the
       // particle may uncover in the next two steps.
-      const double speed =
-        std::max(b.velocity.norm(), b.velocity_old.norm());
-      Disk<dim> d{k,
+      const double speed = std::max(b.velocity.norm(), b.velocity_old.norm());
+      Disk<dim>    d{k,
                   b.centre,
                   b.radius,
                   prm.particles.extension_factor * speed * dt
@@ -289,15 +287,15 @@ namespace permeate
       const auto &s = states[k];
       History     h;
       const auto  old = history.find(p.id);
-      h.velocity_older =
-        old != history.end() ? old->second.velocity_old : p.velocity;
-      h.spin_older =
-        old != history.end() ? old->second.spin_old : p.angular_velocity;
+      h.velocity_older
+        = old != history.end() ? old->second.velocity_old : p.velocity;
+      h.spin_older
+        = old != history.end() ? old->second.spin_old : p.angular_velocity;
       dem::Vector<dim>        force;
       dem::AngularVector<dim> torque;
       for (unsigned int i = 0; i < dim; ++i)
         force(i) = s.force[i] * F;
-      torque(0) = s.torque * F * sc.length;
+      torque(0)                  = s.torque * F * sc.length;
       const bool finite_velocity = std::isfinite(s.velocity[0])
                                    && std::isfinite(s.velocity[1])
                                    && std::isfinite(s.spin);
@@ -321,9 +319,9 @@ namespace permeate
           p.velocity(i) = s.velocity[i] * sc.velocity;
         p.angular_velocity(0) = s.spin / sc.time();
       }
-      h.velocity_old  = p.velocity;
-      h.spin_old      = p.angular_velocity;
-      history[p.id]   = h;
+      h.velocity_old = p.velocity;
+      h.spin_old     = p.angular_velocity;
+      history[p.id]  = h;
       system->set_hydrodynamics(k, force, torque);
       budget[0].second = std::max(budget[0].second, force.norm());
     }

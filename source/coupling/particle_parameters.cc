@@ -74,42 +74,45 @@ namespace permeate
                         "(forces computed and reported).");
       prm.enter_subsection("Coupling");
       {
-        prm.declare_entry("Nitsche penalty",
-                          "30",
-                          Double(1),
-                          "gamma_N of the Nitsche term gamma_N nu / h "
-                          "(u - u_p, v) that imposes the particle's rigid "
-                          "motion on its surface, in [1, 1e6] (non-dimensional). "
-                          "It must exceed the inverse-inequality constant of "
-                          "the velocity element: 30 = 5 k (k + 1) for Q2, "
-                          "as deal.II's step-85 (doc/coupling.md: the drag "
-                          "changes by < 1e-3 between 20 and 80).");
-        prm.declare_entry("Ghost penalty velocity",
-                          "0.3",
-                          Double(0),
-                          "gamma_u of the velocity ghost penalty on the "
-                          "faces of cut cells (jumps of the normal "
-                          "derivatives, fluid/immersed_assembly.cc), in [0, 1e6]. "
-                          "0.3 (with the pressure's 0.3): no spurious "
-                          "pressure jumps when a moving particle's surface "
-                          "crosses mesh vertices at small time steps (0.1 "
-                          "gave jumps of 5% of the TMP at dt/4 of the "
-                          "paper's), drag within 2e-4 (doc/coupling.md).");
+        prm.declare_entry(
+          "Nitsche penalty",
+          "30",
+          Double(1),
+          "gamma_N of the Nitsche term gamma_N nu / h "
+          "(u - u_p, v) that imposes the particle's rigid "
+          "motion on its surface, in [1, 1e6] (non-dimensional). "
+          "It must exceed the inverse-inequality constant of "
+          "the velocity element: 30 = 5 k (k + 1) for Q2, "
+          "as deal.II's step-85 (doc/coupling.md: the drag "
+          "changes by < 1e-3 between 20 and 80).");
+        prm.declare_entry(
+          "Ghost penalty velocity",
+          "0.3",
+          Double(0),
+          "gamma_u of the velocity ghost penalty on the "
+          "faces of cut cells (jumps of the normal "
+          "derivatives, fluid/immersed_assembly.cc), in [0, 1e6]. "
+          "0.3 (with the pressure's 0.3): no spurious "
+          "pressure jumps when a moving particle's surface "
+          "crosses mesh vertices at small time steps (0.1 "
+          "gave jumps of 5% of the TMP at dt/4 of the "
+          "paper's), drag within 2e-4 (doc/coupling.md).");
         prm.declare_entry("Ghost penalty pressure",
                           "0.3",
                           Double(0),
                           "gamma_p of the pressure ghost penalty, in [0, 1e6]. "
                           "Mainly this one removes the pressure jumps; "
                           "alone at 1 (velocity 0.1) it costs 2% of drag.");
-        prm.declare_entry("Extension factor",
-                          "3",
-                          Double(1),
-                          "The cells within delta = factor x |V| dt inside "
-                          "a particle's surface stay active (their solution "
-                          "is the ghost-penalty extension of the flow), so "
-                          "that the fluid the particle uncovers in the next "
-                          "two steps has a BDF history; in [1, 1000] (2 covers BDF2 "
-                          "at constant velocity).");
+        prm.declare_entry(
+          "Extension factor",
+          "3",
+          Double(1),
+          "The cells within delta = factor x |V| dt inside "
+          "a particle's surface stay active (their solution "
+          "is the ghost-penalty extension of the flow), so "
+          "that the fluid the particle uncovers in the next "
+          "two steps has a BDF history; in [1, 1000] (2 covers BDF2 "
+          "at constant velocity).");
       }
       prm.leave_subsection();
       prm.enter_subsection("DEM");

@@ -87,7 +87,7 @@ namespace permeate
     }
 
     constexpr unsigned int rigid_modes = 3; // 2D: V_x, V_y, omega
-  } // namespace
+  }                                         // namespace
 
   template <int dim>
   void
@@ -144,24 +144,25 @@ namespace permeate
           const bool periodic = cell->at_boundary(f);
           if (periodic && !cell->has_periodic_neighbor(f))
             continue;
-          const auto neighbor =
-            periodic ? cell->periodic_neighbor(f) : cell->neighbor(f);
+          const auto neighbor
+            = periodic ? cell->periodic_neighbor(f) : cell->neighbor(f);
           if (neighbor->has_children())
             continue; // the finer side handles the face
           if (!active(neighbor) || !(needs(cell) || needs(neighbor)))
             continue;
           GhostFace g;
-          g.cell     = cell;
-          g.face     = f;
-          g.subface  = numbers::invalid_unsigned_int;
-          g.neighbor = neighbor;
+          g.cell             = cell;
+          g.face             = f;
+          g.subface          = numbers::invalid_unsigned_int;
+          g.neighbor         = neighbor;
           const bool coarser = periodic ? cell->periodic_neighbor_is_coarser(f)
                                         : cell->neighbor_is_coarser(f);
           if (coarser)
           {
-            const auto nf =
-              periodic ? cell->periodic_neighbor_of_coarser_periodic_neighbor(f)
-                       : cell->neighbor_of_coarser_neighbor(f);
+            const auto nf
+              = periodic
+                  ? cell->periodic_neighbor_of_coarser_periodic_neighbor(f)
+                  : cell->neighbor_of_coarser_neighbor(f);
             g.neighbor_face    = nf.first;
             g.neighbor_subface = nf.second;
           }
@@ -172,8 +173,8 @@ namespace permeate
                   ? neighbor->index() < cell->index()
                   : neighbor->subdomain_id() < cell->subdomain_id())
               continue;
-            g.neighbor_face = periodic ? cell->periodic_neighbor_face_no(f)
-                                       : cell->neighbor_of_neighbor(f);
+            g.neighbor_face    = periodic ? cell->periodic_neighbor_face_no(f)
+                                          : cell->neighbor_of_neighbor(f);
             g.neighbor_subface = numbers::invalid_unsigned_int;
           }
           ghost_faces.push_back(g);
@@ -265,8 +266,7 @@ namespace permeate
   {
     // Collective (vector compress and ghost update below): every rank
     // takes part if any has inactive DoFs.
-    if (!immersed
-        || !Utilities::MPI::logical_or(!inactive_dofs.empty(), comm))
+    if (!immersed || !Utilities::MPI::logical_or(!inactive_dofs.empty(), comm))
       return;
     if (support_points.empty())
     {
@@ -281,12 +281,13 @@ namespace permeate
           cell->get_dof_indices(indices);
           for (unsigned int i = 0; i < indices.size(); ++i)
             relevant_component[locally_relevant_dofs.index_within_set(
-              indices[i])] = fe->system_to_component_index(i).first;
+              indices[i])]
+              = fe->system_to_component_index(i).first;
         }
     }
-    const auto  &bodies = immersed->bodies();
-    const auto   disks  = immersed->disk_centres();
-    BlockVector  owned(owned_partitioning, comm);
+    const auto &bodies = immersed->bodies();
+    const auto  disks  = immersed->disk_centres();
+    BlockVector owned(owned_partitioning, comm);
     owned = solution;
     for (const auto i : inactive_dofs)
     {
@@ -299,7 +300,7 @@ namespace permeate
         for (const auto &[b, centre] : disks)
           if (x.distance(centre) <= bodies[b].radius)
           {
-            Tensor<1, dim> v = bodies[b].velocity;
+            Tensor<1, dim> v    = bodies[b].velocity;
             double         spin = bodies[b].spin;
             if (rigid_index[b] >= 0)
             {
@@ -364,10 +365,9 @@ namespace permeate
     FullMatrix<double>                                   *local_matrix,
     Vector<double>                                       &local_rhs)
   {
-    const unsigned int nd      = fe->n_dofs_per_cell();
-    const double       penalty = immersed_prm.nitsche_penalty * nu
-                           / mesh_size(cell);
-    const auto        &bodies  = immersed->bodies();
+    const unsigned int nd = fe->n_dofs_per_cell();
+    const double penalty  = immersed_prm.nitsche_penalty * nu / mesh_size(cell);
+    const auto  &bodies   = immersed->bodies();
     const FEValuesExtractors::Vector velocities(0);
     const FEValuesExtractors::Scalar pressure(dim);
     std::vector<unsigned int>        component(nd);
@@ -540,7 +540,7 @@ namespace permeate
         for (unsigned int i = 0; i < n_if; ++i)
           for (unsigned int c = 0; c <= dim; ++c)
           {
-            d[i][c][0] = fiv.jump_in_shape_gradients(i, q, c) * n;
+            d[i][c][0]             = fiv.jump_in_shape_gradients(i, q, c) * n;
             const Tensor<2, dim> H = fiv.jump_in_shape_hessians(i, q, c);
             d[i][c][1]             = n * (H * n);
             const Tensor<3, dim> T = fiv.jump_in_shape_3rd_derivatives(i, q, c);
@@ -553,7 +553,8 @@ namespace permeate
           }
         // h^(2j-1)/(j!)^2 for the velocity, h^(2j+1)/(j!)^2 the pressure.
         const double wu[3] = {h, h * h * h / 4, std::pow(h, 5) / 36};
-        const double wp[3] = {h * h * h, std::pow(h, 5) / 4, std::pow(h, 7) / 36};
+        const double wp[3]
+          = {h * h * h, std::pow(h, 5) / 4, std::pow(h, 7) / 36};
         for (unsigned int i = 0; i < n_if; ++i)
           for (unsigned int j = 0; j < n_if; ++j)
           {
@@ -719,10 +720,10 @@ namespace permeate
           fs[velocities].get_function_values(solution, u);
           fs[velocities].get_function_gradients(solution, grad_u);
           fs[pressure].get_function_values(solution, p);
-          const auto    &B     = bodies[piece.body];
-          const int      first = rigid_index.empty() ? -1 : rigid_index[piece.body];
-          Tensor<1, dim> V     = B.velocity;
-          double         spin  = B.spin;
+          const auto &B    = bodies[piece.body];
+          const int first  = rigid_index.empty() ? -1 : rigid_index[piece.body];
+          Tensor<1, dim> V = B.velocity;
+          double         spin = B.spin;
           if (first >= 0)
           {
             for (unsigned int d = 0; d < dim; ++d)
@@ -749,7 +750,7 @@ namespace permeate
     body_states.resize(nb);
     for (unsigned int b = 0; b < nb; ++b)
     {
-      auto &st = body_states[b];
+      auto &st    = body_states[b];
       st.velocity = bodies[b].velocity;
       st.spin     = bodies[b].spin;
       if (!rigid_index.empty() && rigid_index[b] >= 0)

@@ -103,13 +103,12 @@ namespace permeate
 
   void
   DirectFactorization::initialize(const TrilinosWrappers::SparseMatrix &A,
-                                  const std::string &package)
+                                  const std::string                    &package)
   {
     (void)package;
     mumps.reset(); // refers to the problem
     problem = std::make_unique<Epetra_LinearProblem>();
-    problem->SetOperator(
-      const_cast<Epetra_CrsMatrix *>(&A.trilinos_matrix()));
+    problem->SetOperator(const_cast<Epetra_CrsMatrix *>(&A.trilinos_matrix()));
     mumps = std::make_unique<Amesos_Mumps>(*problem);
     // METIS nested dissection (ICNTL(7) = 5): measured on the 85k-DOF
     // single-particle mesh, 10% faster factorisations and 25% faster
@@ -126,9 +125,8 @@ namespace permeate
                              const TrilinosWrappers::MPI::Vector &b)
   {
     problem->SetLHS(&x.trilinos_vector());
-    problem->SetRHS(
-      const_cast<Epetra_MultiVector *>(static_cast<const Epetra_MultiVector *>(
-        &b.trilinos_vector())));
+    problem->SetRHS(const_cast<Epetra_MultiVector *>(
+      static_cast<const Epetra_MultiVector *>(&b.trilinos_vector())));
     AssertThrow(mumps->Solve() == 0, ExcMessage("MUMPS: solve failed"));
   }
 
@@ -144,14 +142,13 @@ namespace permeate
         && std::abs(ps.base_time_coeff - a0) <= 1e-14 * std::abs(a0))
       return;
     TimerOutput::Scope t(timer, "particle-free operator");
-    if (ps.base_matrix.m() != monolithic_matrix.m()
-        || ps.base_matrix.m() == 0)
+    if (ps.base_matrix.m() != monolithic_matrix.m() || ps.base_matrix.m() == 0)
       ps.base_matrix.reinit(*monolithic_pattern);
     ps.base_matrix = 0;
-    ScratchData        scratch(*mapping, *fe);
-    const unsigned int nd = fe->n_dofs_per_cell();
-    FullMatrix<double> local_matrix(nd, nd);
-    Vector<double>     local_rhs(nd);
+    ScratchData                          scratch(*mapping, *fe);
+    const unsigned int                   nd = fe->n_dofs_per_cell();
+    FullMatrix<double>                   local_matrix(nd, nd);
+    Vector<double>                       local_rhs(nd);
     std::vector<types::global_dof_index> indices(nd);
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -230,7 +227,7 @@ namespace permeate
       if (cell->is_locally_owned())
       {
         const CellLocation location = immersed->location(cell);
-        const bool modified = location != CellLocation::fluid;
+        const bool         modified = location != CellLocation::fluid;
         cell->get_dof_indices(indices);
         if (location == CellLocation::fluid || location == CellLocation::cut)
         {
@@ -299,10 +296,11 @@ namespace permeate
       ps.rigid_block_inverse.invert(rigid_block);
 
     // The patch cells: within (layers) cell diameters of a body surface.
-    const auto   disks  = immersed->disk_centres();
-    const auto  &bodies = immersed->bodies();
-    const double layers = prm.particle_patch_layers;
-    std::vector<types::global_dof_index> local_dofs, indices(fe->n_dofs_per_cell());
+    const auto                           disks  = immersed->disk_centres();
+    const auto                          &bodies = immersed->bodies();
+    const double                         layers = prm.particle_patch_layers;
+    std::vector<types::global_dof_index> local_dofs,
+      indices(fe->n_dofs_per_cell());
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
       {
@@ -324,7 +322,7 @@ namespace permeate
     ps.matrix.clear();
     if (n == 0)
       return; // no bodies: A = A0, no patch
-    const auto         local_index = [&](const types::global_dof_index i)
+    const auto local_index = [&](const types::global_dof_index i)
     {
       return static_cast<unsigned int>(
         std::lower_bound(ps.dofs.begin(), ps.dofs.end(), i) - ps.dofs.begin());
@@ -333,8 +331,10 @@ namespace permeate
     // (A0 + dA)_PP from the owned rows of every rank, and B_P.
     std::vector<types::global_dof_index> rows, cols;
     std::vector<double>                  values;
-    append_rows(ps.base_matrix, ps.dofs, locally_owned_dofs, rows, cols, values);
-    append_rows(ps.delta_matrix, ps.dofs, locally_owned_dofs, rows, cols, values);
+    append_rows(
+      ps.base_matrix, ps.dofs, locally_owned_dofs, rows, cols, values);
+    append_rows(
+      ps.delta_matrix, ps.dofs, locally_owned_dofs, rows, cols, values);
     rows   = gather(rows, comm);
     cols   = gather(cols, comm);
     values = gather(values, comm);
@@ -466,8 +466,8 @@ namespace permeate
     for (unsigned int k = 0; k < m; ++k)
       b.add(-Dg(k), rigid_columns[k]);
 
-    const double  norm = b.l2_norm();
-    SolverControl control(prm.linear_max_iterations,
+    const double                 norm = b.l2_norm();
+    SolverControl                control(prm.linear_max_iterations,
                           std::max(prm.linear_tolerance * norm, 1e-300),
                           false,
                           false);

@@ -248,7 +248,7 @@ namespace permeate
     // represented exactly by the cheaper bilinear mapping.
     const bool curved = prm.geometry_type == GeometryType::cylinder_in_channel
                         || domain.has_particle();
-    mapping           = std::make_unique<MappingQ<dim>>(
+    mapping = std::make_unique<MappingQ<dim>>(
       prm.mapping_degree != 0 ? prm.mapping_degree : (curved ? k + 1 : 1));
 
     triangulation.clear();
@@ -703,8 +703,7 @@ namespace permeate
               if (stress && local_matrix)
                 for (unsigned int j = 0; j < nd; ++j)
                   if (s.component[j] < dim)
-                    (*local_matrix)(i, j) -= nu
-                                             * ff.shape_grad(j, q)[ci]
+                    (*local_matrix)(i, j) -= nu * ff.shape_grad(j, q)[ci]
                                              * n[s.component[j]] * phi_i
                                              * ff.JxW(q);
             }
@@ -836,7 +835,7 @@ namespace permeate
     if (!immersed || immersed->generation() == matrix_generation)
       return;
     TimerOutput::Scope t(timer, "immersed geometry");
-    const auto old_inactive = inactive_dofs;
+    const auto         old_inactive = inactive_dofs;
     mark_inactive_dofs();
     const bool faces_changed = find_ghost_faces();
     const bool dofs_changed
@@ -862,8 +861,8 @@ namespace permeate
       if (rebuild || !direct_solver || !factorization_current)
       {
         factorization_current = true;
-        direct_control = std::make_unique<SolverControl>(1, 0);
-        direct_solver  = std::make_unique<TrilinosWrappers::SolverDirect>(
+        direct_control        = std::make_unique<SolverControl>(1, 0);
+        direct_solver = std::make_unique<TrilinosWrappers::SolverDirect>(
           *direct_control,
           TrilinosWrappers::SolverDirect::AdditionalData(
             false, prm.direct_solver_package));
@@ -1355,15 +1354,15 @@ namespace permeate
     Vector<double>                       local_r(nd), local_m(nd);
     BlockVector r(owned_partitioning, comm), m(owned_partitioning, comm),
       near_body(owned_partitioning, comm);
-    double      sums[3] = {0, 0, 0};
+    double sums[3] = {0, 0, 0};
     // With immersed bodies: over the fluid only (the field in extension
     // and inactive cells is not part of the physical system).
     std::unique_ptr<FEValues<dim>> cut_values;
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
       {
-        const CellLocation location =
-          immersed ? immersed->location(cell) : CellLocation::fluid;
+        const CellLocation location
+          = immersed ? immersed->location(cell) : CellLocation::fluid;
         if (location != CellLocation::fluid)
         {
           // Pressure rows near a body also hold the Nitsche and ghost
@@ -1379,11 +1378,12 @@ namespace permeate
         FEValues<dim> *f = &fv;
         if (location == CellLocation::cut)
         {
-          cut_values = std::make_unique<FEValues<dim>>(
-            *mapping,
-            *fe,
-            immersed->cut_cell(cell).fluid,
-            update_values | update_gradients | update_JxW_values);
+          cut_values
+            = std::make_unique<FEValues<dim>>(*mapping,
+                                              *fe,
+                                              immersed->cut_cell(cell).fluid,
+                                              update_values | update_gradients
+                                                | update_JxW_values);
           f = cut_values.get();
         }
         f->reinit(cell);

@@ -28,17 +28,20 @@ namespace permeate
   template <int dim>
   struct NavierStokesSolver<dim>::ScratchData
   {
-    ScratchData(const dealii::Mapping<dim> &mapping, const dealii::FESystem<dim> &fe)
+    ScratchData(const dealii::Mapping<dim>  &mapping,
+                const dealii::FESystem<dim> &fe)
         : fe_values(mapping,
                     fe,
                     dealii::QGauss<dim>(fe.degree + 2),
-                    dealii::update_values | dealii::update_gradients | dealii::update_quadrature_points
+                    dealii::update_values | dealii::update_gradients
+                      | dealii::update_quadrature_points
                       | dealii::update_JxW_values)
         , fe_face_values(mapping,
                          fe,
                          dealii::QGauss<dim - 1>(fe.degree + 2),
                          dealii::update_values | dealii::update_gradients
-                           | dealii::update_quadrature_points | dealii::update_normal_vectors
+                           | dealii::update_quadrature_points
+                           | dealii::update_normal_vectors
                            | dealii::update_JxW_values)
     {
       const unsigned int nd = fe.n_dofs_per_cell();
@@ -72,11 +75,11 @@ namespace permeate
     dealii::FEFaceValues<dim>           fe_face_values;
     std::vector<dealii::Tensor<1, dim>> u, u_old, u_older;
     std::vector<dealii::Tensor<2, dim>> grad_u, grad_u_old, grad_u_older;
-    std::vector<double>         div_u, p;
+    std::vector<double>                 div_u, p;
     std::vector<dealii::Tensor<2, dim>> face_grad_u;
-    std::vector<double>         phi;
+    std::vector<double>                 phi;
     std::vector<dealii::Tensor<1, dim>> grad_phi;
-    std::vector<unsigned int>   component;
+    std::vector<unsigned int>           component;
   };
 
   /// A direct factorisation of a distributed Trilinos matrix with MUMPS
@@ -106,8 +109,8 @@ namespace permeate
     // they were built for.
     dealii::TrilinosWrappers::SparseMatrix base_matrix;
     DirectFactorization                    base_solver;
-    bool                                            base_valid = false;
-    double                                          base_time_coeff = -1;
+    bool                                   base_valid      = false;
+    double                                 base_time_coeff = -1;
 
     // dA = A - A0 on the modified cells and ghost faces.
     std::unique_ptr<dealii::TrilinosWrappers::SparsityPattern> delta_pattern;

@@ -111,18 +111,18 @@ namespace permeate
     const double       b,
     const BlockVector *field) const
   {
-    const BlockVector &v  = field ? *field : solver.get_solution();
-    const auto        &dh = solver.get_dof_handler();
-    const QGauss<dim - 1> face_rule(dh.get_fe().degree + 1);
-    FEFaceValues<dim>     fv(solver.get_mapping(),
+    const BlockVector          &v  = field ? *field : solver.get_solution();
+    const auto                 &dh = solver.get_dof_handler();
+    const QGauss<dim - 1>       face_rule(dh.get_fe().degree + 1);
+    FEFaceValues<dim>           fv(solver.get_mapping(),
                          dh.get_fe(),
                          face_rule,
                          update_values | update_JxW_values);
-    const auto *immersed = solver.get_immersed_boundary();
+    const auto                 *immersed = solver.get_immersed_boundary();
     std::vector<double>         p;
     std::vector<Tensor<1, dim>> u;
-    double integral_p = 0, integral_u = 0, measure = 0;
-    const auto integrate = [&](FEFaceValues<dim> &f)
+    double                      integral_p = 0, integral_u = 0, measure = 0;
+    const auto                  integrate = [&](FEFaceValues<dim> &f)
     {
       p.resize(f.n_quadrature_points);
       u.resize(f.n_quadrature_points);
@@ -158,10 +158,9 @@ namespace permeate
                                      cell->face(f)->vertex(1)[1]);
           const double y1 = std::max(cell->face(f)->vertex(0)[1],
                                      cell->face(f)->vertex(1)[1]);
-          const auto pieces = immersed ? immersed->fluid_intervals(
-                                           0, x_plane, y0, y1)
-                                       : std::vector<std::pair<double, double>>{
-                                           {y0, y1}};
+          const auto   pieces
+            = immersed ? immersed->fluid_intervals(0, x_plane, y0, y1)
+                       : std::vector<std::pair<double, double>>{{y0, y1}};
           if (pieces.size() == 1 && pieces[0].first == y0
               && pieces[0].second == y1)
           {
@@ -173,16 +172,15 @@ namespace permeate
           {
             // The face's reference coordinate follows y (axis-aligned
             // cells of the pore mesh).
-            const double s0 = y0;
-            const double ds = y1 - y0;
+            const double                s0 = y0;
+            const double                ds = y1 - y0;
             std::vector<Point<dim - 1>> points;
             std::vector<double>         weights;
             for (unsigned int q = 0; q < face_rule.size(); ++q)
             {
               const double y = lo + face_rule.point(q)[0] * (hi - lo);
               points.emplace_back((y - s0) / ds);
-              weights.push_back(face_rule.weight(q) * (hi - lo)
-                                / std::abs(ds));
+              weights.push_back(face_rule.weight(q) * (hi - lo) / std::abs(ds));
             }
             FEFaceValues<dim> piece(solver.get_mapping(),
                                     dh.get_fe(),

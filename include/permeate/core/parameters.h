@@ -137,13 +137,13 @@ namespace permeate
     /// with a patch preconditioner) rather than refactorise every step.
     bool         particle_operator_update = true;
     unsigned int particle_patch_layers    = 2;
-    double              linear_tolerance;
-    unsigned int        linear_max_iterations;
-    double              nonlinear_tolerance;
-    unsigned int        nonlinear_max_iterations;
-    bool                jacobian_reuse = true;
-    std::string         velocity_preconditioner; // auto | AMG | ILU
-    unsigned int        ilu_fill = 1;
+    double       linear_tolerance;
+    unsigned int linear_max_iterations;
+    double       nonlinear_tolerance;
+    unsigned int nonlinear_max_iterations;
+    bool         jacobian_reuse = true;
+    std::string  velocity_preconditioner; // auto | AMG | ILU
+    unsigned int ilu_fill = 1;
 
     // Time stepping
     unsigned int bdf_order = 2;

@@ -71,7 +71,7 @@ namespace permeate
   template <int dim>
   struct SurfacePiece
   {
-    unsigned int                        body; ///< index into bodies()
+    unsigned int                        body;   ///< index into bodies()
     dealii::Point<dim>                  centre; ///< of this disk (or image)
     dealii::Quadrature<dim>             quadrature;
     std::vector<dealii::Tensor<1, dim>> normals;

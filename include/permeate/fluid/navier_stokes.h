@@ -324,12 +324,12 @@ namespace permeate
     /// The volume terms of local_assemble() on the quadrature of @p fv
     /// (the cell's, or the fluid part of a cut cell), already reinit'ed.
     void
-    assemble_volume_terms(const dealii::FEValues<dim>  &fv,
-                          ScratchData                  &scratch,
-                          dealii::FullMatrix<double>   *local_matrix,
-                          dealii::FullMatrix<double>   *local_pressure_mass,
-                          dealii::FullMatrix<double>   *local_pressure_laplace,
-                          dealii::Vector<double>       &local_rhs) const;
+    assemble_volume_terms(const dealii::FEValues<dim> &fv,
+                          ScratchData                 &scratch,
+                          dealii::FullMatrix<double>  *local_matrix,
+                          dealii::FullMatrix<double>  *local_pressure_mass,
+                          dealii::FullMatrix<double>  *local_pressure_laplace,
+                          dealii::Vector<double>      &local_rhs) const;
     /// Outlet faces: the manufactured traction, the stress form's outlet
     /// term, the pressure Laplacian's Dirichlet penalty.
     void
@@ -350,8 +350,8 @@ namespace permeate
       const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
       const CutCell<dim>                                           &cut,
       const std::vector<dealii::types::global_dof_index>           &indices,
-      dealii::FullMatrix<double>                                   *local_matrix,
-      dealii::Vector<double>                                       &local_rhs);
+      dealii::FullMatrix<double> *local_matrix,
+      dealii::Vector<double>     &local_rhs);
     /// The faces that carry the ghost penalty: interior faces between two
     /// active cells (not inactive), at least one of them cut or extension;
     /// each face once over all ranks (from the finer side, else from the
@@ -415,8 +415,8 @@ namespace permeate
     /// The cell size h of the Nitsche and ghost penalties: the shortest
     /// edge.
     double
-    mesh_size(const typename dealii::DoFHandler<dim>::active_cell_iterator
-                &cell) const;
+    mesh_size(
+      const typename dealii::DoFHandler<dim>::active_cell_iterator &cell) const;
 
     const Parameters           &prm;
     const Domain<dim>          &domain;
@@ -446,7 +446,7 @@ namespace permeate
     dealii::TrilinosWrappers::BlockSparseMatrix pressure_laplace_matrix;
 
     BlockVector solution, old_solution, older_solution; // ghosted
-    BlockVector newton_update, system_rhs; // owned
+    BlockVector newton_update, system_rhs;              // owned
 
     std::unique_ptr<dealii::TrilinosWrappers::SparsityPattern>
                                                             monolithic_pattern;
@@ -467,11 +467,11 @@ namespace permeate
     unsigned int step_number   = 0;
 
     // Key of the assembled Jacobian, to reuse it when it cannot change.
-    bool   matrix_valid      = false;
+    bool matrix_valid = false;
     /// Whether the factorisation (or preconditioner) was built from the
     /// matrix as it is now (an assembly may come without a solve).
-    bool factorization_current = false;
-    double matrix_time_coeff = -1;
+    bool   factorization_current = false;
+    double matrix_time_coeff     = -1;
 
     SolverStatistics stats;
 
@@ -487,7 +487,7 @@ namespace permeate
     /// numbering of the direct solver, its rigid block D, and the Schur
     /// complement (D - B^T K^-1 B)^-1 with K^-1 B_k, built with each
     /// factorisation.
-    std::vector<BlockVector> rigid_column_assembly;
+    std::vector<BlockVector>                           rigid_column_assembly;
     std::vector<dealii::TrilinosWrappers::MPI::Vector> rigid_columns,
       rigid_k_inverse_columns;
     dealii::FullMatrix<double> rigid_block, rigid_schur_inverse;
@@ -495,8 +495,7 @@ namespace permeate
     struct GhostFace
     {
       typename dealii::DoFHandler<dim>::active_cell_iterator cell, neighbor;
-      unsigned int                                           face, subface,
-        neighbor_face, neighbor_subface;
+      unsigned int face, subface, neighbor_face, neighbor_subface;
     };
     std::vector<GhostFace> ghost_faces;
     /// (level, index, face) of the ghost faces in the current pattern.
@@ -504,8 +503,8 @@ namespace permeate
     /// Support points and components of the locally relevant DoFs (for the
     /// rigid fill of inactive DoFs); built on first use after setup_dofs().
     std::map<dealii::types::global_dof_index, dealii::Point<dim>>
-                                   support_points;
-    std::vector<unsigned int>      relevant_component; // by relevant index
+                              support_points;
+    std::vector<unsigned int> relevant_component; // by relevant index
     /// Newton wants a fresh Jacobian (the local-update solver's A0).
     bool jacobian_stale = false;
     // Local-update solver state.
