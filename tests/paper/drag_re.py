@@ -4,8 +4,8 @@ Re = 1 and 20, on a shorter run (12 us), validated against the same steady
 problem solved on a body-fitted mesh (run mode `body-fitted particle', gmsh,
 32 surface cells per diameter; measured C_D 14.29925 / 2.246925 there, and
 14.29932 / 2.246913 with every cell halved):
-* the immersed C_D within 0.5 % of the body-fitted one (measured: 1.2e-4 at
-  Re = 1, 1e-6 at Re = 20; d/h = 8.5 at the particle);
+* the immersed C_D within 0.5 % of the body-fitted one (measured: 2.6e-4 at
+  Re = 1, 1.4e-3 at Re = 20; d/h = 8.5 at the particle);
 * against the unbounded references (Lamb/Oseen 12.554 at Re = 1, Dennis &
   Chang 2.045 at Re = 20) the confined values are higher by the 15 d domain's
   confinement, which the body-fitted solution measures (+13.9 % and +9.9 %;
