@@ -9,10 +9,12 @@ gmsh mesh fitted to the disk): F = mu U K(k), so U_T = (rho_p - rho_f) g pi
 a^2 / (mu K). Checked for every ratio:
 * stable: finite; from the impulsive start (dt = 0.05, ten times the
   particle relaxation time m / (mu K) at ratio 0.5) the first step may
-  overshoot (measured +25 % / +17 % / +6 % / 0 % at ratios 0.5 / 1.05 / 2 /
-  10), after step 5 the velocity stays within 1 % of U_T;
+  overshoot (measured +25 % / +17 % / +6 % at ratios 0.5 / 1.05 / 2; the
+  heavy particle of ratio 10 approaches from below, 0.58 U_T after one
+  step), after step 5 it never exceeds U_T by more than 1 %, and over the
+  last third of the run it stays within 1 % of U_T;
 * the velocity at the end (t = 3, three viscous times l^2/nu) within 1 % of
-  U_T (measured 2e-4; the direct-forcing scheme settled about five times too
+  U_T (measured 2.9e-4; the direct-forcing scheme settled about five times too
   fast here);
 * the 2D confined drag itself is in coupling.confined (k = 0.1 ... 0.5)."""
 import math
@@ -49,8 +51,11 @@ for ratio in [0.5, 1.05, 2, 10]:
     rows = read_csv(out + "/particles.csv")
     check_true(f"ratio {ratio}: finite", all(math.isfinite(v) for r in rows for v in r.values()))
     vx = [r["vx"] for r in rows]
-    late = max(abs(v / u_t - 1) for v in vx[5:])
-    check_true(f"ratio {ratio}: within 1 % of U_T after step 5", late < 0.01,
-               f"(first step {vx[1] / u_t:.3f} U_T, after step 5 within {late:.2e})")
+    over = max(v / u_t for v in vx[5:]) - 1
+    late = max(abs(v / u_t - 1) for v in vx[len(vx) * 2 // 3:])
+    check_true(f"ratio {ratio}: no overshoot beyond 1 % after step 5", over < 0.01,
+               f"(first step {vx[1] / u_t:.3f} U_T, after step 5 at most {1 + over:.4f} U_T)")
+    check_true(f"ratio {ratio}: within 1 % of U_T over the last third", late < 0.01,
+               f"({late:.2e})")
     check(f"ratio {ratio}: terminal velocity against the body-fitted drag", vx[-1], u_t, rel=0.01)
 finish()
