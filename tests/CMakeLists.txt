@@ -68,3 +68,11 @@ permeate_scene_test(reference.dfg_2d1_gmsh reference/dfg_gmsh.py quick)
 permeate_scene_test(reference.bad_input reference/bad_input.py quick)
 permeate_scene_test(reference.mpi reference/mpi.py quick)
 set_tests_properties(reference.mpi PROPERTIES PROCESSORS 2)
+# The include graph between the concern folders (scripts/include_graph.py
+# prints it and fails on a cycle). Known failure until the parameters are
+# split by concern (issue 10): core/ includes coupling/, fluid/, ... and they
+# include core/parameters.h back.
+add_test(NAME architecture.include_graph
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/include_graph.py
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(architecture.include_graph PROPERTIES LABELS quick WILL_FAIL TRUE)
