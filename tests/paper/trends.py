@@ -3,15 +3,15 @@
 d/h = 4 meshes of parameters/paper/: the orderings the paper reports.
 Checked (they hold with the cut-cell coupling):
 * Fig. 12 (D = 5 um): the mean TMP over the second half grows with the feed
-  fraction (phi = 0.05 < 0.15; measured 1.0151 < 1.0518);
+  fraction (phi = 0.05 < 0.15; measured 1.0152 < 1.0537);
 * Fig. 15 (phi = 0.05): the largest TMP / TMP0 is higher for the narrower
-  pore (D = 2 um > 5 um; measured 1.122 > 1.049).
+  pore (D = 2 um > 5 um; measured 1.129 > 1.048).
 Reported, not checked, because they do not hold in these reduced runs
 (doc/paper-reproduction.md): the paper's "the lowest TMP grows with phi"
-(measured 1.0023 at phi = 0.05, 0.9836 at 0.15: at phi = 0.15 the TMP dips
+(measured 1.0023 at phi = 0.05, 0.9820 at 0.15: at phi = 0.15 the TMP dips
 below its particle-free value while particles cross the inlet plane) and
-"similar mean values for both pore sizes" (within 0.02: measured 1.0375 and
-1.0151, 0.022 apart).
+"similar mean values for both pore sizes" (within 0.02: measured 1.0406 and
+1.0152, 0.025 apart).
 Each run must stay finite; the feed must have brought particles in. The
 peak, lowest and mean TMP / TMP0 of each run are compared with the stored
 reference output tests/paper/reference/trends.ref to 1e-4 (the feed is
