@@ -175,8 +175,8 @@ namespace permeate
         << " m). With the constant-flux inflow of this scene the flow "
            "problem has then no solution (in 2D a disk resting on both "
            "corners closes the slit). Particles wider than `Geometry/"
-           "Membrane/Pore width' cannot be filtered at constant flux; a "
-           "constant-pressure inlet is not implemented yet.";
+           "Membrane/Pore width' cannot be filtered at constant flux, "
+           "the only inflow condition of permeate (Inflow/Mean velocity).";
       throw std::runtime_error(s.str());
     }
   }
