@@ -8,8 +8,10 @@ add_library(permeate_lib STATIC
   fluid/navier_stokes.cc
   fluid/immersed_assembly.cc
   fluid/immersed_solver.cc
+  fluid/checkpoint.cc
   postprocess/flow_diagnostics.cc
   io/output.cc
+  io/checkpoint.cc
   coupling/particle_parameters.cc
   coupling/particle_coupling.cc
   coupling/cut_cells.cc

@@ -6,6 +6,7 @@
 // the dimension; everything else lives in the libraries.
 #include <permeate/core/parameters.h>
 #include <permeate/core/simulation.h>
+#include <permeate/io/checkpoint.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -168,7 +169,9 @@ namespace
   /// (only the names permeate writes), on the root rank; every rank learns
   /// the outcome, so that a failure ends all ranks with the message.
   std::string
-  prepare_output_directory(const std::string &directory, const bool root)
+  prepare_output_directory(const std::string &directory,
+                           const bool         root,
+                           const bool         resume)
   {
     std::string error;
     if (root)
@@ -179,13 +182,19 @@ namespace
         fs::create_directories(directory);
         if (!fs::is_directory(directory))
           throw std::runtime_error("it is not a directory");
-        std::vector<fs::path> stale;
-        for (const auto &e : fs::directory_iterator(directory))
-          if (e.is_regular_file()
-              && is_permeate_output(e.path().filename().string()))
-            stale.push_back(e.path());
-        for (const auto &f : stale)
-          fs::remove(f);
+        // A resumed run continues the files that are there; a fresh run
+        // removes an earlier run's files and checkpoints.
+        if (!resume)
+        {
+          std::vector<fs::path> stale;
+          for (const auto &e : fs::directory_iterator(directory))
+            if (e.is_regular_file()
+                && is_permeate_output(e.path().filename().string()))
+              stale.push_back(e.path());
+          for (const auto &f : stale)
+            fs::remove(f);
+          permeate::remove_checkpoints(directory);
+        }
         // Writable?
         const std::string probe = directory + "/.permeate_write_test";
         if (!std::ofstream(probe))
@@ -281,11 +290,25 @@ main(int argc, char *argv[])
   // All input is checked (on every rank alike): only now is anything
   // written.
   const std::string dir_error
-    = prepare_output_directory(prm.output_directory, root);
+    = prepare_output_directory(prm.output_directory, root, prm.resume);
   if (!dir_error.empty())
   {
     if (root)
       std::cerr << "permeate: error in " << arg << ": " << dir_error
+                << std::endl;
+    return 2;
+  }
+  if (prm.resume
+      && !permeate::CheckpointStore(prm.output_directory, MPI_COMM_WORLD)
+            .newest())
+  {
+    if (root)
+      std::cerr << "permeate: error in " << arg
+                << ": invalid value of `Simulation control/Resume': there is "
+                   "no complete checkpoint (checkpoint-<step>/) in `"
+                << prm.output_directory
+                << "'; run with Resume = false and a Checkpoint interval "
+                   "first"
                 << std::endl;
     return 2;
   }

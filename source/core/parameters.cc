@@ -1,4 +1,5 @@
 // Declaration, parsing and validation of the scene parameters (SI units).
+#include <permeate/core/binary_stream.h>
 #include <permeate/core/parameters.h>
 #include <permeate/dem/particle_system.h>
 
@@ -78,6 +79,36 @@ namespace permeate
     /// Relative tolerance (of the diameter) of the wall and overlap checks:
     /// a particle exactly touching a wall or another particle is accepted.
     constexpr double contact_tolerance = 1e-9;
+    /// The scene's fingerprint: a hash of every entry's value (deal.II's
+    /// short PRM listing), leaving out the entries a resumed run may
+    /// change.
+    std::string
+    fingerprint(ParameterHandler &prm)
+    {
+      std::ostringstream listing;
+      prm.print_parameters(listing, ParameterHandler::ShortPRM);
+      std::istringstream lines(listing.str());
+      std::string        line, kept;
+      while (std::getline(lines, line))
+      {
+        std::istringstream words(line);
+        std::string        set, name;
+        words >> set;
+        std::getline(words, name, '=');
+        while (!name.empty() && name.front() == ' ')
+          name.erase(0, 1);
+        while (!name.empty() && name.back() == ' ')
+          name.pop_back();
+        if (set == "set"
+            && (name == "Resume" || name == "Checkpoint interval"
+                || name == "Progress" || name == "End time"))
+          continue;
+        kept += line + "\n";
+      }
+      std::ostringstream hex;
+      hex << std::hex << fnv1a(kept.data(), kept.size());
+      return hex.str();
+    }
   } // namespace
 
   std::string
@@ -170,6 +201,26 @@ namespace permeate
                         "Progress line (step, simulated time, ETA) on the "
                         "terminal. auto: only when standard output is a "
                         "terminal.");
+      prm.declare_entry(
+        "Checkpoint interval",
+        "0",
+        Integer(0),
+        "Unsteady runs: write a checkpoint every this many time steps "
+        "(0: never), into Output directory/checkpoint-<step>/ (the mesh "
+        "with the solution and its BDF history, the DEM and coupling "
+        "state, the feed's random state, the output files' positions); "
+        "the newest two are kept. The run continues from each checkpoint "
+        "as a resumed run would, so that a resumed run is bit for bit the "
+        "uninterrupted one (doc/reliability.md).");
+      prm.declare_entry(
+        "Resume",
+        "false",
+        Bool(),
+        "Continue an unsteady run from the newest complete checkpoint in "
+        "the output directory, appending to its time_series.csv and "
+        "particles.csv; any number of MPI ranks. Only Resume, Checkpoint "
+        "interval, Progress and Time stepping/End time may differ from the "
+        "run that wrote it.");
     }
     prm.leave_subsection();
 
@@ -624,6 +675,8 @@ namespace permeate
                                                        : RunMode::body_fitted_particle;
       output_directory    = prm.get("Output directory");
       progress            = prm.get("Progress");
+      checkpoint_interval = prm.get_integer("Checkpoint interval");
+      resume              = prm.get_bool("Resume");
     }
     prm.leave_subsection();
 
@@ -763,6 +816,7 @@ namespace permeate
       particles.dem.feed.outlet_x = length - d;
     }
 
+    scene_fingerprint = fingerprint(prm);
     validate();
   }
 
@@ -1289,6 +1343,15 @@ namespace permeate
         fail("Time stepping/End time",
              "more than 1e8 time steps; raise the time step");
     }
+
+    if (resume && run_mode != RunMode::unsteady)
+      fail("Simulation control/Resume",
+           "only an unsteady run can be resumed (Run mode is `"
+             + to_string(run_mode) + "')");
+    if (checkpoint_interval > 0 && run_mode != RunMode::unsteady)
+      fail("Simulation control/Checkpoint interval",
+           "checkpoints are written by unsteady runs only; set 0 for a `"
+             + to_string(run_mode) + "' run");
 
     if (particle_band && particle_refinements == 0)
       fail("Mesh/Particle refinement region",

@@ -3,6 +3,7 @@
 #include <permeate/coupling/particle_coupling.h>
 #include <permeate/coupling/refinement_band.h>
 #include <permeate/fluid/navier_stokes.h>
+#include <permeate/io/checkpoint.h>
 #include <permeate/io/output.h>
 #include <permeate/postprocess/flow_diagnostics.h>
 #include <permeate/reference/body_fitted_particle.h>
@@ -34,8 +35,11 @@ namespace permeate
     class ProgressLine
     {
     public:
-      ProgressLine(const std::string &mode, const bool root)
+      ProgressLine(const std::string &mode,
+                   const bool         root,
+                   const unsigned int first_step = 1)
           : enabled(root && (mode == "on" || (mode == "auto" && isatty(1))))
+          , first_step(first_step)
           , start(std::chrono::steady_clock::now())
           , last(start)
       {
@@ -55,7 +59,7 @@ namespace permeate
         last = now;
         const double elapsed
           = std::chrono::duration<double>(now - start).count();
-        const double eta = elapsed / step * (n_steps - step);
+        const double eta = elapsed / (step + 1 - first_step) * (n_steps - step);
         std::cout << "\r  step " << step << "/" << n_steps
                   << "  t = " << std::setprecision(4) << std::scientific
                   << time_si << " s  ETA " << std::fixed << std::setprecision(0)
@@ -66,6 +70,7 @@ namespace permeate
 
     private:
       bool                                  enabled;
+      unsigned int                          first_step;
       std::chrono::steady_clock::time_point start, last;
     };
 
@@ -83,10 +88,17 @@ namespace permeate
     class FlowRun
     {
     public:
+      /// A run from the scene's initial state or, with @p checkpoint, from
+      /// the state stream of a checkpoint in @p checkpoint_directory
+      /// (io/checkpoint.h): the static mesh, particles and band are built
+      /// as for a fresh run, then the checkpoint's mesh, solution, DEM,
+      /// coupling and band state replace theirs.
       FlowRun(const Parameters   &prm,
               MPI_Comm            comm,
               TimerOutput        &timer,
-              ConditionalOStream &pcout)
+              ConditionalOStream &pcout,
+              BinaryIn           *checkpoint           = nullptr,
+              const std::string  &checkpoint_directory = "")
           : prm(prm)
           , comm(comm)
           , pcout(pcout)
@@ -103,14 +115,64 @@ namespace permeate
                                                              solver,
                                                              timer);
           if (prm.particle_band)
-          {
             band = std::make_unique<ParticleRefinementBand<dim>>(prm,
                                                                  domain,
                                                                  solver);
-            if (band->update(coupling->particles(), true))
-              coupling->update_geometry(true);
-          }
         }
+        if (checkpoint)
+        {
+          TimerOutput::Scope t(timer, "checkpoint (read)");
+          solver.load_checkpoint(
+            CheckpointStore::mesh_file(checkpoint_directory), *checkpoint);
+          if (coupling)
+            coupling->load_state(*checkpoint);
+          if (band)
+            band->load_state(*checkpoint);
+        }
+        else if (band && band->update(coupling->particles(), true))
+          coupling->update_geometry(true);
+      }
+
+      /// The run's state into a checkpoint: mesh and solution files in
+      /// @p directory, the rest into @p state (read back by the
+      /// constructor, in this order).
+      void
+      save(const std::string &directory, BinaryOut &state) const
+      {
+        solver.save_checkpoint(CheckpointStore::mesh_file(directory), state);
+        if (coupling)
+          coupling->save_state(state);
+        if (band)
+          band->save_state(state);
+      }
+
+      /// A hash of the exact state (the solution's locally owned values,
+      /// rank by rank, and every particle's position, velocity and spin):
+      /// equal for two runs on the same ranks only if they are bit for bit
+      /// the same.
+      std::uint64_t
+      state_checksum() const
+      {
+        std::uint64_t h = fnv1a(nullptr, 0);
+        for (unsigned int b = 0; b < 2; ++b)
+          for (auto v = solver.get_solution().block(b).begin();
+               v != solver.get_solution().block(b).end();
+               ++v)
+            h = fnv1a(&*v, sizeof(double), h);
+        const auto all = Utilities::MPI::all_gather(comm, h);
+        BinaryOut  bytes;
+        for (const auto x : all)
+          bytes.put(x);
+        if (coupling)
+          for (const auto &p : coupling->particles().particles())
+          {
+            bytes.put(p.id);
+            bytes.put_doubles(p.position.data(), p.position.size());
+            bytes.put_doubles(p.velocity.data(), p.velocity.size());
+            bytes.put_doubles(p.angular_velocity.data(),
+                              p.angular_velocity.size());
+          }
+        return fnv1a(bytes.bytes().data(), bytes.bytes().size());
       }
 
       /// Steady solve, with adaptive refinement cycles if asked for.
@@ -137,14 +199,12 @@ namespace permeate
         }
       }
 
-      /// Time stepping to the end time; calls @p on_step after each step.
-      template <typename OnStart, typename OnStep>
+      /// The initial state of the time stepping: the steady flow (or rest),
+      /// with the particles (if any) moving at their initial velocities;
+      /// then they are free.
       void
-      run_unsteady(const double dt_si, OnStart on_start, OnStep on_step)
+      start_unsteady(const double dt_si)
       {
-        const Scaling &sc = domain.scaling();
-        // The initial state: the steady flow, with the particles (if any)
-        // moving at their initial velocities; then they are free.
         if (prm.start_from_steady_state)
           solve_steady();
         if (coupling)
@@ -153,18 +213,18 @@ namespace permeate
             coupling->correct();
           coupling->release();
         }
-        solver.start_time_stepping(0, dt_si / sc.time());
-        on_start();
+        solver.start_time_stepping(0, dt_si / domain.scaling().time());
+      }
+
+      /// Time stepping to the end time (the convergence study in Δt).
+      void
+      run_unsteady(const double dt_si)
+      {
+        start_unsteady(dt_si);
         const unsigned int n_steps
           = static_cast<unsigned int>(std::llround(prm.end_time / dt_si));
-        ProgressLine progress(prm.progress,
-                              Utilities::MPI::this_mpi_process(comm) == 0);
         for (unsigned int step = 1; step <= n_steps; ++step)
-        {
           advance(dt_si);
-          on_step(step, n_steps);
-          progress.update(step, n_steps, solver.get_time() * sc.time());
-        }
       }
 
       /// One step of the coupled problem (include/permeate/coupling/
@@ -242,7 +302,8 @@ namespace permeate
                   const std::string  &timer_text,
                   const double        wall_time,
                   MPI_Comm            comm,
-                  const NamedValues  &final_values)
+                  const NamedValues  &final_values,
+                  const std::uint64_t checksum)
     {
       if (Utilities::MPI::this_mpi_process(comm) != 0)
         return;
@@ -271,6 +332,9 @@ namespace permeate
         << st.matrix_assemblies << " matrix assemblies, "
         << st.preconditioner_builds << " factorisations/preconditioner builds\n"
         << "wall time:        " << wall_time << " s\n"
+        << "state checksum:   " << std::hex << checksum << std::dec
+        << " (the final solution and particles; equal only "
+        << "for bit-identical runs on the same number of ranks)\n"
         << "final values (SI):\n";
       for (const auto &[name, value] : final_values)
         s << "  " << name << " = " << std::setprecision(12) << value << "\n";
@@ -325,8 +389,7 @@ namespace permeate
         {
           FlowRun<dim> run(p, comm, timer, pcout);
           if (prm.convergence_parameter == ConvergenceParameter::time_step)
-            run.run_unsteady(
-              dt_si, []() {}, [](unsigned int, unsigned int) {});
+            run.run_unsteady(dt_si);
           else
             run.solve_steady();
           lv.values = run.diagnostics.evaluate();
@@ -478,47 +541,110 @@ namespace permeate
       return;
     }
 
-    FlowRun<dim>             run(prm, comm, timer, pcout);
-    const Scaling           &sc = run.domain.scaling();
+    // The run, fresh or from the newest checkpoint (Simulation control/
+    // Resume); the writers then continue their files where it was written.
+    const CheckpointStore         store(prm.output_directory, comm);
+    std::unique_ptr<FlowRun<dim>> run;
+    const auto from_checkpoint = [&](const CheckpointStore::Checkpoint &c)
+    {
+      BinaryIn state = store.read_state(c, prm.scene_fingerprint);
+      run.reset(); // the old mesh and matrices go first
+      run = std::make_unique<FlowRun<dim>>(
+        prm, comm, timer, pcout, &state, c.directory);
+      return state;
+    };
+    std::optional<BinaryIn> resumed;
+    unsigned int            first_step = 1;
+    if (prm.resume)
+    {
+      const CheckpointStore::Checkpoint c = *store.newest();
+      resumed.emplace(from_checkpoint(c));
+      first_step = c.step + 1;
+      pcout << "  resumed from " << c.directory << " (after step " << c.step
+            << ")" << std::endl;
+    }
+    else
+      run = std::make_unique<FlowRun<dim>>(prm, comm, timer, pcout);
+
+    const Scaling            sc = run->domain.scaling();
     FieldWriter<dim>         fields(prm.output_directory, prm.field_format, sc);
     std::vector<std::string> columns = {"time"};
-    for (const auto &n : run.diagnostics.names())
+    for (const auto &n : run->diagnostics.names())
       columns.push_back(n);
-    if (run.coupling)
+    const bool with_particles = run->coupling != nullptr;
+    if (with_particles)
       columns.push_back("n_particles");
-    if (run.coupling && prm.energy_diagnostics)
+    if (with_particles && prm.energy_diagnostics)
       columns.push_back("particle_kinetic_energy");
-    std::ofstream particles_csv;
-    if (run.coupling && root)
-      particles_csv.open(prm.output_directory + "/particles.csv");
-    CsvWriter series(prm.output_directory + "/time_series.csv", columns, comm);
+    const std::string series_file = prm.output_directory + "/time_series.csv";
+    const std::string particles_file = prm.output_directory + "/particles.csv";
+    std::ofstream     particles_csv;
+    std::unique_ptr<CsvWriter> series;
+    if (resumed)
+    {
+      fields.load_state(*resumed);
+      const auto series_bytes    = resumed->get<std::uint64_t>();
+      const auto particles_bytes = resumed->get<std::uint64_t>();
+      series                     = std::make_unique<CsvWriter>(series_file,
+                                           columns.size(),
+                                           comm,
+                                           series_bytes);
+      if (with_particles && root)
+        reopen_at(particles_csv, particles_file, particles_bytes);
+    }
+    else
+    {
+      series = std::make_unique<CsvWriter>(series_file, columns, comm);
+      if (with_particles && root)
+        particles_csv.open(particles_file);
+    }
+
     NamedValues last;
     const auto  record = [&](const double time_si)
     {
       TimerOutput::Scope t(timer, "diagnostics");
-      last                    = run.diagnostics.evaluate();
+      last                    = run->diagnostics.evaluate();
       std::vector<double> row = {time_si};
       for (const double v : values_of(last))
         row.push_back(v);
-      if (run.coupling)
+      if (with_particles)
       {
-        row.push_back(run.coupling->particles().particles().size());
+        row.push_back(run->coupling->particles().particles().size());
         if (prm.energy_diagnostics)
-          row.push_back(run.coupling->kinetic_energy());
+          row.push_back(run->coupling->kinetic_energy());
         if (root)
-          run.coupling->write_particles(particles_csv, time_si, time_si == 0);
+          run->coupling->write_particles(particles_csv, time_si, time_si == 0);
       }
-      series.write_row(row);
+      series->write_row(row);
     };
     const auto write_fields = [&](const double time_si)
     {
       TimerOutput::Scope t(timer, "field output");
-      if (run.coupling)
-        fields.write(run.solver,
+      if (with_particles)
+        fields.write(run->solver,
                      time_si,
-                     {{"particle_fraction", run.coupling->cell_fraction()}});
+                     {{"particle_fraction", run->coupling->cell_fraction()}});
       else
-        fields.write(run.solver, time_si);
+        fields.write(run->solver, time_si);
+    };
+    // A checkpoint after @p step; the run then continues from it exactly as
+    // a resumed run does (rebuilt from the files just written), so that
+    // the two are the same bit for bit: the mesh's internal cell order and
+    // the solver's reused factorisations would otherwise differ.
+    const auto write_checkpoint = [&](const unsigned int step)
+    {
+      {
+        TimerOutput::Scope t(timer, "checkpoint (write)");
+        const std::string  directory = store.begin(step);
+        BinaryOut          state;
+        run->save(directory, state);
+        fields.save_state(state);
+        state.put(series->size());
+        state.put<std::uint64_t>(
+          particles_csv.is_open() ? std::uint64_t(particles_csv.tellp()) : 0);
+        store.commit(step, state, prm.scene_fingerprint);
+      }
+      from_checkpoint(*store.newest());
     };
 
     if (prm.run_mode == RunMode::steady)
@@ -526,30 +652,43 @@ namespace permeate
       // A steady particle scene: held particles stay, prescribed ones move
       // at their given velocity, free ones are force- and torque-free (the
       // quasi-steady state at their positions).
-      if (run.coupling)
-        run.coupling->release();
-      run.solve_steady();
+      if (run->coupling)
+        run->coupling->release();
+      run->solve_steady();
       record(0);
       write_fields(0);
     }
     else
     {
-      run.run_unsteady(
-        prm.time_step,
-        [&]()
-        {
-          record(0);
-          write_fields(0);
-        },
-        [&](unsigned int step, unsigned int n)
-        {
-          const double t_si = run.solver.get_time() * sc.time();
-          if (step % prm.time_series_interval == 0 || step == n)
-            record(t_si);
-          if ((prm.field_interval > 0 && step % prm.field_interval == 0)
-              || step == n)
-            write_fields(t_si);
-        });
+      // One time step: the coupled step, the time series and fields at
+      // their intervals, a checkpoint at its interval.
+      const double dt_si = prm.time_step;
+      if (!resumed)
+      {
+        run->start_unsteady(dt_si);
+        record(0);
+        write_fields(0);
+      }
+      const unsigned int n_steps
+        = static_cast<unsigned int>(std::llround(prm.end_time / dt_si));
+      ProgressLine progress(prm.progress, root, first_step);
+      for (unsigned int step = first_step; step <= n_steps; ++step)
+      {
+        run->advance(dt_si);
+        const double t_si = run->solver.get_time() * sc.time();
+        if (step % prm.time_series_interval == 0 || step == n_steps)
+          record(t_si);
+        if ((prm.field_interval > 0 && step % prm.field_interval == 0)
+            || step == n_steps)
+          write_fields(t_si);
+        if (prm.checkpoint_interval > 0 && step % prm.checkpoint_interval == 0)
+          write_checkpoint(step);
+        progress.update(step, n_steps, t_si);
+      }
+      // A run resumed from its last step has nothing left to do: its
+      // final values are those of the checkpoint's state.
+      if (last.empty())
+        last = run->diagnostics.evaluate();
     }
 
     pcout << "  final values (SI):";
@@ -557,8 +696,14 @@ namespace permeate
       pcout << "  " << name << " = " << std::setprecision(10) << value;
     pcout << std::endl;
     timer.print_summary();
-    write_summary(
-      prm, parameter_file, run, timer_text.str(), wall.wall_time(), comm, last);
+    write_summary(prm,
+                  parameter_file,
+                  *run,
+                  timer_text.str(),
+                  wall.wall_time(),
+                  comm,
+                  last,
+                  run->state_checksum());
     pcout << "  output in " << prm.output_directory << "/ (wall time "
           << std::setprecision(3) << wall.wall_time() << " s)" << std::endl;
   }

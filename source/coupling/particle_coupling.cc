@@ -183,6 +183,58 @@ namespace permeate
 
   template <int dim>
   void
+  ParticleCoupling<dim>::save_state(BinaryOut &out) const
+  {
+    system->save_state(out);
+    out.put(released);
+    out.put(dt_si);
+    out.put<std::uint64_t>(history.size());
+    for (const auto &[id, h] : history)
+    {
+      out.put(id);
+      out.put_doubles(h.velocity_old.data(), h.velocity_old.size());
+      out.put_doubles(h.velocity_older.data(), h.velocity_older.size());
+      out.put_doubles(h.spin_old.data(), h.spin_old.size());
+      out.put_doubles(h.spin_older.data(), h.spin_older.size());
+    }
+    out.put<std::uint64_t>(budget.size());
+    for (const auto &[name, value] : budget)
+    {
+      out.put(name);
+      out.put(value);
+    }
+  }
+
+  template <int dim>
+  void
+  ParticleCoupling<dim>::load_state(BinaryIn &in)
+  {
+    system->load_state(in);
+    in.get(released);
+    in.get(dt_si);
+    history.clear();
+    const auto n = in.get<std::uint64_t>();
+    for (std::uint64_t k = 0; k < n; ++k)
+    {
+      const auto id = in.get<dem::ParticleId>();
+      History    h;
+      in.get_doubles(h.velocity_old.data(), h.velocity_old.size());
+      in.get_doubles(h.velocity_older.data(), h.velocity_older.size());
+      in.get_doubles(h.spin_old.data(), h.spin_old.size());
+      in.get_doubles(h.spin_older.data(), h.spin_older.size());
+      history[id] = h;
+    }
+    budget.resize(in.get<std::uint64_t>());
+    for (auto &[name, value] : budget)
+    {
+      in.get(name);
+      in.get(value);
+    }
+    update_geometry(true);
+  }
+
+  template <int dim>
+  void
   ParticleCoupling<dim>::update_geometry(const bool mesh_changed)
   {
     TimerOutput::Scope t(timer, "cut cells");

@@ -191,5 +191,36 @@ namespace permeate
     return changed;
   }
 
+  template <int dim>
+  void
+  ParticleRefinementBand<dim>::save_state(BinaryOut &out) const
+  {
+    out.put<std::uint64_t>(last_positions.size());
+    for (const auto &[id, x] : last_positions)
+    {
+      out.put(id);
+      for (unsigned int d = 0; d < dim; ++d)
+        out.put(x[d]);
+    }
+    out.put(adaptations);
+  }
+
+  template <int dim>
+  void
+  ParticleRefinementBand<dim>::load_state(BinaryIn &in)
+  {
+    last_positions.clear();
+    const auto n = in.get<std::uint64_t>();
+    for (std::uint64_t k = 0; k < n; ++k)
+    {
+      const auto id = in.get<dem::ParticleId>();
+      Point<dim> x;
+      for (unsigned int d = 0; d < dim; ++d)
+        in.get(x[d]);
+      last_positions[id] = x;
+    }
+    in.get(adaptations);
+  }
+
   template class ParticleRefinementBand<2>;
 } // namespace permeate

@@ -21,6 +21,7 @@ add_library(permeate_dem STATIC
   parameter_entries.cc
   parameters.cc
   particle_system.cc
+  particle_state.cc
   wall_geometry.cc
 )
 target_include_directories(permeate_dem PUBLIC ${PROJECT_SOURCE_DIR}/include)

@@ -6,7 +6,13 @@
 #include <deal.II/numerics/data_component_interpretation.h>
 #include <deal.II/numerics/data_out.h>
 
+#include <boost/archive/binary_iarchive.hpp>
+#include <boost/archive/binary_oarchive.hpp>
+#include <boost/serialization/vector.hpp>
+
+#include <filesystem>
 #include <iomanip>
+#include <sstream>
 
 namespace permeate
 {
@@ -26,6 +32,37 @@ namespace permeate
       out << (i ? "," : "") << columns[i];
     out << '\n';
     out << std::setprecision(12);
+  }
+
+  void
+  reopen_at(std::ofstream &out, const std::string &filename, std::uint64_t size)
+  {
+    if (!std::filesystem::exists(filename)
+        || std::filesystem::file_size(filename) < size)
+      throw std::runtime_error("cannot resume: " + filename
+                               + " is missing or shorter than at the "
+                                 "checkpoint");
+    std::filesystem::resize_file(filename, size);
+    out.open(filename, std::ios::app);
+    if (!out)
+      throw std::runtime_error("cannot write " + filename);
+    out << std::setprecision(12);
+  }
+
+  CsvWriter::CsvWriter(const std::string  &filename,
+                       const std::size_t   n_columns,
+                       MPI_Comm            comm,
+                       const std::uint64_t size)
+      : n_columns(n_columns)
+  {
+    if (Utilities::MPI::this_mpi_process(comm) == 0)
+      reopen_at(out, filename, size);
+  }
+
+  std::uint64_t
+  CsvWriter::size()
+  {
+    return out.is_open() ? static_cast<std::uint64_t>(out.tellp()) : 0;
   }
 
   void
@@ -161,6 +198,41 @@ namespace permeate
                                comm);
     }
     ++counter;
+  }
+
+  template <int dim>
+  void
+  FieldWriter<dim>::save_state(BinaryOut &out) const
+  {
+    out.put(counter);
+    out.put<std::uint64_t>(pvd_records.size());
+    for (const auto &[t, name] : pvd_records)
+    {
+      out.put(t);
+      out.put(name);
+    }
+    std::ostringstream              xdmf;
+    boost::archive::binary_oarchive archive(xdmf);
+    archive << xdmf_entries;
+    out.put(xdmf.str());
+  }
+
+  template <int dim>
+  void
+  FieldWriter<dim>::load_state(BinaryIn &in)
+  {
+    in.get(counter);
+    pvd_records.resize(in.get<std::uint64_t>());
+    for (auto &[t, name] : pvd_records)
+    {
+      in.get(t);
+      in.get(name);
+    }
+    std::string bytes;
+    in.get(bytes);
+    std::istringstream              xdmf(bytes);
+    boost::archive::binary_iarchive archive(xdmf);
+    archive >> xdmf_entries;
   }
 
   template class FieldWriter<2>;

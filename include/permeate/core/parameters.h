@@ -81,9 +81,15 @@ namespace permeate
     unsigned int dimension = 2;
 
     // Simulation control
-    RunMode     run_mode = RunMode::steady;
-    std::string output_directory;
-    std::string progress; // auto | on | off
+    RunMode      run_mode = RunMode::steady;
+    std::string  output_directory;
+    std::string  progress;                // auto | on | off
+    unsigned int checkpoint_interval = 0; // steps; 0: none
+    bool         resume              = false;
+    /// Hash of every entry except those a resumed run may change
+    /// (Resume, Checkpoint interval, Progress, End time): a checkpoint is
+    /// only resumed by the scene that wrote it.
+    std::string scene_fingerprint;
 
     // Physical properties
     double fluid_density       = 1000.;

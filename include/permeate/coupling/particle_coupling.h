@@ -97,6 +97,18 @@ namespace permeate
     std::vector<std::pair<std::string, double>>
     force_budget() const;
 
+    /// Checkpoint: the DEM state (dem::ParticleSystem::save_state) and the
+    /// coupling's own: whether the particles are released, the last fluid
+    /// step, the particles' velocity history of the BDF momentum balance,
+    /// the force budget.
+    void
+    save_state(BinaryOut &out) const;
+
+    /// Restores save_state() into a coupling built from the same scene on
+    /// the checkpoint's mesh, and recomputes the cut cells there.
+    void
+    load_state(BinaryIn &in);
+
   private:
     /// Throws (a run-time error naming the cause) when a particle overlaps
     /// both pore walls: the slit is then closed and a constant-flux inflow

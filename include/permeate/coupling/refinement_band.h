@@ -54,6 +54,14 @@ namespace permeate
       return adaptations;
     }
 
+    /// Checkpoint: the particle positions at the last adaptation and the
+    /// count. The static mesh is not stored: a resumed run builds the band
+    /// from the scene's static mesh before it loads the checkpoint's mesh.
+    void
+    save_state(BinaryOut &out) const;
+    void
+    load_state(BinaryIn &in);
+
   private:
     /// The static mesh's level at x (non-dimensional): the finest static
     /// cell whose box contains x.

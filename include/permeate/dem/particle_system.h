@@ -17,6 +17,7 @@
 #ifndef PERMEATE_DEM_PARTICLE_SYSTEM_H
 #define PERMEATE_DEM_PARTICLE_SYSTEM_H
 
+#include <permeate/core/binary_stream.h>
 #include <permeate/dem/force_model.h>
 #include <permeate/dem/neighbour_search.h>
 #include <permeate/dem/parameters.h>
@@ -214,6 +215,20 @@ namespace permeate
       /// sub-step and its justification, the feed.
       std::string
       summary() const;
+
+      /// The whole dynamic state for a checkpoint (source/dem/
+      /// particle_state.cc): every particle (position, velocity, spin,
+      /// forces, impulses, wall springs), the pair contact history
+      /// (tangential springs), the feed's random generator and owed volume,
+      /// the counters. Derived data (cell list, candidate pairs) is rebuilt
+      /// at the start of each advance() and is not stored.
+      void
+      save_state(BinaryOut &out) const;
+
+      /// Restores what save_state() wrote, into a system constructed from
+      /// the same parameters.
+      void
+      load_state(BinaryIn &in);
 
       /// Runs k sub-steps of size h (benchmarks, tests): no feed, no removal.
       void

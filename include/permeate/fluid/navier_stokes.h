@@ -24,6 +24,7 @@
 // FGMRES with a block-triangular Schur complement preconditioner.
 #pragma once
 
+#include <permeate/core/binary_stream.h>
 #include <permeate/core/parameters.h>
 #include <permeate/fluid/immersed_boundary.h>
 #include <permeate/fluid/manufactured_solution.h>
@@ -175,6 +176,18 @@ namespace permeate
 
     /// Adaptive refinement by the Kelly indicator of the velocity; the
     /// solution is transferred to the new mesh (steady runs).
+    /// Checkpoint (source/fluid/checkpoint.cc): the mesh with the solution
+    /// and its two older time levels into @p mesh_file (collective; any
+    /// rank count can read it), the time-stepping state into @p state.
+    void
+    save_checkpoint(const std::string &mesh_file, BinaryOut &state) const;
+
+    /// Replaces mesh, solution and time-stepping state by those of a
+    /// checkpoint. The next advance() continues the time stepping; the
+    /// operators are rebuilt on first use.
+    void
+    load_checkpoint(const std::string &mesh_file, BinaryIn &state);
+
     void
     refine_adaptively();
 

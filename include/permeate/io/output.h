@@ -16,6 +16,14 @@
 
 namespace permeate
 {
+  /// Opens @p filename for appending after cutting it to its first
+  /// @p size bytes: a resumed run continues a file exactly where its
+  /// checkpoint was written, dropping rows written after it.
+  void
+  reopen_at(std::ofstream     &out,
+            const std::string &filename,
+            std::uint64_t      size);
+
   /// CSV file with a header row; written by rank 0 only.
   class CsvWriter
   {
@@ -23,8 +31,17 @@ namespace permeate
     CsvWriter(const std::string              &filename,
               const std::vector<std::string> &columns,
               MPI_Comm                        comm);
+    /// Continue an existing file from its first @p size bytes (resume).
+    CsvWriter(const std::string &filename,
+              std::size_t        n_columns,
+              MPI_Comm           comm,
+              std::uint64_t      size);
     void
     write_row(const std::vector<double> &values);
+
+    /// Bytes written so far (rank 0; 0 elsewhere), for a checkpoint.
+    std::uint64_t
+    size();
 
   private:
     std::ofstream out;
@@ -48,6 +65,13 @@ namespace permeate
           const std::vector<std::pair<std::string, dealii::Vector<float>>>
             &cell_fields
           = {});
+
+    /// Checkpoint: the file counter and the records of the PVD or XDMF
+    /// index, so that a resumed run extends the same index.
+    void
+    save_state(BinaryOut &out) const;
+    void
+    load_state(BinaryIn &in);
 
   private:
     std::string                                 directory, format;
