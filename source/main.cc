@@ -298,9 +298,9 @@ main(int argc, char *argv[])
                 << std::endl;
     return 2;
   }
-  if (prm.resume
-      && !permeate::CheckpointStore(prm.output_directory, MPI_COMM_WORLD)
-            .newest())
+  const permeate::CheckpointStore store(prm.output_directory, MPI_COMM_WORLD);
+  const auto checkpoint = prm.resume ? store.newest() : std::nullopt;
+  if (prm.resume && !checkpoint)
   {
     if (root)
       std::cerr << "permeate: error in " << arg
@@ -311,6 +311,23 @@ main(int argc, char *argv[])
                    "first"
                 << std::endl;
     return 2;
+  }
+  if (checkpoint)
+  {
+    // The checkpoint must be whole and of this scene: checked before the
+    // run starts, like any other input.
+    try
+    {
+      store.read_state(*checkpoint, prm.scene_fingerprint);
+    }
+    catch (const std::exception &e)
+    {
+      if (root)
+        std::cerr << "permeate: error in " << arg
+                  << ": invalid value of `Simulation control/Resume': "
+                  << e.what() << std::endl;
+      return 2;
+    }
   }
 
   try

@@ -101,7 +101,8 @@ namespace permeate
           name.pop_back();
         if (set == "set"
             && (name == "Resume" || name == "Checkpoint interval"
-                || name == "Progress" || name == "End time"))
+                || name == "Progress" || name == "End time"
+                || name == "Output directory"))
           continue;
         kept += line + "\n";
       }
@@ -220,7 +221,8 @@ namespace permeate
         "the output directory, appending to its time_series.csv and "
         "particles.csv; any number of MPI ranks. Only Resume, Checkpoint "
         "interval, Progress and Time stepping/End time may differ from the "
-        "run that wrote it.");
+        "run that wrote it (and the Output directory, so a run can be "
+        "copied).");
     }
     prm.leave_subsection();
 
@@ -515,7 +517,13 @@ namespace permeate
       prm.declare_entry("Direct solver package",
                         "Amesos_Mumps",
                         Selection("Amesos_Mumps|Amesos_Klu"),
-                        "Amesos package of the direct solver.");
+                        "Amesos package of every direct factorisation (the "
+                        "flow operator and, with particles, the "
+                        "particle-free operator of the local update). "
+                        "Amesos_Mumps: distributed, the fastest; on several "
+                        "ranks not bit-reproducible from run to run. "
+                        "Amesos_Klu: serial (gathered on one rank), "
+                        "bit-reproducible, much slower on large meshes.");
       prm.declare_entry("Linear tolerance",
                         "1e-10",
                         Double(1e-16, 1),

@@ -631,7 +631,8 @@ namespace permeate
     // a resumed run does (rebuilt from the files just written), so that
     // the two are the same bit for bit: the mesh's internal cell order and
     // the solver's reused factorisations would otherwise differ.
-    const auto write_checkpoint = [&](const unsigned int step)
+    const auto write_checkpoint
+      = [&](const unsigned int step, const bool continue_after)
     {
       {
         TimerOutput::Scope t(timer, "checkpoint (write)");
@@ -644,7 +645,8 @@ namespace permeate
           particles_csv.is_open() ? std::uint64_t(particles_csv.tellp()) : 0);
         store.commit(step, state, prm.scene_fingerprint);
       }
-      from_checkpoint(*store.newest());
+      if (continue_after)
+        from_checkpoint(*store.newest());
     };
 
     if (prm.run_mode == RunMode::steady)
@@ -682,7 +684,7 @@ namespace permeate
             || step == n_steps)
           write_fields(t_si);
         if (prm.checkpoint_interval > 0 && step % prm.checkpoint_interval == 0)
-          write_checkpoint(step);
+          write_checkpoint(step, step < n_steps);
         progress.update(step, n_steps, t_si);
       }
       // A run resumed from its last step has nothing left to do: its

@@ -37,6 +37,7 @@
 #include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 
+#include <Amesos.h>
 #include <Amesos_Mumps.h>
 #include <Epetra_CrsMatrix.h>
 #include <Epetra_LinearProblem.h>
@@ -105,19 +106,32 @@ namespace permeate
   DirectFactorization::initialize(const TrilinosWrappers::SparseMatrix &A,
                                   const std::string                    &package)
   {
-    (void)package;
-    mumps.reset(); // refers to the problem
+    solver.reset(); // refers to the problem
     problem = std::make_unique<Epetra_LinearProblem>();
     problem->SetOperator(const_cast<Epetra_CrsMatrix *>(&A.trilinos_matrix()));
-    mumps = std::make_unique<Amesos_Mumps>(*problem);
-    // METIS nested dissection (ICNTL(7) = 5): measured on the 85k-DOF
-    // single-particle mesh, 10% faster factorisations and 25% faster
-    // back-substitutions than MUMPS's default (AMD).
-    mumps->SetICNTL(7, 5);
-    AssertThrow(mumps->SymbolicFactorization() == 0,
-                ExcMessage("MUMPS: symbolic factorisation failed"));
-    AssertThrow(mumps->NumericFactorization() == 0,
-                ExcMessage("MUMPS: numeric factorisation failed"));
+    if (package == "Amesos_Mumps")
+    {
+      auto mumps = std::make_unique<Amesos_Mumps>(*problem);
+      // METIS nested dissection (ICNTL(7) = 5): measured on the 85k-DOF
+      // single-particle mesh, 10% faster factorisations and 25% faster
+      // back-substitutions than MUMPS's default (AMD).
+      mumps->SetICNTL(7, 5);
+      solver = std::move(mumps);
+    }
+    else
+    {
+      // The other Amesos packages of Fluid solver/Direct solver package.
+      Amesos factory;
+      solver.reset(factory.Create(package.c_str(), *problem));
+      AssertThrow(solver,
+                  ExcMessage("the Amesos package " + package
+                             + " of `Fluid solver/Direct solver package' is "
+                               "not available in this Trilinos"));
+    }
+    AssertThrow(solver->SymbolicFactorization() == 0,
+                ExcMessage(package + ": symbolic factorisation failed"));
+    AssertThrow(solver->NumericFactorization() == 0,
+                ExcMessage(package + ": numeric factorisation failed"));
   }
 
   void
@@ -127,7 +141,8 @@ namespace permeate
     problem->SetLHS(&x.trilinos_vector());
     problem->SetRHS(const_cast<Epetra_MultiVector *>(
       static_cast<const Epetra_MultiVector *>(&b.trilinos_vector())));
-    AssertThrow(mumps->Solve() == 0, ExcMessage("MUMPS: solve failed"));
+    AssertThrow(solver->Solve() == 0,
+                ExcMessage("direct solver: the solve failed"));
   }
 
   template <int dim>

@@ -19,7 +19,7 @@
 
 #include <memory>
 
-class Amesos_Mumps;
+class Amesos_BaseSolver;
 class Epetra_LinearProblem;
 #include <vector>
 
@@ -99,7 +99,7 @@ namespace permeate
 
   private:
     std::unique_ptr<Epetra_LinearProblem> problem;
-    std::unique_ptr<Amesos_Mumps>         mumps;
+    std::unique_ptr<Amesos_BaseSolver>    solver;
   };
 
   template <int dim>

@@ -87,7 +87,8 @@ namespace permeate
     unsigned int checkpoint_interval = 0; // steps; 0: none
     bool         resume              = false;
     /// Hash of every entry except those a resumed run may change
-    /// (Resume, Checkpoint interval, Progress, End time): a checkpoint is
+    /// (Resume, Checkpoint interval, Progress, Output directory, End time):
+    /// a checkpoint is
     /// only resumed by the scene that wrote it.
     std::string scene_fingerprint;
 
