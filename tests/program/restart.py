@@ -16,11 +16,13 @@ without to 1e-9. Refused with the entry named (exit 2): Resume without a
 checkpoint, Resume of a different scene, a damaged checkpoint. An
 unfinished checkpoint directory (.partial) is ignored.
 
-At two ranks: killed and resumed at two ranks, and a two-rank checkpoint
-resumed at one rank, agree with the uninterrupted run to solver tolerance.
-Not bit for bit: two uninterrupted two-rank runs already differ in the
-last digits (MUMPS's distributed factorisation is not bit-reproducible;
-doc/reliability.md), so no restart can be compared bitwise there."""
+At two ranks: with the serial direct solver (KLU, on a coarser mesh)
+killed and resumed at two ranks is bit for bit the uninterrupted run; with
+MUMPS (the default) killed and resumed at two ranks, and a two-rank
+checkpoint resumed at one rank, agree with the uninterrupted run to solver
+tolerance. Not bit for bit there: two uninterrupted two-rank MUMPS runs
+already differ in the last digits (its distributed factorisation is not
+bit-reproducible; doc/reliability.md)."""
 import glob
 import os
 import random
@@ -155,7 +157,20 @@ with open(newest + "/state.bin", "r+b") as f:
     f.truncate(os.path.getsize(newest + "/state.bin") // 2)
 refused("Resume of a damaged checkpoint", resume_scene(over, damaged), "checkpoint")
 
-# Two ranks.
+# Two ranks, bit for bit with KLU.
+klu = {"Time stepping/End time": 16 * dt, "Output/Field interval": 0,
+       "Simulation control/Checkpoint interval": 4, "Mesh/Coarse cell size": 0.5e-6,
+       "Fluid solver/Direct solver package": "Amesos_Klu"}
+run(scene(base, klu, "klu_whole_2"), ranks=2)
+run_killed(scene(base, klu, "klu_killed_2"), "klu_killed_2", rng.randint(6, 14), 2)
+run(resume_scene(klu, "klu_killed_2"), ranks=2)
+for f in ["time_series.csv", "particles.csv"]:
+    check_true(f"2 ranks, KLU: {f} of the resumed run is byte for byte the uninterrupted one",
+               same_file(f"klu_whole_2/{f}", f"klu_killed_2/{f}"))
+check_true("2 ranks, KLU: final state checksum equal",
+           checksum("klu_whole_2") == checksum("klu_killed_2"))
+
+# Two ranks, MUMPS: to solver tolerance.
 w2 = scene(base, over, "particle_whole_2")
 run(w2, ranks=2)
 k2 = "particle_killed_2"
