@@ -150,6 +150,7 @@ namespace
                           "convergence.csv",
                           "body_fitted.csv",
                           "solution.pvd",
+                          "particles.pvd",
                           "solution.xdmf",
                           "particle_mesh.geo",
                           "particle_mesh.msh",
@@ -162,6 +163,7 @@ namespace
              && name.compare(name.size() - e.size(), e.size(), e) == 0;
     };
     return (name.rfind("solution_", 0) == 0 && (ends(".vtu") || ends(".pvtu")))
+           || (name.rfind("particles_", 0) == 0 && ends(".vtu"))
            || (name.rfind("solution-", 0) == 0 && ends(".h5"));
   }
 

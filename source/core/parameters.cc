@@ -194,6 +194,7 @@ namespace permeate
                         "wrote there (time_series.csv, particles.csv, "
                         "run_summary.txt, convergence.csv, body_fitted.csv, "
                         "solution.pvd/.xdmf, solution_*.vtu/.pvtu, "
+                        "particles.pvd, particles_*.vtu, checkpoint-*/, "
                         "solution-*.h5, particle_mesh.*) are removed first; "
                         "other files are left alone.");
       prm.declare_entry("Progress",
@@ -597,7 +598,10 @@ namespace permeate
                         "vtu",
                         Selection("vtu|hdf5|none"),
                         "vtu: PVTU + PVD (ParaView); hdf5: HDF5 + XDMF; "
-                        "none.");
+                        "none. With particles, vtu and hdf5 also write "
+                        "particles_NNNN.vtu + particles.pvd at the same "
+                        "times (points with diameter, velocity, spin and "
+                        "forces: a Glyph filter shows them as disks).");
       prm.declare_entry(
         "Energy diagnostics",
         "false",

@@ -568,6 +568,7 @@ namespace permeate
 
     const Scaling            sc = run->domain.scaling();
     FieldWriter<dim>         fields(prm.output_directory, prm.field_format, sc);
+    ParticleWriter<dim>      particle_output(prm.output_directory, comm);
     std::vector<std::string> columns = {"time"};
     for (const auto &n : run->diagnostics.names())
       columns.push_back(n);
@@ -583,6 +584,7 @@ namespace permeate
     if (resumed)
     {
       fields.load_state(*resumed);
+      particle_output.load_state(*resumed);
       const auto series_bytes    = resumed->get<std::uint64_t>();
       const auto particles_bytes = resumed->get<std::uint64_t>();
       series                     = std::make_unique<CsvWriter>(series_file,
@@ -626,6 +628,8 @@ namespace permeate
                      {{"particle_fraction", run->coupling->cell_fraction()}});
       else
         fields.write(run->solver, time_si);
+      if (with_particles && prm.field_format != "none")
+        particle_output.write(run->coupling->particles(), time_si);
     };
     // A checkpoint after @p step; the run then continues from it exactly as
     // a resumed run does (rebuilt from the files just written), so that
@@ -640,6 +644,7 @@ namespace permeate
         BinaryOut          state;
         run->save(directory, state);
         fields.save_state(state);
+        particle_output.save_state(state);
         state.put(series->size());
         state.put<std::uint64_t>(
           particles_csv.is_open() ? std::uint64_t(particles_csv.tellp()) : 0);

@@ -235,5 +235,129 @@ namespace permeate
     archive >> xdmf_entries;
   }
 
+  namespace
+  {
+    /// Points with data, as deal.II's output writers take them (patches
+    /// of dimension 0, as Particles::DataOut makes).
+    template <int dim>
+    class PointOutput : public DataOutInterface<0, dim>
+    {
+    public:
+      std::vector<DataOutBase::Patch<0, dim>> patches;
+      std::vector<std::string>                names;
+      std::vector<
+        std::tuple<unsigned int,
+                   unsigned int,
+                   std::string,
+                   DataComponentInterpretation::DataComponentInterpretation>>
+        vectors;
+
+    private:
+      const std::vector<DataOutBase::Patch<0, dim>> &
+      get_patches() const override
+      {
+        return patches;
+      }
+      std::vector<std::string>
+      get_dataset_names() const override
+      {
+        return names;
+      }
+      std::vector<
+        std::tuple<unsigned int,
+                   unsigned int,
+                   std::string,
+                   DataComponentInterpretation::DataComponentInterpretation>>
+      get_nonscalar_data_ranges() const override
+      {
+        return vectors;
+      }
+    };
+  } // namespace
+
+  template <int dim>
+  ParticleWriter<dim>::ParticleWriter(const std::string &directory,
+                                      MPI_Comm           comm)
+      : directory(directory)
+      , root(Utilities::MPI::this_mpi_process(comm) == 0)
+  {
+  }
+
+  template <int dim>
+  void
+  ParticleWriter<dim>::write(const dem::ParticleSystem<dim> &particles,
+                             const double                    time_si)
+  {
+    const std::string name
+      = "particles_" + Utilities::int_to_string(counter++, 4) + ".vtu";
+    if (!root)
+      return;
+    PointOutput<dim> out;
+    out.names = {"diameter", "id", "spin"};
+    for (const std::string v : {"velocity", "hydrodynamic_force", "dem_force"})
+    {
+      out.vectors.emplace_back(
+        out.names.size(),
+        out.names.size() + dim - 1,
+        v,
+        DataComponentInterpretation::component_is_part_of_vector);
+      for (unsigned int d = 0; d < dim; ++d)
+        out.names.push_back(v);
+    }
+    const auto &list = particles.particles();
+    for (unsigned int k = 0; k < list.size(); ++k)
+    {
+      const auto                &p = list[k];
+      DataOutBase::Patch<0, dim> patch;
+      for (unsigned int d = 0; d < dim; ++d)
+        patch.vertices[0][d] = p.position(d);
+      patch.patch_index = k;
+      patch.data.reinit(out.names.size(), 1);
+      unsigned int row     = 0;
+      patch.data(row++, 0) = 2 * p.radius;
+      patch.data(row++, 0) = p.id;
+      patch.data(row++, 0) = p.angular_velocity(0);
+      for (const auto *v : {&p.velocity, &p.hydrodynamic_force, &p.dem_force})
+        for (unsigned int d = 0; d < dim; ++d)
+          patch.data(row++, 0) = (*v)(d);
+      out.patches.push_back(patch);
+    }
+    DataOutBase::VtkFlags flags;
+    flags.time = time_si;
+    out.set_flags(flags);
+    std::ofstream file(directory + "/" + name);
+    out.write_vtu(file);
+    pvd_records.emplace_back(time_si, name);
+    std::ofstream pvd(directory + "/particles.pvd");
+    DataOutBase::write_pvd_record(pvd, pvd_records);
+  }
+
+  template <int dim>
+  void
+  ParticleWriter<dim>::save_state(BinaryOut &out) const
+  {
+    out.put(counter);
+    out.put<std::uint64_t>(pvd_records.size());
+    for (const auto &[t, name] : pvd_records)
+    {
+      out.put(t);
+      out.put(name);
+    }
+  }
+
+  template <int dim>
+  void
+  ParticleWriter<dim>::load_state(BinaryIn &in)
+  {
+    in.get(counter);
+    pvd_records.resize(in.get<std::uint64_t>());
+    for (auto &[t, name] : pvd_records)
+    {
+      in.get(t);
+      in.get(name);
+    }
+  }
+
+  template class ParticleWriter<2>;
   template class FieldWriter<2>;
 } // namespace permeate

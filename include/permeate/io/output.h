@@ -3,6 +3,7 @@
 // summary.
 #pragma once
 
+#include <permeate/dem/particle_system.h>
 #include <permeate/fluid/navier_stokes.h>
 
 #include <deal.II/base/data_out_base.h>
@@ -79,5 +80,31 @@ namespace permeate
     unsigned int                                counter = 0;
     std::vector<std::pair<double, std::string>> pvd_records;
     std::vector<dealii::XDMFEntry>              xdmf_entries;
+  };
+  /// The particles for ParaView: particles_NNNN.vtu (one point per
+  /// particle, SI units: diameter, velocity, spin, hydrodynamic and DEM
+  /// force, id) collected in particles.pvd. In ParaView, a Glyph filter
+  /// with a sphere scaled by `diameter' shows them as disks. Rank 0 writes
+  /// (every rank holds all particles).
+  template <int dim>
+  class ParticleWriter
+  {
+  public:
+    ParticleWriter(const std::string &directory, MPI_Comm comm);
+
+    void
+    write(const dem::ParticleSystem<dim> &particles, double time_si);
+
+    /// Checkpoint: the file counter and the PVD records.
+    void
+    save_state(BinaryOut &out) const;
+    void
+    load_state(BinaryIn &in);
+
+  private:
+    std::string                                 directory;
+    bool                                        root;
+    unsigned int                                counter = 0;
+    std::vector<std::pair<double, std::string>> pvd_records;
   };
 } // namespace permeate
