@@ -1,6 +1,5 @@
 // Convenience header: the whole DEM core (no deal.II dependency).
-#ifndef PERMEATE_DEM_DEM_H
-#define PERMEATE_DEM_DEM_H
+#pragma once
 
 #include <permeate/dem/force_model.h>
 #include <permeate/dem/force_models.h>
@@ -11,5 +10,3 @@
 #include <permeate/dem/particle_system.h>
 #include <permeate/dem/types.h>
 #include <permeate/dem/wall_geometry.h>
-
-#endif

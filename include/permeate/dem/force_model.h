@@ -5,8 +5,7 @@
 // Interaction (geometry and kinematics of the pair, computed once and shared
 // by all models) and/or on single particles (body forces). A model the scene
 // does not name is never constructed and costs nothing.
-#ifndef PERMEATE_DEM_FORCE_MODEL_H
-#define PERMEATE_DEM_FORCE_MODEL_H
+#pragma once
 
 #include <permeate/dem/parameters.h>
 #include <permeate/dem/particle.h>
@@ -162,5 +161,3 @@ namespace permeate
     split_model_list(const std::string &list);
   } // namespace dem
 } // namespace permeate
-
-#endif

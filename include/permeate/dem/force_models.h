@@ -5,8 +5,7 @@
 //   GravityModel      gravity with buoyancy (not used in the paper)
 // In 2D every force is per unit depth: the paper's sphere formulas are
 // divided by the depth b of the cylinder a disk stands for (doc/dem.md).
-#ifndef PERMEATE_DEM_FORCE_MODELS_H
-#define PERMEATE_DEM_FORCE_MODELS_H
+#pragma once
 
 #include <permeate/dem/force_model.h>
 
@@ -283,5 +282,3 @@ namespace permeate
     };
   } // namespace dem
 } // namespace permeate
-
-#endif

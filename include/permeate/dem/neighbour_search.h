@@ -3,8 +3,7 @@
 // directions. Pairs are returned ordered by (smaller id, larger id), the
 // canonical order in which interactions are summed (results do not depend
 // on the order in which particles are stored).
-#ifndef PERMEATE_DEM_NEIGHBOUR_SEARCH_H
-#define PERMEATE_DEM_NEIGHBOUR_SEARCH_H
+#pragma once
 
 #include <permeate/dem/particle.h>
 
@@ -99,5 +98,3 @@ namespace permeate
                std::vector<NeighbourPair>       &pairs);
   } // namespace dem
 } // namespace permeate
-
-#endif

@@ -7,8 +7,7 @@
 //   declare: prm.declare_entry(e.name, e.default_value, Patterns::Anything(),
 //            e.documentation) inside subsection "DEM" / e.subsection;
 //   parse:   e.set(parameters, prm.get(e.name)); then parameters.validate().
-#ifndef PERMEATE_DEM_PARAMETER_ENTRIES_H
-#define PERMEATE_DEM_PARAMETER_ENTRIES_H
+#pragma once
 
 #include <permeate/dem/parameters.h>
 
@@ -36,5 +35,3 @@ namespace permeate
     parameter_entries();
   } // namespace dem
 } // namespace permeate
-
-#endif

@@ -4,8 +4,7 @@
 // are documented in doc/dem.md and beside each member. Each struct has a
 // validate() that throws std::invalid_argument naming the offending
 // parameter and its allowed range.
-#ifndef PERMEATE_DEM_PARAMETERS_H
-#define PERMEATE_DEM_PARAMETERS_H
+#pragma once
 
 #include <array>
 #include <cstdint>
@@ -189,5 +188,3 @@ namespace permeate
     };
   } // namespace dem
 } // namespace permeate
-
-#endif

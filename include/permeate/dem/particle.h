@@ -8,8 +8,7 @@
 // so that the hydrodynamic force of a 2D flow solver (per unit depth) can be
 // added directly. In 3D: m = rho 4/3 pi r^3 [kg], I = 2/5 m r^2 [kg m^2],
 // force [N], torque [N m].
-#ifndef PERMEATE_DEM_PARTICLE_H
-#define PERMEATE_DEM_PARTICLE_H
+#pragma once
 
 #include <permeate/dem/types.h>
 
@@ -114,5 +113,3 @@ namespace permeate
     };
   } // namespace dem
 } // namespace permeate
-
-#endif

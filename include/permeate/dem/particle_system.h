@@ -14,8 +14,7 @@
 //   + F_h) / m,
 // and likewise for the angular velocity with the torque and I (paper eqs 4-5;
 // the paper itself used a first-order explicit scheme).
-#ifndef PERMEATE_DEM_PARTICLE_SYSTEM_H
-#define PERMEATE_DEM_PARTICLE_SYSTEM_H
+#pragma once
 
 #include <permeate/core/binary_stream.h>
 #include <permeate/dem/force_model.h>
@@ -314,5 +313,3 @@ namespace permeate
                         const MaterialParameters &material);
   } // namespace dem
 } // namespace permeate
-
-#endif

@@ -4,8 +4,7 @@
 // In 2D a particle rotates about the out-of-plane axis only, so angular
 // velocity and torque are 1-component vectors (the z component); in 3D they
 // are 3-vectors. Units: SI throughout (m, s, kg, N, rad/s).
-#ifndef PERMEATE_DEM_TYPES_H
-#define PERMEATE_DEM_TYPES_H
+#pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -61,5 +60,3 @@ namespace permeate
     using ParticleId = std::uint64_t;
   } // namespace dem
 } // namespace permeate
-
-#endif

@@ -11,8 +11,7 @@
 // the pore) and a half-space per lateral wall. Each body gives the exact
 // nearest point to a particle centre (faces, edges and corners), hence the
 // signed distance and the unit normal. Units: m.
-#ifndef PERMEATE_DEM_WALL_GEOMETRY_H
-#define PERMEATE_DEM_WALL_GEOMETRY_H
+#pragma once
 
 #include <permeate/dem/particle.h>
 
@@ -146,5 +145,3 @@ namespace permeate
     };
   } // namespace dem
 } // namespace permeate
-
-#endif
