@@ -493,6 +493,18 @@ namespace permeate
                         "the residual falls by a factor 4 or more per "
                         "iteration (modified Newton); false rebuilds it "
                         "every iteration (full Newton).");
+      prm.declare_entry(
+        "Outlet backflow stabilization",
+        "auto",
+        Selection("auto|on|off"),
+        "Directional do-nothing outlet: where fluid enters through the "
+        "outlet (u.n < 0) the condition is nu du/dn - p n = 1/2 (u.n) u, "
+        "so that backflow brings no kinetic energy in (Braack & Mucha "
+        "2014); where it leaves, the do-nothing condition. Needed once a "
+        "recirculation reaches the outlet (the pore scene at Re = 50 blew "
+        "up without it). auto: on, except for Inflow/Profile = shear "
+        "(plane Couette flow enters through half the outlet, where "
+        "do-nothing is exact). Never with a manufactured solution.");
     }
     prm.leave_subsection();
 
@@ -712,6 +724,10 @@ namespace permeate
       nonlinear_tolerance      = prm.get_double("Nonlinear tolerance");
       nonlinear_max_iterations = prm.get_integer("Nonlinear max iterations");
       jacobian_reuse           = prm.get_bool("Jacobian reuse");
+      const std::string backflow = prm.get("Outlet backflow stabilization");
+      outlet_backflow_stabilization
+        = backflow == "on"
+          || (backflow == "auto" && inflow_profile != InflowProfile::shear);
     }
     prm.leave_subsection();
 

@@ -439,7 +439,10 @@ namespace permeate
   NavierStokesSolver<dim>::effective_convection() const
   {
     // A steady problem with convection is solved by Newton's method,
-    // whatever treatment the time stepping will use.
+    // whatever treatment the time stepping will use (and the first stage
+    // of the Reynolds-number continuation without convection).
+    if (steady && stokes_stage)
+      return ConvectionTreatment::off;
     if (steady && prm.convection != ConvectionTreatment::off)
       return ConvectionTreatment::implicit;
     return prm.convection;
@@ -494,7 +497,10 @@ namespace permeate
     }
     // Extension and inactive cells: no fluid, no volume terms.
     if (cell->at_boundary())
+    {
       assemble_outlet_terms(cell, s, local_matrix, local_laplace, local_rhs);
+      assemble_outlet_backflow(cell, s, local_matrix, local_rhs);
+    }
   }
 
   template <int dim>
@@ -647,6 +653,94 @@ namespace permeate
             }
       }
     }
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::assemble_outlet_backflow(
+    const typename DoFHandler<dim>::active_cell_iterator &cell,
+    ScratchData                                          &s,
+    FullMatrix<double>                                   *local_matrix,
+    Vector<double>                                       &local_rhs) const
+  {
+    // Backflow stabilisation of the do-nothing outlet (the "directional
+    // do-nothing" condition of Braack & Mucha 2014, J. Comput. Math.
+    // 32:507; Bruneau & Fabrie 1996): on the outlet
+    //   nu du/dn - p n = 1/2 (u.n)_- u,   (u.n)_- = min(u.n, 0),
+    // i.e. the residual gets -1/2 int_out (u.n)_- u.v ds. Why: tested with
+    // v = u, the convection term contributes 1/2 int_out (u.n) |u|^2 ds to
+    // the energy balance; where fluid enters through the outlet (u.n < 0)
+    // that is energy flowing in without bound, and a jet whose
+    // recirculation reaches the outlet blows up (the pore scene at Re = 50
+    // on the coarse mesh: inflow of -160 m/s at the outlet and a diverging
+    // Newton iteration within 100 steps). With the term the outlet adds
+    // 1/2 int_out (u.n)_+ |u|^2 ds >= 0: energy only leaves. Where the
+    // flow leaves (u.n >= 0) the term is zero, and the condition is the
+    // do-nothing one as before (at Re = 1 nothing changes). The convecting
+    // velocity w in (w.n)_- follows the scene's convection treatment
+    // (Newton: u, linearised exactly; semi-implicit: u*; explicit: u* on
+    // the right-hand side with u*), so that the steady states of all
+    // treatments solve the same equations.
+    const ConvectionTreatment conv = effective_convection();
+    if (conv == ConvectionTreatment::off || exact
+        || !prm.outlet_backflow_stabilization)
+      return;
+    const FEValuesExtractors::Vector velocities(0);
+    const unsigned int               nd   = s.fe_values.dofs_per_cell;
+    const double                     beta = 0.5;
+    const double                     e0   = current_order == 2 ? 2. : 1.;
+    const double                     e1   = current_order == 2 ? -1. : 0.;
+    const bool extrapolate = !steady && conv != ConvectionTreatment::implicit;
+    for (const unsigned int f : cell->face_indices())
+      if (cell->face(f)->at_boundary()
+          && cell->face(f)->boundary_id() == BoundaryIds::outlet)
+      {
+        auto &ff = s.fe_face_values;
+        ff.reinit(cell, f);
+        const unsigned int          nq = ff.n_quadrature_points;
+        std::vector<Tensor<1, dim>> u(nq), u_old(nq), u_older(nq);
+        ff[velocities].get_function_values(solution, u);
+        if (extrapolate)
+        {
+          ff[velocities].get_function_values(old_solution, u_old);
+          ff[velocities].get_function_values(older_solution, u_older);
+        }
+        for (unsigned int q = 0; q < nq; ++q)
+        {
+          const Tensor<1, dim> &n = ff.normal_vector(q);
+          const Tensor<1, dim>  w
+            = extrapolate ? e0 * u_old[q] + e1 * u_older[q] : u[q];
+          const double wn = w * n;
+          if (wn >= 0)
+            continue;
+          // The stabilised velocity: u (implicit, semi-implicit) or u*.
+          const Tensor<1, dim> v
+            = conv == ConvectionTreatment::explicit_ && !steady ? w : u[q];
+          const double JxW = ff.JxW(q);
+          for (unsigned int i = 0; i < nd; ++i)
+          {
+            const unsigned int ci = s.component[i];
+            if (ci >= dim)
+              continue;
+            const double phi_i = ff.shape_value(i, q);
+            local_rhs(i) += beta * wn * v[ci] * phi_i * JxW;
+            if (!local_matrix || conv == ConvectionTreatment::explicit_)
+              continue;
+            for (unsigned int j = 0; j < nd; ++j)
+            {
+              const unsigned int cj = s.component[j];
+              if (cj >= dim)
+                continue;
+              const double phi_j = ff.shape_value(j, q);
+              // d/du_j of -beta (w.n) u.phi_i; for Newton also of w = u.
+              double a = ci == cj ? wn * phi_j : 0.;
+              if (conv == ConvectionTreatment::implicit)
+                a += phi_j * n[cj] * u[q][ci];
+              (*local_matrix)(i, j) -= beta * a * phi_i * JxW;
+            }
+          }
+        }
+      }
   }
 
   template <int dim>
@@ -976,7 +1070,7 @@ namespace permeate
 
   template <int dim>
   unsigned int
-  NavierStokesSolver<dim>::newton()
+  NavierStokesSolver<dim>::newton(const bool stop_on_failure)
   {
     ++stats.nonlinear_solves;
     {
@@ -1007,6 +1101,7 @@ namespace permeate
     const bool may_reuse = nonlinear && prm.jacobian_reuse;
     double     residual  = 0;
     double     previous  = std::numeric_limits<double>::max();
+    double     first     = 0;
     for (unsigned int it = 0; it <= prm.nonlinear_max_iterations; ++it)
     {
       const bool time_coefficient_changed
@@ -1025,6 +1120,12 @@ namespace permeate
       residual = system_rhs.l2_norm();
       for (const double r : rigid_residual)
         residual = std::sqrt(residual * residual + r * r);
+      if (it == 0)
+        first = residual;
+      last_residual = residual;
+      if (!stop_on_failure
+          && (!std::isfinite(residual) || residual > 1e3 * first))
+        return numbers::invalid_unsigned_int;
       if (!std::isfinite(residual))
       {
         std::ostringstream s;
@@ -1064,6 +1165,8 @@ namespace permeate
         return 1;
       }
     }
+    if (!stop_on_failure)
+      return numbers::invalid_unsigned_int;
     std::ostringstream s;
     s << "Newton's method did not converge in " << prm.nonlinear_max_iterations
       << " iterations (residual " << residual << " > "
@@ -1079,7 +1182,129 @@ namespace permeate
   {
     steady = true;
     make_constraints(nonzero_constraints, false);
-    return newton();
+    if (effective_convection() != ConvectionTreatment::implicit)
+      return newton();
+    // Newton from the current solution (u = 0 with the boundary data, or
+    // the last solution): enough at the low Reynolds numbers of
+    // microfiltration. When it does not converge, the continuation below.
+    const BlockVector         start       = solution;
+    const std::vector<double> rigid_start = rigid_solution;
+    const unsigned int        it          = newton(false);
+    if (it != numbers::invalid_unsigned_int)
+      return it;
+    solution       = start;
+    rigid_solution = rigid_start;
+    return solve_steady_by_continuation();
+  }
+
+  template <int dim>
+  unsigned int
+  NavierStokesSolver<dim>::solve_steady_by_continuation()
+  {
+    // Continuation in the Reynolds number (natural-parameter continuation,
+    // e.g. Keller 1977; Elman, Silvester & Wathen 2014, section 8.4):
+    // the steady equations
+    //   (u.grad) u - (1/Re) lap u + grad p = 0,  div u = 0
+    // are solved at a sequence Re_1 < Re_2 < ... < Re_N = Re, each by
+    // Newton's method started from the solution at the previous Re. Newton
+    // converges quadratically only from close enough to the solution, and
+    // the distance grows with Re (at Re = 0 the problem is the linear
+    // Stokes problem, solved exactly in one step); the solution branch
+    // u(Re) is smooth where the Jacobian is regular, so a small enough
+    // step in Re always gives Newton a start inside its basin. Here: the
+    // Stokes solution, then Re_1 = min(1, Re), and Re_{k+1} = f Re_k
+    // (capped at the scene's Re), with f = 2 at first, squared (up to 16)
+    // after a step that converged in at most 5 iterations; a step that
+    // does not converge is repeated from the last solution with f
+    // replaced by sqrt(f). Below f = 1.01 the steady problem is taken to
+    // have no solution reachable from Stokes on this mesh (a turning point
+    // of the branch, or an under-resolved flow), and the run stops; so it
+    // does, naming the tolerance, when already the first step (Re <= 1)
+    // fails.
+    const double       nu_scene = nu;
+    const double       re_scene = 1. / nu_scene;
+    unsigned int       total    = 0;
+    std::ostringstream log;
+    log << std::setprecision(4);
+
+    stokes_stage = true;
+    matrix_valid = false;
+    total += newton();
+    stokes_stage = false;
+    log << "Stokes";
+
+    double re     = 0; // the Re of the current solution (Stokes: 0)
+    double factor = 2;
+    double next   = std::min(1., re_scene);
+    while (re < re_scene)
+    {
+      const BlockVector         last       = solution;
+      const std::vector<double> rigid_last = rigid_solution;
+
+      nu                    = 1. / next;
+      matrix_valid          = false; // the Jacobian depends on nu
+      jacobian_stale        = true;
+      const unsigned int it = newton(false);
+      if (it != numbers::invalid_unsigned_int)
+      {
+        total += it;
+        re = next;
+        log << ", " << re;
+        if (it <= 5)
+          factor = std::min(factor * factor, 16.);
+        next = std::min(re_scene, re * factor);
+        continue;
+      }
+      // No convergence: back to the last solution, a smaller step.
+      log << ", " << next << " (no convergence)";
+      solution       = last;
+      rigid_solution = rigid_last;
+      nu             = nu_scene;
+      matrix_valid   = false;
+      jacobian_stale = true;
+      if (re == 0)
+      {
+        // Not even the first step from the Stokes solution, at Re <= 1
+        // where convection is a small perturbation: the cause is not the
+        // Reynolds number (e.g. a residual that stagnates above the
+        // tolerance at round-off), and smaller steps would not help.
+        std::ostringstream s;
+        s << "Newton's method did not converge in "
+          << prm.nonlinear_max_iterations << " iterations (residual "
+          << last_residual << " > " << prm.nonlinear_tolerance
+          << "), neither from the initial state at Re = " << re_scene
+          << " nor from the Stokes solution at Re = " << next
+          << "; raise `Fluid solver/Nonlinear max iterations' or `Fluid "
+             "solver/Nonlinear tolerance'";
+        throw std::runtime_error(s.str());
+      }
+      factor = std::sqrt(factor);
+      next   = std::min(re_scene, re * factor);
+      if (factor < 1.01)
+      {
+        std::ostringstream s;
+        s << std::setprecision(6) << "the steady flow at Re = " << re_scene
+          << " (reference scales) could not be reached: Newton's method "
+             "with Reynolds-number continuation from the Stokes solution "
+             "stalled at Re = "
+          << re
+          << " (no convergence in `Fluid solver/Nonlinear max iterations' "
+             "= "
+          << prm.nonlinear_max_iterations
+          << " however small the step in Re; steps: " << log.str()
+          << "). Refine the mesh (`Mesh/Global refinements') or start the "
+             "time stepping from rest (`Time stepping/Initial condition = "
+             "rest') with `Fluid solver/Convection = implicit'";
+        throw std::runtime_error(s.str());
+      }
+    }
+    nu             = nu_scene;
+    matrix_valid   = false;
+    jacobian_stale = true;
+    pcout << "  steady solve: Newton from the initial state did not "
+             "converge at Re = "
+          << re_scene << "; continuation in Re: " << log.str() << std::endl;
+    return total;
   }
 
   template <int dim>
@@ -1094,6 +1319,15 @@ namespace permeate
     matrix_valid   = false;
     old_solution   = solution;
     older_solution = solution;
+    // The reference of check_velocity_bounded(): U = 1, the initial flow
+    // and boundary data, and the immersed bodies' initial velocities.
+    BlockVector owned(owned_partitioning, comm);
+    owned        = solution;
+    double u_ref = std::max(1., owned.block(0).linfty_norm());
+    if (immersed)
+      for (const auto &b : immersed->bodies())
+        u_ref = std::max(u_ref, b.velocity.norm());
+    velocity_limit = 1e3 * u_ref;
   }
 
   template <int dim>
@@ -1121,6 +1355,47 @@ namespace permeate
     if (exact || prm.inflow_time_dependence != "constant")
       make_constraints(nonzero_constraints, false);
     newton();
+    check_velocity_bounded();
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::check_velocity_bounded() const
+  {
+    // An unstable time discretisation (explicit convection beyond its
+    // stability limit: the pore scene at Re = 50 reached |u| ~ 1e140 U in
+    // 20 steps of the paper's time step, and still blew up at 1/100 of
+    // it) grows the velocity geometrically while every value stays
+    // finite: without this check such a run ended "successfully" with a
+    // blown-up time series. The limit is 1e3 times the largest velocity at
+    // the start (the initial flow, the boundary data, the bodies'
+    // velocities; at least the scale U): no stable flow of these scenes
+    // exceeds its boundary and initial velocities by more than the
+    // contraction of the flux (U H / D = 3..7.5 for the pore scenes; a
+    // piston-like particle moves at Q / D), and 1e3 is still long before
+    // the blow-up loses all digits.
+    BlockVector owned(owned_partitioning, comm);
+    owned              = solution;
+    const double u_max = owned.block(0).linfty_norm();
+    if (u_max <= velocity_limit)
+      return;
+    const Scaling     &sc = domain.scaling();
+    std::ostringstream s;
+    s << std::setprecision(10) << "the flow blew up at t = " << time * sc.time()
+      << " s (time step " << step_number << "): the largest velocity is "
+      << std::setprecision(4) << u_max * sc.velocity
+      << " m/s, more than 1000 times the largest at the start (or the "
+         "velocity scale), "
+      << velocity_limit / 1e3 * sc.velocity
+      << " m/s, far above any stable flow of the scene. ";
+    if (effective_convection() == ConvectionTreatment::explicit_)
+      s << "Explicit convection is stable only for time steps well below "
+           "the convective time h/|u| of the mesh; use `Fluid solver/"
+           "Convection = implicit' (or semi-implicit), or reduce `Time "
+           "stepping/Time step'";
+    else
+      s << "Reduce `Time stepping/Time step' or refine the mesh";
+    throw std::runtime_error(s.str());
   }
 
   template <int dim>

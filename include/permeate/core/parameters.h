@@ -142,6 +142,8 @@ namespace permeate
     double       nonlinear_tolerance;
     unsigned int nonlinear_max_iterations;
     bool         jacobian_reuse = true;
+    /// Directional do-nothing outlet (Outlet backflow stabilization).
+    bool         outlet_backflow_stabilization = true;
     std::string  velocity_preconditioner; // auto | AMG | ILU
     unsigned int ilu_fill = 1;
 

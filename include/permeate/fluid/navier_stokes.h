@@ -131,7 +131,10 @@ namespace permeate
     setup(unsigned int global_refinements);
 
     /// The steady solution at the current time (Newton, started from the
-    /// current solution). Returns the number of Newton iterations.
+    /// current solution; when that does not converge, continuation in the
+    /// Reynolds number from the Stokes solution, see
+    /// solve_steady_by_continuation()). Returns the number of Newton
+    /// iterations.
     unsigned int
     solve_steady();
 
@@ -299,9 +302,22 @@ namespace permeate
     unsigned int
     solve_linear_system(bool rebuild_preconditioner);
     /// Newton iterations from the current solution at the current time and
-    /// step coefficients. Returns the number of iterations.
+    /// step coefficients. Returns the number of iterations. When Newton
+    /// does not converge (or its residual is not finite) it throws, or,
+    /// with @p stop_on_failure false, returns numbers::invalid_unsigned_int
+    /// (and gives up early once the residual has grown a factor 1e3 above
+    /// its first value).
     unsigned int
-    newton();
+    newton(bool stop_on_failure = true);
+    /// After a time step: stops the run (throws) when the velocity has
+    /// grown beyond any value a stable run of the scene reaches (see the
+    /// definition), instead of writing a blown-up solution.
+    void
+    check_velocity_bounded() const;
+    /// The steady Navier-Stokes solution by continuation in the Reynolds
+    /// number: Stokes, then Newton at increasing Re up to the scene's.
+    unsigned int
+    solve_steady_by_continuation();
     bool
     jacobian_is_constant() const;
     ConvectionTreatment
@@ -330,6 +346,15 @@ namespace permeate
                           dealii::FullMatrix<double>  *local_pressure_mass,
                           dealii::FullMatrix<double>  *local_pressure_laplace,
                           dealii::Vector<double>      &local_rhs) const;
+    /// Outlet faces where the flow enters the domain: the backflow
+    /// stabilisation -1/2 ((w.n)_-) (u, v) of the do-nothing condition
+    /// (see its definition).
+    void
+    assemble_outlet_backflow(
+      const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+      ScratchData                                                  &scratch,
+      dealii::FullMatrix<double> *local_matrix,
+      dealii::Vector<double>     &local_rhs) const;
     /// Outlet faces: the manufactured traction, the stress form's outlet
     /// term, the pressure Laplacian's Dirichlet penalty.
     void
@@ -424,7 +449,16 @@ namespace permeate
     dealii::TimerOutput        &timer;
     dealii::ConditionalOStream &pcout;
 
-    const double                               nu; ///< 1 / Re
+    /// 1 / Re of the scene; larger (a lower Re) only while
+    /// solve_steady_by_continuation() works its way up to the scene's Re.
+    double nu;
+    /// The residual of the last Newton iteration (for messages).
+    double last_residual = 0;
+    /// check_velocity_bounded(): 1e3 times the largest velocity at the
+    /// start of the time stepping (at least the scale U = 1).
+    double velocity_limit = 0;
+    /// solve_steady_by_continuation() solves the Stokes problem first.
+    bool                                       stokes_stage = false;
     std::unique_ptr<ManufacturedSolution<dim>> exact;
 
     dealii::parallel::distributed::Triangulation<dim> triangulation;
