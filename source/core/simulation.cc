@@ -218,6 +218,10 @@ namespace permeate
         s << " none";
       const auto &sub = ps.substep_info();
       s << "\n  DEM sub-steps: " << sub.justification << "\n";
+      // The largest overlap of any contact at any DEM sub-step (the
+      // particles.csv rows only sample the ends of the fluid steps).
+      s << "  DEM max overlap: " << ps.max_overlap_fraction()
+        << " of the radius (largest over every DEM sub-step of the run)\n";
       if (run.band)
         s << "  mesh: moving refinement band (" << run.prm.particle_refinements
           << " levels, margin " << run.prm.particle_refinement_margin
