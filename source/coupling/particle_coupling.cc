@@ -206,14 +206,16 @@ namespace permeate
       }
       b.radius = p.radius / sc.length;
       b.spin   = p.angular_velocity(0) * sc.time();
-      // A particle that touched a wall or another particle during this
-      // step's DEM moves, for this flow solve, with the velocity the DEM
-      // gave it: the stiff contact (sub-cycled in the DEM) is not part of
-      // the flow solve, and with the contact force averaged into the
-      // momentum balance the fluid's resistance would undo the contact's
-      // impulse (a particle pressed into a pore it cannot pass would keep
-      // its velocity). Explicit coupling for the step of a contact.
-      b.free = released && p.motion == dem::MotionType::free && !p.contacted;
+      // A free particle is free in the flow solve, also in contact: the
+      // contacts it has at the end of the DEM's step constrain its normal
+      // velocity relative to the partner to the DEM's (add_contacts()
+      // below; source/fluid/immersed_assembly.cc, add_contact_constraints
+      // ()), and the other components of its motion are solved for with
+      // the fluid. (Before, a particle that touched anything during the
+      // step moved with the whole velocity the DEM gave it -- explicit
+      // coupling, unstable once the fluid's resistance over a step
+      // exceeds twice the particle's mass.)
+      b.free = released && p.motion == dem::MotionType::free;
       if (b.free)
       {
         b.mass       = p.mass / M;
@@ -242,6 +244,8 @@ namespace permeate
       }
       check_not_sealing(b.centre, b.radius, p.id);
       bodies.push_back(b);
+      if (b.free && p.contacted)
+        add_wall_contacts(k, bodies.back());
 
       // The cells within delta of the surface stay active: the fluid the
       // particle may uncover in the next two steps.
@@ -268,7 +272,70 @@ namespace permeate
         }
       }
     }
+    add_pair_contacts(bodies);
     cut_cells.update(flow.get_triangulation(), bodies, disks, mesh_changed);
+  }
+
+  template <int dim>
+  void
+  ParticleCoupling<dim>::add_wall_contacts(const unsigned int k,
+                                           ImmersedBody<dim> &body) const
+  {
+    // The wall bodies the particle overlaps at the end of the DEM's step
+    // (the DEM's last evaluation): normal towards the wall, whose velocity
+    // is zero.
+    const auto &p     = system->particles()[k];
+    const auto &walls = system->walls();
+    for (unsigned int w = 0; w < walls.n_bodies(); ++w)
+    {
+      if (!(p.wall_contacts & (1u << w)))
+        continue;
+      const auto d = walls.distance(w, p.position);
+      if (d.distance >= p.radius)
+        continue;
+      ContactConstraint<dim> c;
+      c.partner = -1;
+      for (unsigned int i = 0; i < dim; ++i)
+        c.normal[i] = d.normal(i);
+      c.normal_velocity = c.normal * body.velocity; // the DEM's
+      body.contacts.push_back(c);
+    }
+  }
+
+  template <int dim>
+  void
+  ParticleCoupling<dim>::add_pair_contacts(
+    std::vector<ImmersedBody<dim>> &bodies) const
+  {
+    // Overlapping pairs at the end of the DEM's step, at least one of them
+    // free (only particles that touched something in the step can
+    // overlap): the constraint on (V_i - V_j).n, n from i to j, at the
+    // free body of lower index.
+    const auto &ps = system->particles();
+    for (unsigned int i = 0; i < ps.size(); ++i)
+    {
+      if (!ps[i].contacted)
+        continue;
+      for (unsigned int j = i + 1; j < ps.size(); ++j)
+      {
+        if (!ps[j].contacted || (!bodies[i].free && !bodies[j].free))
+          continue;
+        const dem::Vector<dim> d
+          = system->periodicity().difference(ps[i].position, ps[j].position);
+        const double dist = d.norm();
+        if (dist >= ps[i].radius + ps[j].radius || dist == 0)
+          continue;
+        ContactConstraint<dim> c;
+        const bool             at_i = bodies[i].free;
+        c.partner                   = at_i ? j : i;
+        for (unsigned int l = 0; l < dim; ++l)
+          c.normal[l] = (at_i ? 1. : -1.) * d(l) / dist;
+        const auto &self  = bodies[at_i ? i : j];
+        const auto &other = bodies[at_i ? j : i];
+        c.normal_velocity = c.normal * (self.velocity - other.velocity);
+        bodies[at_i ? i : j].contacts.push_back(c);
+      }
+    }
   }
 
   template <int dim>
@@ -313,7 +380,7 @@ namespace permeate
           << "); force (" << force.transpose() << ") N/m";
         throw std::runtime_error(m.str());
       }
-      if (released && p.motion == dem::MotionType::free && !p.contacted)
+      if (released && p.motion == dem::MotionType::free)
       {
         for (unsigned int i = 0; i < dim; ++i)
           p.velocity(i) = s.velocity[i] * sc.velocity;

@@ -634,6 +634,7 @@ namespace permeate
         rigid_residual[first + l] -= R;
       }
     }
+    add_contact_constraints(with_matrix);
     if (with_matrix)
     {
       rigid_columns.resize(n);
@@ -650,6 +651,111 @@ namespace permeate
       }
       rigid_schur_valid = false;
     }
+  }
+
+  template <int dim>
+  std::vector<Vector<double>>
+  NavierStokesSolver<dim>::contact_constraint_basis() const
+  {
+    // The rows of the constraint C W = c over the rigid unknowns: for a
+    // contact of body b with normal n, n on b's velocity (and -n on a free
+    // partner's). Orthonormalised (modified Gram-Schmidt; a row dependent
+    // on the earlier ones, e.g. a second contact along the same normal, is
+    // dropped), so that the projection onto the allowed motions is
+    // P = I - sum_i q_i q_i^T.
+    std::vector<Vector<double>> basis;
+    if (!immersed)
+      return basis;
+    const unsigned int n      = rigid_solution.size();
+    const auto        &bodies = immersed->bodies();
+    for (unsigned int b = 0; b < bodies.size(); ++b)
+    {
+      const int first = rigid_index[b];
+      if (first < 0)
+        continue;
+      for (const auto &c : bodies[b].contacts)
+      {
+        Vector<double> row(n);
+        const int      partner = c.partner >= 0 ? rigid_index[c.partner] : -1;
+        for (unsigned int d = 0; d < dim; ++d)
+        {
+          row(first + d) = c.normal[d];
+          if (partner >= 0)
+            row(partner + d) = -c.normal[d];
+        }
+        const double norm0 = row.l2_norm();
+        for (const auto &q : basis)
+          row.add(-(q * row), q);
+        const double norm = row.l2_norm();
+        if (norm > 1e-6 * norm0)
+        {
+          row /= norm;
+          basis.push_back(row);
+        }
+      }
+    }
+    return basis;
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::project_onto_allowed_motions(
+    std::vector<double> &v) const
+  {
+    // v <- P v, P = I - sum q q^T: removes the components along the
+    // constrained normals (of a residual: the contact's reaction, which the
+    // DEM carries; of an update: its violation of the constraint).
+    const auto basis = contact_constraint_basis();
+    for (const auto &q : basis)
+    {
+      double dot = 0;
+      for (unsigned int k = 0; k < v.size(); ++k)
+        dot += q(k) * v[k];
+      for (unsigned int k = 0; k < v.size(); ++k)
+        v[k] -= dot * q(k);
+    }
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::add_contact_constraints(const bool with_matrix)
+  {
+    // A free body in DEM contact (ImmersedBody::contacts): the normal
+    // component of its velocity relative to the partner is the DEM's
+    // (C W = c); the components the contact does not constrain (sliding,
+    // rolling, spin) stay unknowns of this solve, so that the fluid's
+    // resistance acts on them implicitly. Why: the stiff contact is
+    // resolved in the DEM's sub-steps with the hydrodynamic force of the
+    // last step held, and only the DEM knows that the body cannot move
+    // into the wall or the other body. (Imposing the DEM's whole velocity
+    // instead -- explicit coupling -- is unstable once the fluid's
+    // resistance C over a step exceeds twice the mass, C dt > 2 M: two
+    // particles held in the pore by the walls oscillated from 12 to -80
+    // to 510 m/s in three steps.)
+    // The constraint as a Lagrange multiplier would be exact; here the
+    // reaction is eliminated instead: the momentum residual is projected
+    // onto the allowed motions (its normal part is the contact reaction,
+    // whatever it takes), the Jacobian gets the penalty kappa C^T C (kappa
+    // 1e8 times the largest entry of the rigid block: the update then
+    // violates C dW = 0 by ~1e-8), and the update is projected exactly
+    // (solve_with_local_update(), eliminate_rigid_unknowns()). The
+    // initial rigid unknowns are the DEM's velocities, which satisfy the
+    // constraint: so do all iterates.
+    const auto basis = contact_constraint_basis();
+    if (basis.empty())
+      return;
+    project_onto_allowed_motions(rigid_residual);
+    if (!with_matrix)
+      return;
+    double scale = 1;
+    for (unsigned int k = 0; k < rigid_block.m(); ++k)
+      scale = std::max(scale, std::abs(rigid_block(k, k)));
+    const double kappa = 1e8 * scale;
+    for (const auto &q : basis)
+      for (unsigned int k = 0; k < q.size(); ++k)
+        if (q(k) != 0)
+          for (unsigned int l = 0; l < q.size(); ++l)
+            rigid_block(k, l) += kappa * q(k) * q(l);
   }
 
   template <int dim>
@@ -684,6 +790,7 @@ namespace permeate
     for (unsigned int k = 0; k < n; ++k)
       x.add(-dW(k), rigid_k_inverse_columns[k]);
     rigid_update.assign(dW.begin(), dW.end());
+    project_onto_allowed_motions(rigid_update); // contact constraints
   }
 
   template <int dim>
@@ -783,6 +890,13 @@ namespace permeate
   NavierStokesSolver<2>::set_inactive_dofs_to_rigid_motion();
   template void
   NavierStokesSolver<2>::init_rigid_unknowns();
+  template void
+  NavierStokesSolver<2>::add_contact_constraints(bool);
+  template std::vector<Vector<double>>
+  NavierStokesSolver<2>::contact_constraint_basis() const;
+  template void
+  NavierStokesSolver<2>::project_onto_allowed_motions(
+    std::vector<double> &) const;
   template void
   NavierStokesSolver<2>::start_rigid_assembly(bool);
   template void

@@ -501,6 +501,7 @@ namespace permeate
       c(k) = g(k) - rigid_columns[k] * x;
     ps.rigid_block_inverse.vmult(dW, c);
     rigid_update.assign(dW.begin(), dW.end());
+    project_onto_allowed_motions(rigid_update); // contact constraints
 
     for (const auto i : owned_partitioning[0])
       newton_update.block(0)[i] = x[i];

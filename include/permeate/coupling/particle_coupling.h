@@ -98,6 +98,14 @@ namespace permeate
     force_budget() const;
 
   private:
+    /// The contact constraints of free particle @p k with the walls it
+    /// overlaps at the end of the DEM's step (fluid/immersed_boundary.h,
+    /// ContactConstraint).
+    void
+    add_wall_contacts(unsigned int k, ImmersedBody<dim> &body) const;
+    /// The contact constraints of overlapping particle pairs.
+    void
+    add_pair_contacts(std::vector<ImmersedBody<dim>> &bodies) const;
     /// Throws (a run-time error naming the cause) when a particle overlaps
     /// both pore walls: the slit is then closed and a constant-flux inflow
     /// has no solution.

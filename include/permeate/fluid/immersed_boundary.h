@@ -40,6 +40,22 @@
 
 namespace permeate
 {
+  /// A contact of a free body at the end of the DEM's step: the normal
+  /// component of the body's velocity relative to its partner (another
+  /// body, or a wall at rest) is prescribed, the DEM's value; the other
+  /// components stay free (source/fluid/immersed_assembly.cc,
+  /// finish_rigid_rows()).
+  template <int dim>
+  struct ContactConstraint
+  {
+    /// Unit normal from this body towards the partner.
+    dealii::Tensor<1, dim> normal;
+    /// Index of the partner into bodies(), or -1: a wall.
+    int partner = -1;
+    /// The prescribed (V_this - V_partner) . normal.
+    double normal_velocity = 0;
+  };
+
   /// One rigid body (a disk in 2D), non-dimensional.
   template <int dim>
   struct ImmersedBody
@@ -63,6 +79,9 @@ namespace permeate
     double                 spin_old = 0, spin_older = 0;
     dealii::Tensor<1, dim> external_force;
     double                 external_torque = 0;
+    /// Free bodies in contact: the constrained normal velocities (each
+    /// pair of free bodies once, at the body of lower index).
+    std::vector<ContactConstraint<dim>> contacts;
   };
 
   /// A piece of a body's surface inside one cell: quadrature points on the

@@ -52,6 +52,7 @@
 #include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
+#include <deal.II/lac/vector.h>
 
 #include <array>
 #include <functional>
@@ -409,6 +410,18 @@ namespace permeate
     /// The rigid-body rows: inertia, external force; MPI reduction.
     void
     finish_rigid_rows(bool with_matrix);
+    /// The contact constraints of free bodies (ImmersedBody::contacts) on
+    /// the rigid rows: projected residual, penalised Jacobian.
+    void
+    add_contact_constraints(bool with_matrix);
+    /// Orthonormal rows of the contact constraints over the rigid
+    /// unknowns (empty: none).
+    std::vector<dealii::Vector<double>>
+    contact_constraint_basis() const;
+    /// @p v (over the rigid unknowns) without its components along the
+    /// constrained normals.
+    void
+    project_onto_allowed_motions(std::vector<double> &v) const;
     /// Mark the degrees of freedom no equation reaches (inactive cells
     /// only): they get identity rows and the body's rigid velocity.
     void
