@@ -1,6 +1,7 @@
 # Test labels: every test carries `quick` (the default suite, run by CI, a few
-# minutes in all), `long` (validation runs: `ctest -L long`) or `fuzz` (the
-# whole input fuzz corpus, about 10 minutes: `ctest -L fuzz`).
+# minutes in all), `long` (validation runs: `ctest -L long`), `fuzz` (the
+# whole input fuzz corpus, about 10 minutes: `ctest -L fuzz`) or `hard` (the
+# hard cases of issue 11, tests/hard/: `ctest -L hard -j 2`).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dem/CMakeLists.txt)
   add_subdirectory(dem)
 endif()
@@ -76,3 +77,10 @@ add_test(NAME architecture.include_graph
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/include_graph.py
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(architecture.include_graph PROPERTIES LABELS quick WILL_FAIL TRUE)
+# The hard cases (issue 11; doc/reliability.md, "Hard cases").
+permeate_scene_test(hard.re50 hard/re50.py hard)
+permeate_scene_test(hard.large_time_step hard/large_time_step.py hard)
+permeate_scene_test(hard.density_ratio hard/density_ratio.py hard)
+permeate_scene_test(hard.touching_start hard/touching_start.py hard)
+permeate_scene_test(hard.wide_particle hard/wide_particle.py hard)
+permeate_scene_test(hard.feed hard/feed.py hard)
