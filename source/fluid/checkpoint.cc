@@ -31,6 +31,7 @@ namespace permeate
     state.put(dt);
     state.put(step_number);
     state.put(stats);
+    state.put(velocity_limit);
   }
 
   template <int dim>
@@ -44,6 +45,7 @@ namespace permeate
     state.get(dt);
     state.get(step_number);
     state.get(stats);
+    state.get(velocity_limit);
 
     triangulation.clear();
     domain.create_coarse_mesh(triangulation);
