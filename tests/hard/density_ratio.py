@@ -14,10 +14,11 @@ Checked, for each ratio:
 * in the middle of the pore (10.5 < x < 11.5 um, where the fully developed
   slit flow makes the motion quasi-steady and the velocity independent of
   the density) the velocity is within 1% of the force-free velocity of the
-  body-fitted disk at x = 10.5 um (3.998 m/s);
+  body-fitted disk at x = 10.5 um (3.998 m/s; measured -0.45% and -0.43%
+  at worst for 0.5 and 10: the d/h = 4 mesh, doc/coupling.md);
 * inertia shows: where the flow accelerates into the pore (x = 5 um) the
   light particle is more than 10% faster than the heavy one (measured
-  3.19 against 2.57 m/s);
+  3.181 against 2.588 m/s);
 * the kinetic energy (fluid + particle) never grows faster than the inflow
   supplies it (hard_checks.check_energy)."""
 import os
