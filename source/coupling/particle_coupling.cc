@@ -208,13 +208,13 @@ namespace permeate
       b.spin   = p.angular_velocity(0) * sc.time();
       // A free particle is free in the flow solve, also in contact: the
       // contacts it has at the end of the DEM's step constrain its normal
-      // velocity relative to the partner to the DEM's (add_contacts()
-      // below; source/fluid/immersed_assembly.cc, add_contact_constraints
-      // ()), and the other components of its motion are solved for with
-      // the fluid. (Before, a particle that touched anything during the
-      // step moved with the whole velocity the DEM gave it -- explicit
-      // coupling, unstable once the fluid's resistance over a step
-      // exceeds twice the particle's mass.)
+      // velocity relative to the partner to the DEM's (add_wall_contacts(),
+      // add_pair_contacts(); NavierStokesSolver::add_contact_constraints()
+      // in source/fluid/immersed_assembly.cc), and the other components of
+      // its motion are solved for with the fluid. (Before, a particle that
+      // touched anything during the step moved with the whole velocity the DEM
+      // gave it -- explicit coupling, unstable once the fluid's resistance over
+      // a step exceeds twice the particle's mass.)
       b.free = released && p.motion == dem::MotionType::free;
       if (b.free)
       {
