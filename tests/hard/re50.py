@@ -32,6 +32,10 @@ Checked:
   time step): the run stops with the blow-up message naming `Fluid
   solver/Convection' and `Time stepping/Time step', instead of ending with
   exit 0 and values of 1e142 Pa as before.
+* at Re = 200 on level 0 Newton from the initial state does not converge
+  even so: the steady solve goes through the continuation (Stokes, 1, 2,
+  ..., 128, 200) and converges; with `Nonlinear max iterations' = 3 not
+  even its first step converges, and the run stops naming the entries.
 (The same run from rest on level 0 does not settle: the coarse mesh gives
 a bounded oscillation of tmp_corner by about +-12%; not checked here.)"""
 import os
@@ -101,4 +105,29 @@ check_true("the stop says the flow blew up and names the entries",
            "the run stopped: the flow blew up" in msg and "`Fluid solver/Convection = implicit'"
            in msg and "`Time stepping/Time step'" in msg)
 check_finite(out)
+
+# 5. Where Newton from the initial state fails even with the outlet
+# stabilised (Re = 200 on level 0), the steady solve continues in Re from
+# the Stokes solution; and a stop with the entries named when not even its
+# first step converges.
+out = "re200"
+p = run(scene(default, {**base, "Inflow/Mean velocity": 200.0,
+                        "Simulation control/Run mode": "steady",
+                        "Fluid solver/Convection": "implicit",
+                        "Mesh/Global refinements": 0}, out))
+check_true("Re = 200: the steady solve went through the continuation in Re and converged",
+           "continuation in Re: Stokes, 1, 2," in p.stdout and ", 200\n" in p.stdout)
+check_finite(out)
+out = "re200_stop"
+prm = scene(default, {**base, "Inflow/Mean velocity": 200.0,
+                      "Simulation control/Run mode": "steady",
+                      "Fluid solver/Convection": "implicit",
+                      "Fluid solver/Nonlinear max iterations": 3,
+                      "Mesh/Global refinements": 0}, out)
+p = subprocess.run([PERMEATE, prm], capture_output=True, text=True, timeout=600)
+msg = p.stdout + p.stderr
+check_true("continuation whose first step cannot converge: exit 1 naming the entries",
+           p.returncode == 1 and "neither from the initial state at Re = 200 nor from the "
+           "Stokes solution" in msg and "`Fluid solver/Nonlinear max iterations'" in msg,
+           msg[-300:])
 finish()
