@@ -1,15 +1,17 @@
 # The deal.II-based library of permeate and the thin `permeate` program.
 add_library(permeate_lib STATIC
-  core/parameters.cc
-  core/simulation.cc
+  core/input_error.cc
+  geometry/geometry_parameters.cc
   geometry/domain.cc
   geometry/particle_mesh.cc
+  fluid/fluid_parameters.cc
   fluid/manufactured_solution.cc
   fluid/navier_stokes.cc
   fluid/immersed_assembly.cc
   fluid/immersed_solver.cc
   fluid/checkpoint.cc
   postprocess/flow_diagnostics.cc
+  io/output_parameters.cc
   io/output.cc
   io/checkpoint.cc
   coupling/particle_parameters.cc
@@ -18,12 +20,15 @@ add_library(permeate_lib STATIC
   coupling/refinement_band.cc
   reference/body_fitted_parameters.cc
   reference/body_fitted_particle.cc
+  simulator/parameters.cc
+  simulator/parameter_checks.cc
+  simulator/simulation.cc
 )
 target_include_directories(permeate_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(permeate_lib permeate_dem)
 deal_ii_setup_target(permeate_lib)
 
-add_executable(permeate main.cc)
+add_executable(permeate simulator/main.cc)
 # build/permeate, where the README says it is.
 set_target_properties(permeate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_link_libraries(permeate permeate_lib)

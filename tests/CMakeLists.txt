@@ -71,13 +71,20 @@ permeate_scene_test(reference.bad_input reference/bad_input.py quick)
 permeate_scene_test(reference.mpi reference/mpi.py quick)
 set_tests_properties(reference.mpi PROPERTIES PROCESSORS 2)
 # The include graph between the concern folders (scripts/include_graph.py
-# prints it and fails on a cycle). Known failure until the parameters are
-# split by concern (issue 10): core/ includes coupling/, fluid/, ... and they
-# include core/parameters.h back.
+# prints it and fails on a cycle; doc/architecture.md says who may include
+# whom).
 add_test(NAME architecture.include_graph
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/include_graph.py
           ${PROJECT_SOURCE_DIR})
-set_tests_properties(architecture.include_graph PROPERTIES LABELS quick WILL_FAIL TRUE)
+set_tests_properties(architecture.include_graph PROPERTIES LABELS quick)
+# No source file over 800 lines, no function over 120 lines
+# (scripts/code_measures.py prints the longest and every violation).
+add_test(NAME architecture.code_measures
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/code_measures.py
+          ${PROJECT_SOURCE_DIR})
+# Known failure while navier_stokes.cc, immersed_assembly.cc and
+# particle_system.cc are being split (issue 10).
+set_tests_properties(architecture.code_measures PROPERTIES LABELS quick WILL_FAIL TRUE)
 # The hard cases (issue 11; doc/reliability.md, "Hard cases").
 permeate_scene_test(hard.re50 hard/re50.py hard)
 permeate_scene_test(hard.large_time_step hard/large_time_step.py hard)

@@ -1,5 +1,6 @@
 // The coupling of the DEM particles and the flow; the scheme is described in
 // include/permeate/coupling/particle_coupling.h and doc/coupling.md.
+#include <permeate/core/input_error.h>
 #include <permeate/coupling/particle_coupling.h>
 
 #include <deal.II/base/utilities.h>
@@ -17,7 +18,7 @@ namespace permeate
   namespace
   {
     dem::MembraneGeometry<2>
-    membrane_geometry(const Parameters &prm, const Domain<2> &domain)
+    membrane_geometry(const GeometryParameters &prm, const Domain<2> &domain)
     {
       dem::MembraneGeometry<2> g;
       const double             L = domain.scaling().length;
@@ -42,28 +43,28 @@ namespace permeate
     /// Rule of the cut-cell quadratures: Gauss points per direction, as for
     /// the cells of the flow assembly.
     unsigned int
-    cut_points(const Parameters &prm)
+    cut_points(const FluidParameters &prm)
     {
       return prm.pressure_degree + 3;
     }
   } // namespace
 
   template <int dim>
-  ParticleCoupling<dim>::ParticleCoupling(const Parameters        &prm,
-                                          const Domain<dim>       &domain,
-                                          NavierStokesSolver<dim> &flow,
-                                          TimerOutput             &timer)
+  ParticleCoupling<dim>::ParticleCoupling(const ParticleParameters &prm,
+                                          const Domain<dim>        &domain,
+                                          NavierStokesSolver<dim>  &flow,
+                                          TimerOutput              &timer)
       : prm(prm)
       , domain(domain)
       , flow(flow)
       , timer(timer)
-      , cut_cells(cut_points(prm))
+      , cut_cells(cut_points(flow.parameters()))
   {
-    const auto &pp = prm.particles;
+    const auto &pp = prm;
     try
     {
       system = std::make_unique<dem::ParticleSystem<dim>>(
-        pp.dem, membrane_geometry(prm, domain));
+        pp.dem, membrane_geometry(domain.parameters(), domain));
       std::vector<dem::Particle<dim>> initial;
       if (!pp.initial_file.empty())
         initial
@@ -305,10 +306,9 @@ namespace permeate
       Disk<dim>    d{k,
                   b.centre,
                   b.radius,
-                  prm.particles.extension_factor * speed * dt
-                    + 1e-3 * b.radius};
+                  prm.extension_factor * speed * dt + 1e-3 * b.radius};
       disks.push_back(d);
-      if (prm.lateral_boundary == LateralBoundary::periodic)
+      if (domain.parameters().lateral_boundary == LateralBoundary::periodic)
       {
         // Images across the periodic sides y = 0 and y = height.
         const double reach = b.radius;

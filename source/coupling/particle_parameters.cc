@@ -1,6 +1,6 @@
 // The `Particles' subsection of the parameter file and its translation into
 // the DEM's plain parameter structs (include/permeate/dem/parameters.h).
-#include <permeate/core/parameters.h>
+#include <permeate/core/input_error.h>
 #include <permeate/coupling/particle_parameters.h>
 #include <permeate/dem/force_model.h>
 

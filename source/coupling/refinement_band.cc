@@ -13,9 +13,9 @@ namespace permeate
 
   template <int dim>
   ParticleRefinementBand<dim>::ParticleRefinementBand(
-    const Parameters        &prm,
-    const Domain<dim>       &domain,
-    NavierStokesSolver<dim> &flow)
+    const GeometryParameters &prm,
+    const Domain<dim>        &domain,
+    NavierStokesSolver<dim>  &flow)
       : prm(prm)
       , domain(domain)
       , flow(flow)

@@ -1,5 +1,5 @@
 // Manufactured solutions; see include/permeate/fluid/manufactured_solution.h.
-#include <permeate/core/parameters.h>
+#include <permeate/core/input_error.h>
 #include <permeate/fluid/manufactured_solution.h>
 
 #include <cmath>

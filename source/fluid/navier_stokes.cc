@@ -46,7 +46,7 @@ namespace permeate
     class BoundaryVelocity : public Function<dim>
     {
     public:
-      BoundaryVelocity(const Parameters                &prm,
+      BoundaryVelocity(const FluidParameters           &prm,
                        const Domain<dim>               &domain,
                        const ManufacturedSolution<dim> *exact,
                        const double                     t)
@@ -80,7 +80,7 @@ namespace permeate
       }
 
     private:
-      const Parameters                &prm;
+      const FluidParameters           &prm;
       const Domain<dim>               &domain;
       const ManufacturedSolution<dim> *exact;
     };
@@ -193,11 +193,11 @@ namespace permeate
   } // namespace
 
   template <int dim>
-  NavierStokesSolver<dim>::NavierStokesSolver(const Parameters   &prm,
-                                              const Domain<dim>  &domain,
-                                              MPI_Comm            comm,
-                                              TimerOutput        &timer,
-                                              ConditionalOStream &pcout)
+  NavierStokesSolver<dim>::NavierStokesSolver(const FluidParameters &prm,
+                                              const Domain<dim>     &domain,
+                                              MPI_Comm               comm,
+                                              TimerOutput           &timer,
+                                              ConditionalOStream    &pcout)
       : prm(prm)
       , domain(domain)
       , comm(comm)
@@ -246,7 +246,7 @@ namespace permeate
     // Curved boundaries (the cylinder) need a mapping of the velocity
     // degree to keep the element's order; straight-sided meshes are
     // represented exactly by the cheaper bilinear mapping.
-    const bool curved = prm.geometry_type == GeometryType::cylinder_in_channel
+    const bool curved = domain.type() == GeometryType::cylinder_in_channel
                         || domain.has_particle();
     mapping = std::make_unique<MappingQ<dim>>(
       prm.mapping_degree != 0 ? prm.mapping_degree : (curved ? k + 1 : 1));
@@ -369,7 +369,7 @@ namespace permeate
     c.clear();
     c.reinit(locally_relevant_dofs);
     DoFTools::make_hanging_node_constraints(dof_handler, c);
-    if (prm.lateral_boundary == LateralBoundary::periodic)
+    if (domain.parameters().lateral_boundary == LateralBoundary::periodic)
       DoFTools::make_periodicity_constraints(dof_handler,
                                              BoundaryIds::lateral_bottom,
                                              BoundaryIds::lateral_top,
@@ -402,7 +402,7 @@ namespace permeate
       if (exact)
         VectorTools::interpolate_boundary_values(
           *mapping, dof_handler, id, g, c, velocity_mask);
-      else if (prm.lateral_boundary == LateralBoundary::no_slip)
+      else if (domain.parameters().lateral_boundary == LateralBoundary::no_slip)
         // Walls at rest, or moving with the shear profile's -U and +U.
         VectorTools::interpolate_boundary_values(
           *mapping,
@@ -411,7 +411,7 @@ namespace permeate
           prm.inflow_profile == InflowProfile::shear ? g : zero,
           c,
           velocity_mask);
-      else if (prm.lateral_boundary == LateralBoundary::slip)
+      else if (domain.parameters().lateral_boundary == LateralBoundary::slip)
         // The lateral sides are the lines y = const: slip means v_y = 0
         // there, with the tangential stress free (natural).
         VectorTools::interpolate_boundary_values(
@@ -1420,9 +1420,9 @@ namespace permeate
         parallel::distributed::GridRefinement::refine_and_coarsen_fixed_number(
           tria,
           indicator,
-          prm.adaptive_refine_fraction,
-          prm.adaptive_coarsen_fraction,
-          prm.adaptive_max_cells);
+          domain.parameters().adaptive_refine_fraction,
+          domain.parameters().adaptive_coarsen_fraction,
+          domain.parameters().adaptive_max_cells);
       });
   }
 

@@ -52,34 +52,14 @@ namespace permeate
   } // namespace
 
   template <int dim>
-  Domain<dim>::Domain(const Parameters &prm)
-      : prm(prm)
+  Domain<dim>::Domain(const GeometryParameters &geometry,
+                      const Scaling            &scaling,
+                      const MeshParticles      &particles)
+      : prm(geometry)
+      , particles(particles)
+      , scales(scaling)
   {
-    double L_ref = prm.reference_length;
-    double U_ref = prm.reference_velocity > 0 ? prm.reference_velocity
-                                              : prm.mean_inflow_velocity;
-    if (prm.manufactured_solution != "none")
-    {
-      // Manufactured solutions are written in non-dimensional variables
-      // with unit scales.
-      L_ref = 1;
-      U_ref = 1;
-    }
-    else if (L_ref == 0)
-      switch (prm.geometry_type)
-      {
-        case GeometryType::membrane_pore:
-          L_ref = 1e-6; // the paper's particle diameter
-          break;
-        case GeometryType::channel:
-          L_ref = prm.height;
-          break;
-        case GeometryType::cylinder_in_channel:
-          L_ref = 1;
-          break;
-      }
-    scales = Scaling{L_ref, U_ref, prm.fluid_density, prm.kinematic_viscosity};
-
+    const double L_ref = scales.length;
     if (prm.geometry_type == GeometryType::cylinder_in_channel)
     {
       length            = 2.2 / L_ref;
@@ -99,14 +79,12 @@ namespace permeate
       y0 = (prm.pore_centre - prm.pore_width / 2) / L_ref;
       y1 = (prm.pore_centre + prm.pore_width / 2) / L_ref;
     }
-    body_fitted_mesh = prm.run_mode == RunMode::body_fitted_particle
-                       || (prm.run_mode == RunMode::convergence_study
-                           && !prm.body_fitted.positions.empty());
-    if (body_fitted_mesh && !prm.body_fitted.positions.empty())
+    body_fitted_mesh = particles.body_fitted_mesh;
+    if (body_fitted_mesh && !particles.cut_out.empty())
     {
-      particle_centre   = Point<dim>(prm.body_fitted.positions[0][0] / L_ref,
-                                   prm.body_fitted.positions[0][1] / L_ref);
-      particle_diameter = prm.particles.dem.material.particle_diameter / L_ref;
+      particle_centre   = Point<dim>(particles.cut_out[0][0] / L_ref,
+                                   particles.cut_out[0][1] / L_ref);
+      particle_diameter = particles.diameter / L_ref;
     }
   }
 
@@ -140,7 +118,7 @@ namespace permeate
 
     if (body_fitted_mesh)
     {
-      create_particle_mesh(*this, prm, tria);
+      create_particle_mesh(*this, tria);
       return;
     }
 
@@ -292,8 +270,7 @@ namespace permeate
 
     // A static fine region around the initial particles (a moving band is
     // made and kept by coupling/refinement_band.h instead).
-    const double r_p
-      = prm.particles.dem.material.particle_diameter / 2 / scales.length;
+    const double r_p = particles.diameter / 2 / scales.length;
     const double m_p = prm.particle_refinement_margin / scales.length;
     for (unsigned int i = 0;
          i < (prm.particle_band ? 0 : prm.particle_refinements);
@@ -301,7 +278,7 @@ namespace permeate
       refine_where(tria,
                    [&](const auto &cell)
                    {
-                     for (const auto &p : prm.particles.initial)
+                     for (const auto &p : particles.initial)
                        if (distance_to_cell(Point<dim>(p[0] / scales.length,
                                                        p[1] / scales.length),
                                             cell)

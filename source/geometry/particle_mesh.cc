@@ -25,15 +25,76 @@ namespace permeate
 
   namespace
   {
+    /// The size field (gmsh's MathEval, non-dimensional) of a mesh with
+    /// far-field size @p h_far and particle surface size @p h_p.
+    template <int dim>
+    std::string
+    size_field(const Domain<dim> &domain, const double h_far, const double h_p)
+    {
+      const ParticleMeshSizes &bf       = domain.mesh_particles().mesh_sizes;
+      const double             L        = domain.scaling().length;
+      const bool               membrane = domain.parameters().has_membrane();
+      const double             r        = domain.particle_diameter / 2;
+      const double             H = domain.height, Lx = domain.length;
+      const double             x0 = domain.x0, x1 = domain.x1, y0 = domain.y0,
+                   y1 = domain.y1;
+      const double X = domain.particle_centre[0], Y = domain.particle_centre[1];
+
+      // Size field (gmsh's MathEval): the minimum of the far-field size and,
+      // with a particle, the particle, gap and pore-plane terms; the pore
+      // box is a second field.
+      const auto number = [](const double x)
+      {
+        std::ostringstream s;
+        s << std::setprecision(17) << x;
+        return s.str();
+      };
+      std::vector<std::string> terms = {number(2 * h_far)};
+      if (domain.has_particle())
+      {
+        const std::string dp = "max(0, sqrt((x-" + number(X) + ")^2+(y-"
+                               + number(Y) + ")^2)-" + number(r) + ")";
+        std::string wall
+          = "min(min(y, " + number(H) + "-y), min(x, " + number(Lx) + "-x))";
+        if (membrane)
+          for (const auto &[dy, y] :
+               {std::pair{"y-", y0}, std::pair{"-y+", y1}})
+            wall = "min(" + wall + ", sqrt(max(0, max(" + number(x0) + "-x, x-"
+                   + number(x1) + "))^2 + max(0, " + dy + number(y) + ")^2))";
+        terms.push_back(number(2 * h_p) + " + " + number(bf.size_growth) + "*"
+                        + dp);
+        // The gap term, bounded below by a quarter of the minimum gap so
+        // that no point of the field asks for a vanishing size.
+        terms.push_back("max(" + number(2 * bf.minimum_gap / L / 4) + ", 0.5*("
+                        + dp + " + " + wall + "))");
+        // A meshed pore plane close to a particle that does not cut it
+        // leaves a thin fluid sliver between them: the same grading, down
+        // to an eighth of the particle's cells. (A plane that cuts the
+        // surface within half a cell of tangency is not meshed at all,
+        // plane_is_meshed(); one that cuts it further in meets it at 20
+        // degrees or more for N = 16.)
+        if (membrane)
+          for (const double x : {x0, x1})
+            if (plane_is_meshed(domain, x) && std::abs(X - x) >= r)
+              terms.push_back("max(" + number(2 * h_p / 8) + ", 0.5*(" + dp
+                              + " + sqrt((x-" + number(x) + ")^2 + max(0, max("
+                              + number(y0) + "-y, y-" + number(y1) + "))^2)))");
+      }
+      std::string field = terms[0];
+      for (std::size_t i = 1; i < terms.size(); ++i)
+        field = "min(" + field + ", " + terms[i] + ")";
+      return field;
+    }
+
     /// The .geo text (non-dimensional coordinates). gmsh sizes are twice
     /// the final ones: the subdivision into quadrilaterals halves them.
     template <int dim>
     std::string
-    geo_text(const Domain<dim> &domain, const Parameters &prm)
+    geo_text(const Domain<dim> &domain)
     {
-      const BodyFittedParameters &bf       = prm.body_fitted;
-      const double                L        = domain.scaling().length;
-      const bool                  membrane = prm.has_membrane();
+      const ParticleMeshSizes &bf       = domain.mesh_particles().mesh_sizes;
+      const double             L        = domain.scaling().length;
+      const bool               membrane = domain.parameters().has_membrane();
       const double D = membrane ? domain.y1 - domain.y0 : domain.height;
       const double h_pore
         = bf.pore_cell_size > 0 ? bf.pore_cell_size / L : D / 8;
@@ -82,7 +143,7 @@ namespace permeate
         // left as free curves and not written.
         std::string curves;
         for (const auto &[id, x] : {std::pair{101, x0}, {102, x1}})
-          if (plane_is_meshed(domain, prm, x))
+          if (plane_is_meshed(domain, x))
           {
             g << "Point(" << id << "1) = {" << x << ", " << y0 << ", 0};\n"
               << "Point(" << id << "2) = {" << x << ", " << y1 << ", 0};\n"
@@ -94,49 +155,7 @@ namespace permeate
             << curves << "}; Delete; };\n";
       }
 
-      // Size field (gmsh's MathEval): the minimum of the far-field size and,
-      // with a particle, the particle, gap and pore-plane terms; the pore
-      // box is a second field.
-      const auto number = [](const double x)
-      {
-        std::ostringstream s;
-        s << std::setprecision(17) << x;
-        return s.str();
-      };
-      std::vector<std::string> terms = {number(2 * h_far)};
-      if (domain.has_particle())
-      {
-        const std::string dp = "max(0, sqrt((x-" + number(X) + ")^2+(y-"
-                               + number(Y) + ")^2)-" + number(r) + ")";
-        std::string wall
-          = "min(min(y, " + number(H) + "-y), min(x, " + number(Lx) + "-x))";
-        if (membrane)
-          for (const auto &[dy, y] :
-               {std::pair{"y-", y0}, std::pair{"-y+", y1}})
-            wall = "min(" + wall + ", sqrt(max(0, max(" + number(x0) + "-x, x-"
-                   + number(x1) + "))^2 + max(0, " + dy + number(y) + ")^2))";
-        terms.push_back(number(2 * h_p) + " + " + number(bf.size_growth) + "*"
-                        + dp);
-        // The gap term, bounded below by a quarter of the minimum gap so
-        // that no point of the field asks for a vanishing size.
-        terms.push_back("max(" + number(2 * bf.minimum_gap / L / 4) + ", 0.5*("
-                        + dp + " + " + wall + "))");
-        // A meshed pore plane close to a particle that does not cut it
-        // leaves a thin fluid sliver between them: the same grading, down
-        // to an eighth of the particle's cells. (A plane that cuts the
-        // surface within half a cell of tangency is not meshed at all,
-        // plane_is_meshed(); one that cuts it further in meets it at 20
-        // degrees or more for N = 16.)
-        if (membrane)
-          for (const double x : {x0, x1})
-            if (plane_is_meshed(domain, prm, x) && std::abs(X - x) >= r)
-              terms.push_back("max(" + number(2 * h_p / 8) + ", 0.5*(" + dp
-                              + " + sqrt((x-" + number(x) + ")^2 + max(0, max("
-                              + number(y0) + "-y, y-" + number(y1) + "))^2)))");
-      }
-      std::string field = terms[0];
-      for (std::size_t i = 1; i < terms.size(); ++i)
-        field = "min(" + field + ", " + terms[i] + ")";
+      const std::string field = size_field(domain, h_far, h_p);
       g << "Field[1] = MathEval;\nField[1].F = \"" << field << "\";\n";
       if (membrane)
         g << "Field[2] = Box;\nField[2].VIn = " << 2 * h_pore
@@ -169,29 +188,28 @@ namespace permeate
 
   template <int dim>
   bool
-  plane_is_meshed(const Domain<dim> &domain,
-                  const Parameters  &prm,
-                  const double       x_plane)
+  plane_is_meshed(const Domain<dim> &domain, const double x_plane)
   {
     if (!domain.has_particle())
       return true;
     const double r = domain.particle_diameter / 2;
-    const double h = domain.particle_diameter / prm.body_fitted.surface_cells;
+    const double h = domain.particle_diameter
+                     / domain.mesh_particles().mesh_sizes.surface_cells;
     return std::abs(std::abs(domain.particle_centre[0] - x_plane) - r) >= h / 2;
   }
 
   template <int dim>
   void
   create_particle_mesh(const Domain<dim>                              &domain,
-                       const Parameters                               &prm,
                        parallel::distributed::Triangulation<dim, dim> &tria)
   {
-    const MPI_Comm    comm   = tria.get_communicator();
-    const std::string base   = prm.output_directory + "/particle_mesh";
-    int               status = 0;
+    const MPI_Comm    comm = tria.get_communicator();
+    const std::string base
+      = domain.mesh_particles().mesh_directory + "/particle_mesh";
+    int status = 0;
     if (Utilities::MPI::this_mpi_process(comm) == 0)
     {
-      std::ofstream(base + ".geo") << geo_text(domain, prm);
+      std::ofstream(base + ".geo") << geo_text(domain);
       if (std::system("command -v gmsh > /dev/null 2>&1") != 0)
         status = 1;
       else
@@ -269,9 +287,8 @@ namespace permeate
   }
 
   template bool
-  plane_is_meshed<2>(const Domain<2> &, const Parameters &, double);
+  plane_is_meshed<2>(const Domain<2> &, double);
   template void
   create_particle_mesh<2>(const Domain<2> &,
-                          const Parameters &,
                           parallel::distributed::Triangulation<2, 2> &);
 } // namespace permeate

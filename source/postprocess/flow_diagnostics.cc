@@ -15,7 +15,7 @@ namespace permeate
   using namespace dealii;
 
   template <int dim>
-  FlowDiagnostics<dim>::FlowDiagnostics(const Parameters              &prm,
+  FlowDiagnostics<dim>::FlowDiagnostics(const OutputParameters        &prm,
                                         const Domain<dim>             &domain,
                                         const NavierStokesSolver<dim> &solver)
       : prm(prm)
@@ -52,7 +52,7 @@ namespace permeate
                             "divergence_l2",
                             "weak_divergence_max"})
         n.emplace_back(e);
-    if (prm.manufactured_solution != "none")
+    if (solver.parameters().has_manufactured_solution())
       for (const char *e :
            {"velocity_l2_error", "pressure_l2_error", "velocity_h1_error"})
         n.emplace_back(e);
@@ -326,7 +326,7 @@ namespace permeate
       v.emplace_back("divergence_l2", e.divergence_l2 * U);
       v.emplace_back("weak_divergence_max", e.weak_divergence_max * U / L);
     }
-    if (prm.manufactured_solution != "none")
+    if (solver.parameters().has_manufactured_solution())
     {
       const auto e = solver.manufactured_errors();
       v.emplace_back("velocity_l2_error", e[0]);

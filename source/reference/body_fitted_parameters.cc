@@ -1,6 +1,6 @@
 // The `Body-fitted particle' subsection of the parameter file; see
 // include/permeate/reference/body_fitted_parameters.h.
-#include <permeate/core/parameters.h>
+#include <permeate/core/input_error.h>
 #include <permeate/reference/body_fitted_parameters.h>
 
 #include <deal.II/base/utilities.h>
@@ -43,19 +43,6 @@ namespace permeate
       {
         fail(entry, "not a number in `" + text + "'");
       }
-    }
-
-    /// Distance from p to the box [a0, a1] x [b0, b1].
-    double
-    distance_to_box(const std::array<double, 2> &p,
-                    double                       a0,
-                    double                       a1,
-                    double                       b0,
-                    double                       b1)
-    {
-      const double dx = std::max({a0 - p[0], 0., p[0] - a1});
-      const double dy = std::max({b0 - p[1], 0., p[1] - b1});
-      return std::hypot(dx, dy);
     }
   } // namespace
 
@@ -189,109 +176,5 @@ namespace permeate
       free_tolerance          = prm.get_double("Free tolerance");
     }
     prm.leave_subsection();
-  }
-
-  void
-  BodyFittedParameters::validate(const Parameters &scene) const
-  {
-    const bool sweep = scene.run_mode == RunMode::body_fitted_particle;
-    if (!sweep
-        && !(scene.run_mode == RunMode::convergence_study
-             && !positions.empty()))
-      return;
-
-    if (sweep && positions.empty())
-      fail("Positions",
-           "run mode `body-fitted particle' needs at least one position "
-           "`x, y' [m]");
-    if (!sweep && positions.size() != 1)
-      fail("Positions",
-           "a convergence study of the body-fitted particle takes exactly "
-           "one position; got "
-             + std::to_string(positions.size()));
-    if (scene.geometry_type == GeometryType::cylinder_in_channel)
-      throw InputError(
-        "invalid value of `Geometry/Type': the body-fitted particle is "
-        "available in the membrane pore and channel scenes");
-    if (scene.lateral_boundary == LateralBoundary::periodic)
-      throw InputError("invalid value of `Geometry/Lateral boundary': the "
-                       "body-fitted particle mesh has no periodic sides; use "
-                       "slip or no-slip");
-    if (scene.manufactured_solution != "none")
-      throw InputError("invalid value of `Manufactured solution/Name': the "
-                       "body-fitted particle needs none");
-    if (scene.particles.active())
-      throw InputError(
-        "invalid value of `Particles/Initial particles': the body-fitted "
-        "particle is given by Body-fitted particle/Positions; the immersed "
-        "particles (Initial particles, Feed) must be empty");
-    if (!(scene.convection == ConvectionTreatment::off
-          || scene.convection == ConvectionTreatment::implicit))
-      throw InputError("invalid value of `Fluid solver/Convection': the "
-                       "body-fitted particle is a steady problem: use off "
-                       "(Stokes) or implicit (Navier-Stokes)");
-    if (sweep && scene.adaptive_cycles > 0)
-      throw InputError("invalid value of `Mesh/Adaptive refinement/Cycles': "
-                       "the body-fitted particle runs on its gmsh mesh with "
-                       "global refinements only; use 0");
-    if (!(minimum_gap > 0))
-      fail("Minimum gap", "must be > 0 m");
-
-    // The disk in the fluid, at least the minimum gap from every wall.
-    const double d = scene.particles.dem.material.particle_diameter;
-    const double r = d / 2;
-    for (const auto &p : positions)
-    {
-      const double L = scene.length, H = scene.height;
-      double gap = std::min({p[0] - r, L - p[0] - r, p[1] - r, H - p[1] - r});
-      std::string where = "the domain's boundary";
-      if (scene.has_membrane())
-      {
-        const double x0
-          = scene.membrane_position - scene.membrane_thickness / 2;
-        const double x1
-          = scene.membrane_position + scene.membrane_thickness / 2;
-        const double y0 = scene.pore_centre - scene.pore_width / 2;
-        const double y1 = scene.pore_centre + scene.pore_width / 2;
-        const bool   inside_solid
-          = p[0] >= x0 && p[0] <= x1 && (p[1] <= y0 || p[1] >= y1);
-        const double g = inside_solid
-                           ? -r
-                           : std::min(distance_to_box(p, x0, x1, -1e300, y0),
-                                      distance_to_box(p, x0, x1, y1, 1e300))
-                               - r;
-        if (g < gap)
-        {
-          gap   = g;
-          where = "the membrane";
-        }
-      }
-      if (!(gap >= minimum_gap))
-      {
-        std::ostringstream s;
-        s << "the particle at (" << p[0] << ", " << p[1] << ") m, diameter "
-          << d << " m (Particles/Diameter), "
-          << (gap <= 0 ? "overlaps " + where + " or lies outside the fluid"
-                       : "comes closer to " + where + " than Minimum gap = "
-                           + std::to_string(minimum_gap) + " m")
-          << " (surface distance " << gap << " m)";
-        fail("Positions", s.str());
-      }
-    }
-
-    if (pore_cell_size > 0 && scene.has_membrane()
-        && pore_cell_size > scene.pore_width)
-      fail("Pore cell size", "must not exceed the pore width");
-    const double h_far = far_cell_size;
-    if (h_far > 0 && h_far > std::max(scene.length, scene.height))
-      fail("Far-field cell size", "must not exceed the domain size");
-    if (h_far > 0 && std::max(scene.length, scene.height) / h_far > 4000)
-      fail("Far-field cell size",
-           "gives more than 4000 cells along the domain; use a larger value "
-           "and Mesh/Global refinements");
-    if (std::max(scene.length, scene.height) / (d / surface_cells) > 1e5)
-      fail("Surface cells per diameter",
-           "the particle cells are more than 1e5 times smaller than the "
-           "domain");
   }
 } // namespace permeate

@@ -270,14 +270,27 @@ namespace permeate
     return v;
   }
 
+  MeshParticles
+  BodyFittedScene::mesh_particles() const
+  {
+    MeshParticles m;
+    m.diameter         = particle_diameter;
+    m.body_fitted_mesh = true;
+    if (!body_fitted.positions.empty())
+      m.cut_out = {body_fitted.positions[0]};
+    m.mesh_sizes     = body_fitted;
+    m.mesh_directory = output_directory;
+    return m;
+  }
+
   template <int dim>
   BodyFittedResult
-  solve_body_fitted_particle(const Parameters   &prm,
-                             MPI_Comm            comm,
-                             TimerOutput        &timer,
-                             ConditionalOStream &pcout,
-                             FieldWriter<dim>   *fields,
-                             const double        field_time)
+  solve_body_fitted_particle(const BodyFittedScene &prm,
+                             MPI_Comm               comm,
+                             TimerOutput           &timer,
+                             ConditionalOStream    &pcout,
+                             FieldWriter<dim>      *fields,
+                             const double           field_time)
   {
     Timer wall;
     wall.start();
@@ -285,7 +298,7 @@ namespace permeate
     r.resistance.fill(nan);
     r.resistance_asymmetry = nan;
 
-    Domain<dim>             domain(prm);
+    Domain<dim> domain(prm, choose_scaling(prm, prm), prm.mesh_particles());
     NavierStokesSolver<dim> solver(prm, domain, comm, timer, pcout);
     solver.setup(prm.global_refinements);
     const FlowDiagnostics<dim> diagnostics(prm, domain, solver);
@@ -328,9 +341,11 @@ namespace permeate
         {
           // Quasi-Newton on W with the Stokes resistance matrix of the
           // same mesh as the Jacobian: W <- W - R^-1 (F(W) + F_ext).
-          Parameters ps = prm;
-          ps.convection = ConvectionTreatment::off;
-          Domain<dim>             stokes_domain(ps);
+          BodyFittedScene ps = prm;
+          ps.convection      = ConvectionTreatment::off;
+          Domain<dim>             stokes_domain(ps,
+                                    choose_scaling(ps, ps),
+                                    ps.mesh_particles());
           NavierStokesSolver<dim> stokes_solver(
             ps, stokes_domain, comm, timer, pcout);
           stokes_solver.setup(prm.global_refinements);
@@ -404,7 +419,7 @@ namespace permeate
         const auto   s
           = sampled_plane_mean(solver, domain, x, domain.y0, domain.y1);
         sampled[k] = s.first;
-        plane[k]   = plane_is_meshed(domain, prm, x)
+        plane[k]   = plane_is_meshed(domain, x)
                        ? diagnostics.plane_mean_pressure_and_flux(x,
                                                                 domain.y0,
                                                                 domain.y1)
@@ -428,11 +443,11 @@ namespace permeate
 
   template <int dim>
   void
-  run_body_fitted_particle(const Parameters   &prm,
-                           const std::string  &parameter_file,
-                           MPI_Comm            comm,
-                           TimerOutput        &timer,
-                           ConditionalOStream &pcout)
+  run_body_fitted_particle(const BodyFittedScene &prm,
+                           const std::string     &parameter_file,
+                           MPI_Comm               comm,
+                           TimerOutput           &timer,
+                           ConditionalOStream    &pcout)
   {
     (void)parameter_file;
     const std::vector<std::string> columns = {"x",
@@ -472,7 +487,7 @@ namespace permeate
     if (prm.field_format != "none")
       fields = std::make_unique<FieldWriter<dim>>(prm.output_directory,
                                                   prm.field_format,
-                                                  Domain<dim>(prm).scaling());
+                                                  choose_scaling(prm, prm));
 
     const auto row
       = [&](const BodyFittedResult &r, const BodyFittedResult *reference)
@@ -517,7 +532,7 @@ namespace permeate
     bool             with_reference = prm.body_fitted.particle_free_reference;
     if (with_reference)
     {
-      Parameters p = prm;
+      BodyFittedScene p = prm;
       p.body_fitted.positions.clear();
       reference = solve_body_fitted_particle<dim>(p, comm, timer, pcout);
       row(reference, nullptr);
@@ -530,7 +545,7 @@ namespace permeate
     const auto &positions = prm.body_fitted.positions;
     for (std::size_t i = 0; i < positions.size(); ++i)
     {
-      Parameters p             = prm;
+      BodyFittedScene p        = prm;
       p.body_fitted.positions  = {positions[i]};
       const BodyFittedResult r = solve_body_fitted_particle<dim>(
         p, comm, timer, pcout, fields.get(), double(i));
@@ -547,14 +562,14 @@ namespace permeate
   }
 
   template BodyFittedResult
-  solve_body_fitted_particle<2>(const Parameters &,
+  solve_body_fitted_particle<2>(const BodyFittedScene &,
                                 MPI_Comm,
                                 TimerOutput &,
                                 ConditionalOStream &,
                                 FieldWriter<2> *,
                                 double);
   template void
-  run_body_fitted_particle<2>(const Parameters &,
+  run_body_fitted_particle<2>(const BodyFittedScene &,
                               const std::string &,
                               MPI_Comm,
                               TimerOutput &,

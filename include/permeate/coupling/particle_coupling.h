@@ -43,10 +43,10 @@ namespace permeate
   class ParticleCoupling
   {
   public:
-    ParticleCoupling(const Parameters        &prm,
-                     const Domain<dim>       &domain,
-                     NavierStokesSolver<dim> &flow,
-                     dealii::TimerOutput     &timer);
+    ParticleCoupling(const ParticleParameters &prm,
+                     const Domain<dim>        &domain,
+                     NavierStokesSolver<dim>  &flow,
+                     dealii::TimerOutput      &timer);
 
     /// Step 1: the DEM over dt [s] with the last hydrodynamic forces.
     void
@@ -126,7 +126,7 @@ namespace permeate
                       double                    radius,
                       unsigned int              id) const;
 
-    const Parameters                         &prm;
+    const ParticleParameters                 &prm;
     const Domain<dim>                        &domain;
     NavierStokesSolver<dim>                  &flow;
     dealii::TimerOutput                      &timer;

@@ -37,9 +37,9 @@ namespace permeate
   {
   public:
     /// Records the levels of the flow's current (static) mesh.
-    ParticleRefinementBand(const Parameters        &prm,
-                           const Domain<dim>       &domain,
-                           NavierStokesSolver<dim> &flow);
+    ParticleRefinementBand(const GeometryParameters &prm,
+                           const Domain<dim>        &domain,
+                           NavierStokesSolver<dim>  &flow);
 
     /// Adapt the mesh to the particles if they have moved far enough since
     /// the last adaptation (always with @p force). Returns whether the mesh
@@ -71,9 +71,9 @@ namespace permeate
     int
     bin_index(double x, unsigned int d) const;
 
-    const Parameters        &prm;
-    const Domain<dim>       &domain;
-    NavierStokesSolver<dim> &flow;
+    const GeometryParameters &prm;
+    const Domain<dim>        &domain;
+    NavierStokesSolver<dim>  &flow;
 
     /// The static mesh, binned on a uniform grid of the domain's box: the
     /// cells overlapping each bin (their boxes and levels).

@@ -25,7 +25,7 @@
 #pragma once
 
 #include <permeate/core/binary_stream.h>
-#include <permeate/core/parameters.h>
+#include <permeate/fluid/fluid_parameters.h>
 #include <permeate/fluid/immersed_boundary.h>
 #include <permeate/fluid/manufactured_solution.h>
 #include <permeate/geometry/domain.h>
@@ -120,11 +120,18 @@ namespace permeate
   class NavierStokesSolver
   {
   public:
-    NavierStokesSolver(const Parameters           &prm,
+    NavierStokesSolver(const FluidParameters      &prm,
                        const Domain<dim>          &domain,
                        MPI_Comm                    comm,
                        dealii::TimerOutput        &timer,
                        dealii::ConditionalOStream &pcout);
+
+    /// The entries the solver was made from.
+    const FluidParameters &
+    parameters() const
+    {
+      return prm;
+    }
     ~NavierStokesSolver();
     NavierStokesSolver(const NavierStokesSolver &) = delete;
 
@@ -469,7 +476,7 @@ namespace permeate
     mesh_size(
       const typename dealii::DoFHandler<dim>::active_cell_iterator &cell) const;
 
-    const Parameters           &prm;
+    const FluidParameters      &prm;
     const Domain<dim>          &domain;
     MPI_Comm                    comm;
     dealii::TimerOutput        &timer;

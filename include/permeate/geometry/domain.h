@@ -17,8 +17,8 @@
 // reference length, see core/scaling.h).
 #pragma once
 
-#include <permeate/core/parameters.h>
 #include <permeate/core/scaling.h>
+#include <permeate/geometry/geometry_parameters.h>
 
 #include <deal.II/base/point.h>
 #include <deal.II/base/types.h>
@@ -57,7 +57,25 @@ namespace permeate
   class Domain
   {
   public:
-    explicit Domain(const Parameters &prm);
+    /// The fluid region of @p geometry in the non-dimensional variables of
+    /// @p scaling, its mesh refined around @p particles.
+    Domain(const GeometryParameters &geometry,
+           const Scaling            &scaling,
+           const MeshParticles      &particles = MeshParticles());
+
+    /// The entries the domain was made from (SI).
+    const GeometryParameters &
+    parameters() const
+    {
+      return prm;
+    }
+
+    /// The particles the mesh was made for (SI).
+    const MeshParticles &
+    mesh_particles() const
+    {
+      return particles;
+    }
 
     /// Scales of the non-dimensional problem chosen for this geometry.
     const Scaling &
@@ -116,7 +134,8 @@ namespace permeate
     corner_probe_points(double delta) const;
 
   private:
-    const Parameters &prm;
-    Scaling           scales;
+    const GeometryParameters prm;
+    const MeshParticles      particles;
+    Scaling                  scales;
   };
 } // namespace permeate

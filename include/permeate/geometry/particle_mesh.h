@@ -25,7 +25,6 @@
 // refinements and the solver's MappingQ follow the circle.
 #pragma once
 
-#include <permeate/core/parameters.h>
 #include <permeate/geometry/domain.h>
 
 namespace permeate
@@ -45,17 +44,15 @@ namespace permeate
   /// (reference/body_fitted_particle.cc).
   template <int dim>
   bool
-  plane_is_meshed(const Domain<dim> &domain,
-                  const Parameters  &prm,
-                  double             x_plane);
+  plane_is_meshed(const Domain<dim> &domain, double x_plane);
 
   /// Write the .geo file, run gmsh, read the mesh into @p tria with boundary
-  /// and manifold ids (non-dimensional coordinates of @p domain). Collective;
+  /// and manifold ids (non-dimensional coordinates of @p domain; the sizes and
+  /// the directory from its mesh_particles()). Collective;
   /// rank 0 runs gmsh. Throws std::runtime_error if gmsh is missing or fails.
   template <int dim>
   void
   create_particle_mesh(
     const Domain<dim>                                      &domain,
-    const Parameters                                       &prm,
     dealii::parallel::distributed::Triangulation<dim, dim> &tria);
 } // namespace permeate

@@ -28,6 +28,7 @@
 #pragma once
 
 #include <permeate/fluid/navier_stokes.h>
+#include <permeate/io/output_parameters.h>
 
 #include <string>
 #include <utility>
@@ -41,7 +42,7 @@ namespace permeate
   class FlowDiagnostics
   {
   public:
-    FlowDiagnostics(const Parameters              &prm,
+    FlowDiagnostics(const OutputParameters        &prm,
                     const Domain<dim>             &domain,
                     const NavierStokesSolver<dim> &solver);
 
@@ -72,7 +73,7 @@ namespace permeate
     boundary_mean_pressure_and_flux(dealii::types::boundary_id id) const;
 
   private:
-    const Parameters              &prm;
+    const OutputParameters        &prm;
     const Domain<dim>             &domain;
     const NavierStokesSolver<dim> &solver;
   };

@@ -4,6 +4,8 @@
 // sizes of its gmsh mesh. All SI (m, m/s, rad/s, N/m, N m/m).
 #pragma once
 
+#include <permeate/geometry/geometry_parameters.h>
+
 #include <deal.II/base/parameter_handler.h>
 
 #include <array>
@@ -11,8 +13,6 @@
 
 namespace permeate
 {
-  struct Parameters;
-
   enum class BodyFittedMotion
   {
     held,       ///< V = omega = 0: drag, lift and torque on a fixed disk
@@ -20,7 +20,8 @@ namespace permeate
     free        ///< force- and torque-free (with the external load)
   };
 
-  struct BodyFittedParameters
+  /// The mesh sizes (ParticleMeshSizes) are entries of this subsection too.
+  struct BodyFittedParameters : ParticleMeshSizes
   {
     /// Particle centres [m]; one mesh and one solve per position.
     std::vector<std::array<double, 2>> positions;
@@ -30,15 +31,6 @@ namespace permeate
     std::array<double, 2>              external_force{{0, 0}}; ///< [N/m]
     double                             external_torque = 0;    ///< [N m/m]
 
-    /// Mesh: cells per diameter on the particle surface (size d / N), the
-    /// cell size in and near the pore, the far-field size [m] (0: automatic),
-    /// and the growth rate of the size away from the particle.
-    unsigned int surface_cells  = 16;
-    double       pore_cell_size = 0;
-    double       far_cell_size  = 0;
-    double       size_growth    = 0.3;
-    /// The particle surface must keep this distance [m] from every wall.
-    double minimum_gap = 1e-8;
 
     /// Also solve the particle-free problem on a mesh with the same sizes,
     /// for the rise of the pressure drops caused by the particle.
@@ -53,9 +45,5 @@ namespace permeate
     declare(dealii::ParameterHandler &prm);
     void
     parse(dealii::ParameterHandler &prm);
-    /// Checks against the scene (geometry, run mode); throws InputError
-    /// naming the entry.
-    void
-    validate(const Parameters &scene) const;
   };
 } // namespace permeate

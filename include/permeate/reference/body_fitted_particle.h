@@ -29,8 +29,11 @@
 // walls, F/(mu U) = -R_xx / mu (Faxen's series, benchmarks.md).
 #pragma once
 
-#include <permeate/core/parameters.h>
+#include <permeate/fluid/fluid_parameters.h>
+#include <permeate/geometry/geometry_parameters.h>
+#include <permeate/io/output_parameters.h>
 #include <permeate/postprocess/flow_diagnostics.h>
+#include <permeate/reference/body_fitted_parameters.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/timer.h>
@@ -44,6 +47,20 @@ namespace permeate
   class FieldWriter;
 
   /// The result of one body-fitted solve, SI.
+  /// What the body-fitted reference reads of a scene: its geometry, fluid
+  /// and output entries, the particle's diameter (`Particles/Diameter') and
+  /// its own subsection `Body-fitted particle'.
+  struct BodyFittedScene : GeometryParameters, FluidParameters, OutputParameters
+  {
+    BodyFittedParameters body_fitted;
+    double               particle_diameter = 0; ///< [m]
+
+    /// The gmsh mesh with the disk at body_fitted.positions[0] cut out
+    /// (none when there is no position: the particle-free reference).
+    MeshParticles
+    mesh_particles() const;
+  };
+
   struct BodyFittedResult
   {
     bool                  has_particle = false;
@@ -72,7 +89,7 @@ namespace permeate
   /// the record of `time' @p field_time (the sweep: the position's index).
   template <int dim>
   BodyFittedResult
-  solve_body_fitted_particle(const Parameters           &prm,
+  solve_body_fitted_particle(const BodyFittedScene      &prm,
                              MPI_Comm                    comm,
                              dealii::TimerOutput        &timer,
                              dealii::ConditionalOStream &pcout,
@@ -83,7 +100,7 @@ namespace permeate
   /// body_fitted.csv (the particle-free values first), run_summary.txt.
   template <int dim>
   void
-  run_body_fitted_particle(const Parameters           &prm,
+  run_body_fitted_particle(const BodyFittedScene      &prm,
                            const std::string          &parameter_file,
                            MPI_Comm                    comm,
                            dealii::TimerOutput        &timer,

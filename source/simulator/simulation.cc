@@ -1,5 +1,4 @@
-// The run modes; see include/permeate/core/simulation.h.
-#include <permeate/core/simulation.h>
+// The run modes; see include/permeate/simulator/simulation.h.
 #include <permeate/coupling/particle_coupling.h>
 #include <permeate/coupling/refinement_band.h>
 #include <permeate/fluid/navier_stokes.h>
@@ -7,6 +6,7 @@
 #include <permeate/io/output.h>
 #include <permeate/postprocess/flow_diagnostics.h>
 #include <permeate/reference/body_fitted_particle.h>
+#include <permeate/simulator/simulation.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/convergence_table.h>
@@ -83,6 +83,31 @@ namespace permeate
       return r;
     }
 
+    /// What the mesh must know of the scene's immersed particles: a static
+    /// fine region around the initial ones (unless the band moves).
+    MeshParticles
+    mesh_particles(const Parameters &prm)
+    {
+      MeshParticles m;
+      m.diameter = prm.particles.dem.material.particle_diameter;
+      for (const auto &q : prm.particles.initial)
+        m.initial.push_back({{q[0], q[1]}});
+      return m;
+    }
+
+    /// The part of the scene the body-fitted reference reads.
+    BodyFittedScene
+    body_fitted_scene(const Parameters &prm)
+    {
+      BodyFittedScene s;
+      static_cast<GeometryParameters &>(s) = prm;
+      static_cast<FluidParameters &>(s)    = prm;
+      static_cast<OutputParameters &>(s)   = prm;
+      s.body_fitted                        = prm.body_fitted;
+      s.particle_diameter = prm.particles.dem.material.particle_diameter;
+      return s;
+    }
+
     /// The state of one run: mesh, solver, diagnostics, outputs.
     template <int dim>
     class FlowRun
@@ -102,7 +127,7 @@ namespace permeate
           : prm(prm)
           , comm(comm)
           , pcout(pcout)
-          , domain(prm)
+          , domain(prm, choose_scaling(prm, prm), mesh_particles(prm))
           , solver(prm, domain, comm, timer, pcout)
           , diagnostics(prm, domain, solver)
       {
@@ -110,7 +135,7 @@ namespace permeate
         // Particle code exists only when the scene has particles.
         if (prm.particles.active())
         {
-          coupling = std::make_unique<ParticleCoupling<dim>>(prm,
+          coupling = std::make_unique<ParticleCoupling<dim>>(prm.particles,
                                                              domain,
                                                              solver,
                                                              timer);
@@ -383,8 +408,8 @@ namespace permeate
         if (!prm.body_fitted.positions.empty())
         {
           // The body-fitted particle (reference/body_fitted_particle.h).
-          const BodyFittedResult r
-            = solve_body_fitted_particle<dim>(p, comm, timer, pcout);
+          const BodyFittedResult r = solve_body_fitted_particle<dim>(
+            body_fitted_scene(p), comm, timer, pcout);
           lv.values = r.values();
           lv.cells  = r.cells;
           lv.dofs   = r.dofs;
@@ -532,7 +557,8 @@ namespace permeate
 
     if (prm.run_mode == RunMode::body_fitted_particle)
     {
-      run_body_fitted_particle<dim>(prm, parameter_file, comm, timer, pcout);
+      run_body_fitted_particle<dim>(
+        body_fitted_scene(prm), parameter_file, comm, timer, pcout);
       timer.print_summary();
       if (root)
       {

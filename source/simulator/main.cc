@@ -4,9 +4,9 @@
 //
 // The program only reads the parameter file, checks it, and dispatches on
 // the dimension; everything else lives in the libraries.
-#include <permeate/core/parameters.h>
-#include <permeate/core/simulation.h>
 #include <permeate/io/checkpoint.h>
+#include <permeate/simulator/parameters.h>
+#include <permeate/simulator/simulation.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>

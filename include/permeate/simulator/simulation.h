@@ -6,7 +6,7 @@
 // run summary.
 #pragma once
 
-#include <permeate/core/parameters.h>
+#include <permeate/simulator/parameters.h>
 
 #include <mpi.h>
 

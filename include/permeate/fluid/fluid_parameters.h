@@ -1,0 +1,106 @@
+// The entries the flow solver reads (SI units): subsections `Physical
+// properties', `Inflow', `Fluid solver', `Time stepping' and `Manufactured
+// solution'. Declared and parsed in source/fluid/fluid_parameters.cc.
+#pragma once
+
+#include <permeate/core/scaling.h>
+#include <permeate/geometry/geometry_parameters.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+
+namespace permeate
+{
+  enum class InflowProfile
+  {
+    uniform,
+    parabolic,
+    shear ///< u = U (2y/H - 1), lateral walls moving at -U and +U
+  };
+
+  enum class ConvectionTreatment
+  {
+    implicit,      ///< Newton on the full convection term
+    semi_implicit, ///< Oseen: extrapolated convecting velocity
+    explicit_,     ///< extrapolated, on the right-hand side
+    off            ///< Stokes
+  };
+
+  enum class LinearSolverType
+  {
+    direct,
+    iterative
+  };
+
+  struct FluidParameters
+  {
+    // Physical properties
+    double fluid_density       = 1000.;
+    double kinematic_viscosity = 1e-6;
+
+    // Inflow
+    InflowProfile inflow_profile = InflowProfile::uniform;
+    double        mean_inflow_velocity;
+    double        reference_velocity = 0; // 0: the mean inflow velocity
+    std::string   inflow_time_dependence; // constant | sine
+    double        inflow_period;
+
+    // Fluid solver
+    unsigned int        pressure_degree = 1;
+    unsigned int        mapping_degree  = 0; // 0: velocity degree
+    ConvectionTreatment convection      = ConvectionTreatment::implicit;
+    double              grad_div        = 0;
+    LinearSolverType    linear_solver   = LinearSolverType::direct;
+    std::string         direct_solver_package;
+    /// Particles: update the particle-free factorisation locally (FGMRES
+    /// with a patch preconditioner) rather than refactorise every step.
+    bool         particle_operator_update = true;
+    unsigned int particle_patch_layers    = 2;
+    double       linear_tolerance;
+    unsigned int linear_max_iterations;
+    double       nonlinear_tolerance;
+    unsigned int nonlinear_max_iterations;
+    bool         jacobian_reuse = true;
+    /// Directional do-nothing outlet (Outlet backflow stabilization).
+    bool         outlet_backflow_stabilization = true;
+    std::string  velocity_preconditioner; // auto | AMG | ILU
+    unsigned int ilu_fill = 1;
+
+    // Time stepping
+    unsigned int bdf_order = 2;
+    double       time_step;
+    double       end_time;
+    bool         start_from_steady_state = true;
+
+    // Manufactured solution (replaces boundary data and body force)
+    std::string manufactured_solution; // none | ...
+
+    /// Declare the five subsections, with documentation, units and
+    /// allowed ranges.
+    static void
+    declare(dealii::ParameterHandler &prm);
+
+    /// Read them (after parsing).
+    void
+    parse(dealii::ParameterHandler &prm);
+
+    bool
+    has_manufactured_solution() const
+    {
+      return manufactured_solution != "none";
+    }
+  };
+
+  /// The scales of the non-dimensional problem (core/scaling.h): the
+  /// reference length is `Geometry/Reference length' or the geometry's
+  /// choice, the reference velocity `Inflow/Reference velocity' or the mean
+  /// inflow velocity; 1 m and 1 m/s for a manufactured solution.
+  Scaling
+  choose_scaling(const GeometryParameters &geometry,
+                 const FluidParameters    &fluid);
+
+  /// The name used in the parameter file.
+  std::string
+  to_string(ConvectionTreatment c);
+} // namespace permeate

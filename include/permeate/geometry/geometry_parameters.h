@@ -1,0 +1,125 @@
+// The entries of the subsections `Geometry' and `Mesh' (SI units): the
+// fluid region and how its mesh is built and refined. Declared and parsed
+// in source/geometry/geometry_parameters.cc; checks that involve other
+// concerns (a pore narrower than a particle, ...) are the scene's
+// (simulator/parameters.h).
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace permeate
+{
+  enum class GeometryType
+  {
+    membrane_pore,
+    channel,
+    cylinder_in_channel
+  };
+
+  enum class LateralBoundary
+  {
+    slip,
+    no_slip,
+    periodic
+  };
+
+  struct GeometryParameters
+  {
+    unsigned int dimension = 2;
+
+    // Geometry
+    GeometryType    geometry_type = GeometryType::membrane_pore;
+    double          length        = 21e-6;
+    double          height        = 6e-6;
+    double          membrane_position;
+    double          membrane_thickness;
+    double          pore_width;
+    double          pore_centre;
+    LateralBoundary lateral_boundary = LateralBoundary::slip;
+    double          reference_length = 0; // 0: chosen by the geometry
+
+    // Mesh
+    double       coarse_cell_size = 0; // 0: automatic
+    unsigned int global_refinements;
+    unsigned int corner_refinements;
+    double       corner_refinement_radius;
+    unsigned int pore_refinements;
+    double       pore_refinement_margin;
+    unsigned int obstacle_refinements;
+    unsigned int particle_refinements;
+    double       particle_refinement_margin;
+    /// false: the particle refinements are a static region around the
+    /// initial particles; true: a band that follows every particle.
+    bool         particle_band        = false;
+    double       particle_band_update = 0.5; ///< fraction of the margin
+    unsigned int adaptive_cycles;
+    double       adaptive_refine_fraction;
+    double       adaptive_coarsen_fraction;
+    unsigned int adaptive_max_cells;
+
+    /// Declare `Dimension', `Geometry' and `Mesh', with documentation,
+    /// units and allowed ranges.
+    static void
+    declare(dealii::ParameterHandler &prm);
+
+    /// Read them (after parsing).
+    void
+    parse(dealii::ParameterHandler &prm);
+
+    /// Whether the scene has a membrane with a pore.
+    bool
+    has_membrane() const
+    {
+      return geometry_type == GeometryType::membrane_pore;
+    }
+
+    /// The reference length the geometry chooses when `Geometry/Reference
+    /// length' is 0 [m]: the paper's particle diameter (1 um) for the pore,
+    /// the height for the channel, 1 m for the DFG cylinder.
+    double
+    default_reference_length() const;
+  };
+
+  /// The cell sizes of a body-fitted particle mesh made by gmsh
+  /// (geometry/particle_mesh.h); entries of `Body-fitted particle'
+  /// (reference/body_fitted_parameters.h).
+  struct ParticleMeshSizes
+  {
+    /// Cells per diameter on the particle surface (size d / N), the cell
+    /// size in and near the pore, the far-field size [m] (0: automatic),
+    /// and the growth rate of the size away from the particle.
+    unsigned int surface_cells  = 16;
+    double       pore_cell_size = 0;
+    double       far_cell_size  = 0;
+    double       size_growth    = 0.3;
+    /// The particle surface must keep this distance [m] from every wall.
+    double minimum_gap = 1e-8;
+  };
+
+  /// What the mesh must know of the particles of a scene (SI).
+  struct MeshParticles
+  {
+    /// Particle diameter [m].
+    double diameter = 0;
+    /// Centres [m] of the initial particles: a static fine region of
+    /// `Mesh/Particle refinements' around each (not with the moving band,
+    /// which coupling/refinement_band.h makes and keeps).
+    std::vector<std::array<double, 2>> initial;
+    /// A body-fitted particle mesh from gmsh instead of the structured one:
+    /// the disk of this centre [m] cut out when there is one (none: the
+    /// particle-free reference on a mesh of the same sizes).
+    bool                               body_fitted_mesh = false;
+    std::vector<std::array<double, 2>> cut_out;
+    ParticleMeshSizes                  mesh_sizes;
+    /// Where gmsh's input and output go.
+    std::string mesh_directory;
+  };
+
+  /// The name used in the parameter file.
+  std::string
+  to_string(GeometryType g);
+} // namespace permeate

@@ -1,0 +1,109 @@
+// The parameters of a permeate scene, as read from a deal.II parameter file:
+// the aggregate of every concern's own entries.
+//
+// All user-facing values are SI (m, s, kg, Pa). Each concern declares and
+// parses its entries next to the code that uses them, with the unit and the
+// allowed range in each documentation string:
+//   GeometryParameters    geometry/geometry_parameters.h   Geometry, Mesh
+//   FluidParameters       fluid/fluid_parameters.h         Physical properties,
+//                         Inflow, Fluid solver, Time stepping, Manufactured
+//                         solution
+//   OutputParameters      io/output_parameters.h           Output
+//   ParticleParameters    coupling/particle_parameters.h   Particles
+//   BodyFittedParameters  reference/body_fitted_parameters.h
+//                                                          Body-fitted particle
+// and the simulator adds the run itself (Simulation control, Convergence
+// study). The aggregate derives from the flat concern structs so that a
+// concern receives exactly its own struct (a NavierStokesSolver gets the
+// FluidParameters, nothing else), while the scene's checks that involve
+// several concerns (a pore narrower than a particle, a time step against
+// the flow's time scale, ...) read them all in Parameters::validate(),
+// source/simulator/parameter_checks.cc, before any work or output starts.
+#pragma once
+
+#include <permeate/core/input_error.h>
+#include <permeate/coupling/particle_parameters.h>
+#include <permeate/fluid/fluid_parameters.h>
+#include <permeate/geometry/geometry_parameters.h>
+#include <permeate/io/output_parameters.h>
+#include <permeate/reference/body_fitted_parameters.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <map>
+#include <string>
+
+namespace permeate
+{
+  enum class RunMode
+  {
+    steady,
+    unsteady,
+    convergence_study,
+    body_fitted_particle ///< reference/body_fitted_particle.h
+  };
+
+  enum class ConvergenceParameter
+  {
+    refinement,
+    degree,
+    time_step
+  };
+
+  struct Parameters : GeometryParameters, FluidParameters, OutputParameters
+  {
+    // Simulation control
+    RunMode      run_mode = RunMode::steady;
+    std::string  progress;                // auto | on | off
+    unsigned int checkpoint_interval = 0; // steps; 0: none
+    bool         resume              = false;
+    /// Hash of every entry except those a resumed run may change
+    /// (Resume, Checkpoint interval, Progress, Output directory, End time):
+    /// a checkpoint is only resumed by the scene that wrote it.
+    std::string scene_fingerprint;
+
+    // Convergence study
+    ConvergenceParameter          convergence_parameter;
+    unsigned int                  convergence_first;
+    unsigned int                  convergence_last;
+    std::map<std::string, double> reference_values;
+
+    // Particles (subsection `Particles'); inactive unless the scene names
+    // particles or a feed.
+    ParticleParameters particles;
+
+    // The body-fitted particle reference (subsection `Body-fitted
+    // particle').
+    BodyFittedParameters body_fitted;
+
+    /// Declare every entry, with its documentation, unit and allowed range.
+    static void
+    declare(dealii::ParameterHandler &prm);
+
+    /// Read the entries from @p prm (after parsing) and run validate().
+    void
+    parse(dealii::ParameterHandler &prm);
+
+    /// Checks that involve several entries; throws InputError.
+    void
+    validate() const;
+
+  private:
+    // The parts of validate(), in the order a scene is checked (the first
+    // refusal is the one reported).
+    void
+    validate_geometry() const;
+    void
+    validate_run() const;
+    void
+    validate_particle_scene() const;
+    /// `Body-fitted particle' against the scene (the disk in the fluid, at
+    /// least the minimum gap from every wall, a mesh that can be built).
+    void
+    validate_body_fitted() const;
+  };
+
+  /// The name used in the parameter file.
+  std::string
+  to_string(RunMode m);
+} // namespace permeate

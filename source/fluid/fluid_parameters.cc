@@ -1,0 +1,362 @@
+// Declaration and parsing of the entries the flow solver reads; see
+// include/permeate/fluid/fluid_parameters.h.
+#include <permeate/fluid/fluid_parameters.h>
+
+namespace permeate
+{
+  using dealii::ParameterHandler;
+  using dealii::Patterns::Anything;
+  using dealii::Patterns::Bool;
+  using dealii::Patterns::Double;
+  using dealii::Patterns::Integer;
+  using dealii::Patterns::Selection;
+
+  namespace
+  {
+    /// `Fluid solver': the discretisation.
+    void
+    declare_discretisation(ParameterHandler &prm)
+    {
+      prm.declare_entry("Pressure degree",
+                        "1",
+                        Integer(1, 4),
+                        "k of the Taylor-Hood pair Q(k+1)/Q(k), 1..4.");
+      prm.declare_entry("Mapping degree",
+                        "0",
+                        Integer(0, 6),
+                        "Polynomial degree of the geometry mapping, 0..6. "
+                        "0: automatic, the velocity degree k+1 where the "
+                        "boundary is curved (cylinder), 1 (exact) for "
+                        "straight-sided meshes.");
+      prm.declare_entry(
+        "Convection",
+        "implicit",
+        Selection("implicit|semi-implicit|explicit|off"),
+        "Treatment of the convection term u.grad(u): implicit (Newton), "
+        "semi-implicit (Oseen, extrapolated convecting velocity; one "
+        "linear solve per step), explicit (extrapolated, on the right-hand "
+        "side; constant operator, factorised once), off (Stokes; constant "
+        "operator). Steady runs accept implicit or off.");
+      prm.declare_entry("Grad-div stabilization",
+                        "0",
+                        Double(0),
+                        "gamma >= 0 of the consistent term gamma "
+                        "(div u, div v), relative to the non-dimensional "
+                        "viscosity scale (gamma = 1: as strong as the "
+                        "viscous term at Re = 1); in [0, 1e6].");
+    }
+
+    /// `Fluid solver': the linear solvers and their preconditioners.
+    void
+    declare_linear_solver(ParameterHandler &prm)
+    {
+      prm.declare_entry("Linear solver",
+                        "direct",
+                        Selection("direct|iterative"),
+                        "direct: sparse LU (MUMPS through Trilinos "
+                        "Amesos), distributed. iterative: FGMRES with a "
+                        "block-triangular preconditioner (AMG on the "
+                        "velocity block, pressure mass matrix for the Schur "
+                        "complement).");
+      prm.declare_entry("Particle operator",
+                        "local update",
+                        Selection("local update|refactorise"),
+                        "How the direct solver copes with the flow operator "
+                        "that the moving particles change every step. "
+                        "local update: the particle-free operator is "
+                        "factorised once; each step FGMRES solves the true "
+                        "system, preconditioned by that factorisation and "
+                        "an exact solve on the patch of cells around the "
+                        "particles (fluid/immersed_solver.cc). refactorise: "
+                        "a new factorisation every step (the reference; "
+                        "slower).");
+      prm.declare_entry("Particle patch layers",
+                        "2",
+                        Integer(0, 20),
+                        "local update: the patch of the exact local solve "
+                        "reaches this many cell sizes beyond each particle's "
+                        "surface, in [0, 20].");
+      prm.declare_entry("Velocity preconditioner",
+                        "auto",
+                        Selection("auto|AMG|ILU"),
+                        "Iterative solver: approximate inverse of the "
+                        "velocity block. AMG (Trilinos ML, one V-cycle), ILU "
+                        "(incomplete LU with the fill below), or auto: AMG "
+                        "for constant symmetric operators (Stokes, explicit "
+                        "convection), ILU for Newton/Oseen Jacobians.");
+      prm.declare_entry("ILU fill",
+                        "1",
+                        Integer(0, 10),
+                        "Fill level of the ILU velocity preconditioner, "
+                        "0..10.");
+      prm.declare_entry("Direct solver package",
+                        "Amesos_Mumps",
+                        Selection("Amesos_Mumps|Amesos_Klu"),
+                        "Amesos package of every direct factorisation (the "
+                        "flow operator and, with particles, the "
+                        "particle-free operator of the local update). "
+                        "Amesos_Mumps: distributed, the fastest; on several "
+                        "ranks not bit-reproducible from run to run. "
+                        "Amesos_Klu: serial (gathered on one rank), "
+                        "bit-reproducible, much slower on large meshes.");
+    }
+
+    /// `Fluid solver': Newton and the outlet.
+    void
+    declare_nonlinear_solver(ParameterHandler &prm)
+    {
+      prm.declare_entry("Linear tolerance",
+                        "1e-10",
+                        Double(1e-16, 1),
+                        "Iterative solver: relative residual reduction, in "
+                        "[1e-16, 1].");
+      prm.declare_entry("Linear max iterations",
+                        "1000",
+                        Integer(1),
+                        "Iterative solver: maximum iterations, >= 1.");
+      prm.declare_entry("Nonlinear tolerance",
+                        "1e-10",
+                        Double(1e-16, 1),
+                        "Newton: stop when the l2 norm of the "
+                        "non-dimensional residual falls below this, in "
+                        "[1e-16, 1].");
+      prm.declare_entry("Nonlinear max iterations",
+                        "25",
+                        Integer(1),
+                        "Newton: maximum iterations per solve, >= 1; "
+                        "exceeding them stops the run with an error.");
+      prm.declare_entry("Jacobian reuse",
+                        "true",
+                        Bool(),
+                        "Implicit convection: keep the factorised Jacobian "
+                        "of an earlier Newton iteration or time step while "
+                        "the residual falls by a factor 4 or more per "
+                        "iteration (modified Newton); false rebuilds it "
+                        "every iteration (full Newton).");
+      prm.declare_entry(
+        "Outlet backflow stabilization",
+        "auto",
+        Selection("auto|on|off"),
+        "Directional do-nothing outlet: where fluid enters through the "
+        "outlet (u.n < 0) the condition is nu du/dn - p n = 1/2 (u.n) u, "
+        "so that backflow brings no kinetic energy in (Braack & Mucha "
+        "2014); where it leaves, the do-nothing condition. Needed once a "
+        "recirculation reaches the outlet (the pore scene at Re = 50 blew "
+        "up without it). auto: on, except for Inflow/Profile = shear "
+        "(plane Couette flow enters through half the outlet, where "
+        "do-nothing is exact). Never with a manufactured solution.");
+    }
+  } // namespace
+
+  void
+  FluidParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Physical properties");
+    {
+      prm.declare_entry(
+        "Fluid density",
+        "1000",
+        Double(0),
+        "Fluid density rho [kg/m^3], in [1e-6, 1e9]. Water: 1000.");
+      prm.declare_entry("Kinematic viscosity",
+                        "1e-6",
+                        Double(0),
+                        "Kinematic viscosity nu [m^2/s], in [1e-12, 1e6], "
+                        "and the Reynolds number U L / nu of the reference "
+                        "scales in [1e-9, 1e6]. Water at 20 C: 1e-6.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Inflow");
+    {
+      prm.declare_entry("Profile",
+                        "uniform",
+                        Selection("uniform|parabolic|shear"),
+                        "Velocity profile at the inlet x = 0: uniform "
+                        "(constant flux, the paper's condition), "
+                        "parabolic with the given mean, or shear: simple "
+                        "shear (plane Couette) flow u = U (2y/H - 1) with "
+                        "the lateral walls moving at -U (y = 0) and +U "
+                        "(y = H), U = Mean velocity here (channel scene, "
+                        "no-slip sides).");
+      prm.declare_entry("Mean velocity",
+                        "1.0",
+                        Double(0),
+                        "Mean inflow velocity U [m/s], in [0, 1e6] (0 needs "
+                        "a Reference velocity). Paper: Re = U "
+                        "d / nu = 1 with d = 1 um: 1 m/s. DFG 2D-1: 0.2 "
+                        "(U_max = 0.3).");
+      prm.declare_entry(
+        "Reference velocity",
+        "0",
+        Double(0),
+        "Velocity scale U [m/s] of the non-dimensional "
+        "problem (Re = U L / nu), in [0, 1e6]. 0: the mean inflow "
+        "velocity. Needed (> 0) when the mean velocity is 0: "
+        "a closed inlet, e.g. a particle released in fluid "
+        "at rest.");
+      prm.declare_entry("Time dependence",
+                        "constant",
+                        Selection("constant|sine"),
+                        "constant, or sine: U(t) = U sin(2 pi t / period) "
+                        "(DFG 2D-3: period 16 s, U = 1.0 for U_max = 1.5).");
+      prm.declare_entry("Period",
+                        "16",
+                        Double(0),
+                        "Period [s] of the sine inflow, > 0.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Fluid solver");
+    {
+      declare_discretisation(prm);
+      declare_linear_solver(prm);
+      declare_nonlinear_solver(prm);
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Time stepping");
+    {
+      prm.declare_entry("Scheme",
+                        "BDF2",
+                        Selection("BDF1|BDF2"),
+                        "Backward differentiation formula of order 1 "
+                        "(implicit Euler) or 2 (started with one BDF1 "
+                        "step).");
+      prm.declare_entry("Time step",
+                        "1.88e-8",
+                        Double(0),
+                        "Time step [s], > 0 and within 1e-12..1e6 reference "
+                        "times L / U. Paper: 1.88e-8 s.");
+      prm.declare_entry("End time",
+                        "1e-6",
+                        Double(0),
+                        "End of the simulated interval [s], > 0.");
+      prm.declare_entry("Initial condition",
+                        "steady",
+                        Selection("steady|rest"),
+                        "steady: the steady flow at t = 0 (the paper's "
+                        "initial condition); rest: u = 0.");
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Manufactured solution");
+    {
+      prm.declare_entry(
+        "Name",
+        "none",
+        Selection("none|stokes trig|navier-stokes trig|unsteady quadratic"),
+        "An exact solution on the channel that replaces the inflow and "
+        "wall data and adds the body force that makes it a solution; "
+        "errors against it are reported. stokes trig / navier-stokes "
+        "trig: u = (pi sin(pi x) cos(pi y), -pi cos(pi x) sin(pi y)), "
+        "p = cos(pi x) sin(pi y). unsteady quadratic: u = cos(t) (y^2, "
+        "x^2), p = cos(t)(x + y), in the finite element space, so only "
+        "the time error remains. Coordinates and time are "
+        "non-dimensional (reference length and velocity 1 m, 1 m/s).");
+    }
+    prm.leave_subsection();
+  }
+
+  void
+  FluidParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Physical properties");
+    fluid_density       = prm.get_double("Fluid density");
+    kinematic_viscosity = prm.get_double("Kinematic viscosity");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Inflow");
+    {
+      const std::string profile = prm.get("Profile");
+      inflow_profile            = profile == "uniform" ? InflowProfile::uniform
+                                  : profile == "parabolic" ? InflowProfile::parabolic
+                                                           : InflowProfile::shear;
+    }
+    mean_inflow_velocity   = prm.get_double("Mean velocity");
+    reference_velocity     = prm.get_double("Reference velocity");
+    inflow_time_dependence = prm.get("Time dependence");
+    inflow_period          = prm.get_double("Period");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Fluid solver");
+    {
+      pressure_degree          = prm.get_integer("Pressure degree");
+      mapping_degree           = prm.get_integer("Mapping degree");
+      const std::string c      = prm.get("Convection");
+      convection               = c == "implicit" ? ConvectionTreatment::implicit
+                                 : c == "semi-implicit" ? ConvectionTreatment::semi_implicit
+                                 : c == "explicit" ? ConvectionTreatment::explicit_
+                                                   : ConvectionTreatment::off;
+      grad_div                 = prm.get_double("Grad-div stabilization");
+      linear_solver            = prm.get("Linear solver") == "direct"
+                                   ? LinearSolverType::direct
+                                   : LinearSolverType::iterative;
+      direct_solver_package    = prm.get("Direct solver package");
+      particle_operator_update = prm.get("Particle operator") == "local update";
+      particle_patch_layers    = prm.get_integer("Particle patch layers");
+      velocity_preconditioner  = prm.get("Velocity preconditioner");
+      ilu_fill                 = prm.get_integer("ILU fill");
+      linear_tolerance         = prm.get_double("Linear tolerance");
+      linear_max_iterations    = prm.get_integer("Linear max iterations");
+      nonlinear_tolerance      = prm.get_double("Nonlinear tolerance");
+      nonlinear_max_iterations = prm.get_integer("Nonlinear max iterations");
+      jacobian_reuse           = prm.get_bool("Jacobian reuse");
+      const std::string backflow = prm.get("Outlet backflow stabilization");
+      outlet_backflow_stabilization
+        = backflow == "on"
+          || (backflow == "auto" && inflow_profile != InflowProfile::shear);
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Time stepping");
+    bdf_order               = prm.get("Scheme") == "BDF1" ? 1 : 2;
+    time_step               = prm.get_double("Time step");
+    end_time                = prm.get_double("End time");
+    start_from_steady_state = prm.get("Initial condition") == "steady";
+    prm.leave_subsection();
+
+    prm.enter_subsection("Manufactured solution");
+    manufactured_solution = prm.get("Name");
+    prm.leave_subsection();
+  }
+
+  Scaling
+  choose_scaling(const GeometryParameters &geometry,
+                 const FluidParameters    &fluid)
+  {
+    double L_ref = geometry.reference_length;
+    double U_ref = fluid.reference_velocity > 0 ? fluid.reference_velocity
+                                                : fluid.mean_inflow_velocity;
+    if (fluid.has_manufactured_solution())
+    {
+      // Manufactured solutions are written in non-dimensional variables
+      // with unit scales.
+      L_ref = 1;
+      U_ref = 1;
+    }
+    else if (L_ref == 0)
+      L_ref = geometry.default_reference_length();
+    return Scaling{L_ref,
+                   U_ref,
+                   fluid.fluid_density,
+                   fluid.kinematic_viscosity};
+  }
+
+  std::string
+  to_string(ConvectionTreatment c)
+  {
+    switch (c)
+    {
+      case ConvectionTreatment::implicit:
+        return "implicit";
+      case ConvectionTreatment::semi_implicit:
+        return "semi-implicit";
+      case ConvectionTreatment::explicit_:
+        return "explicit";
+      case ConvectionTreatment::off:
+        return "off";
+    }
+    return "?";
+  }
+} // namespace permeate

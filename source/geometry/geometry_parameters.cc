@@ -1,0 +1,278 @@
+// Declaration and parsing of `Dimension', `Geometry' and `Mesh'; see
+// include/permeate/geometry/geometry_parameters.h.
+#include <permeate/geometry/geometry_parameters.h>
+
+namespace permeate
+{
+  using dealii::ParameterHandler;
+  using dealii::Patterns::Anything;
+  using dealii::Patterns::Bool;
+  using dealii::Patterns::Double;
+  using dealii::Patterns::Integer;
+  using dealii::Patterns::Selection;
+
+  namespace
+  {
+    /// The subsection `Mesh': the coarse mesh and its refinements.
+    void
+    declare_mesh(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Mesh");
+      {
+        prm.declare_entry(
+          "Coarse cell size",
+          "0",
+          Double(0),
+          "Target edge length [m] of the coarse mesh before "
+          "refinement; 0 or in (0, domain size], at most 4000 "
+          "coarse cells along the domain. 0: automatic (half the pore "
+          "width; a quarter of the height for a channel).");
+        prm.declare_entry("Global refinements",
+                          "2",
+                          Integer(0, 12),
+                          "Uniform refinements of the coarse mesh, 0..12.");
+        prm.declare_entry("Corner refinements",
+                          "3",
+                          Integer(0, 20),
+                          "Graded refinements toward the four pore corners, "
+                          "0..20: refinement i refines the cells within "
+                          "radius R/2^i of a corner.");
+        prm.declare_entry("Corner refinement radius",
+                          "1e-6",
+                          Double(0),
+                          "Radius R [m] of the outermost corner-refinement "
+                          "disk, in (0, domain size].");
+        prm.declare_entry("Pore refinements",
+                          "1",
+                          Integer(0, 10),
+                          "Extra uniform refinements, 0..10, of the cells in "
+                          "the pore and within the margin of its inlet and "
+                          "outlet planes.");
+        prm.declare_entry("Pore refinement margin",
+                          "1e-6",
+                          Double(0),
+                          "Distance [m] upstream of the pore inlet and "
+                          "downstream of its outlet included in the pore "
+                          "refinement, in [0, domain size].");
+        prm.declare_entry("Obstacle refinements",
+                          "0",
+                          Integer(0, 10),
+                          "Cylinder scene: extra refinements, 0..10, of the "
+                          "cells within one diameter of the cylinder.");
+        prm.declare_entry("Particle refinements",
+                          "0",
+                          Integer(0, 10),
+                          "Extra refinements, 0..10, of the cells within the "
+                          "margin below of the particles: of the initial "
+                          "particles (a static fine region, e.g. around a "
+                          "fixed particle) or of every particle as it moves "
+                          "(Particle refinement region).");
+        prm.declare_entry("Particle refinement margin",
+                          "1e-6",
+                          Double(0),
+                          "Distance [m] from the initial particles' surfaces "
+                          "within which the particle refinements apply, in [0, "
+                          "domain size].");
+        prm.declare_entry("Particle refinement region",
+                          "initial positions",
+                          Selection("initial positions|moving band"),
+                          "initial positions: the particle refinements are "
+                          "made once, around the initial particles. moving "
+                          "band: they follow every particle (fed ones too): "
+                          "cells within the margin are refined, cells left "
+                          "behind are coarsened back to the static mesh, and "
+                          "the solution is transferred (unsteady runs).");
+        prm.declare_entry("Band update fraction",
+                          "0.5",
+                          Double(0.01, 1),
+                          "Moving band: the mesh is adapted when a particle "
+                          "has moved this fraction of the margin since the "
+                          "last adaptation (or particles entered or left), "
+                          "in [0.01, 1]. The band then always reaches at "
+                          "least (1 - fraction) x margin beyond a particle.");
+        prm.enter_subsection("Adaptive refinement");
+        {
+          prm.declare_entry("Cycles",
+                            "0",
+                            Integer(0, 20),
+                            "Steady runs: solve-estimate-refine cycles with "
+                            "the Kelly error indicator of the velocity, "
+                            "0..20. 0 switches adaptivity off.");
+          prm.declare_entry("Refine fraction",
+                            "0.3",
+                            Double(0, 1),
+                            "Fraction of cells refined per cycle, in [0,1].");
+          prm.declare_entry("Coarsen fraction",
+                            "0.0",
+                            Double(0, 1),
+                            "Fraction of cells coarsened per cycle, in [0,1].");
+          prm.declare_entry("Maximum cells",
+                            "400000",
+                            Integer(1),
+                            "Adaptive refinement stops growing the mesh "
+                            "beyond this number of cells, >= 1.");
+        }
+        prm.leave_subsection();
+      }
+      prm.leave_subsection();
+    }
+  } // namespace
+
+  void
+  GeometryParameters::declare(ParameterHandler &prm)
+  {
+    prm.declare_entry("Dimension",
+                      "2",
+                      Integer(2, 3),
+                      "Space dimension of the scene. Allowed: 2 (3 is "
+                      "reserved for the 3D extension and refused for now).");
+
+    prm.enter_subsection("Geometry");
+    {
+      prm.declare_entry(
+        "Type",
+        "membrane pore",
+        Selection("membrane pore|channel|cylinder in channel"),
+        "membrane pore: channel [0,L]x[0,H] with a membrane of a given "
+        "thickness across it, pierced by a straight slit pore (Ishigami "
+        "et al. 2013, Fig. 2). channel: plain channel [0,L]x[0,H]. "
+        "cylinder in channel: the DFG benchmark geometry of Schaefer & "
+        "Turek 1996 ([0,2.2]x[0,0.41] m, cylinder of radius 0.05 m at "
+        "(0.2,0.2)); Length and Height are ignored.");
+      prm.declare_entry("Length",
+                        "21e-6",
+                        Double(0),
+                        "Streamwise length L of the domain [m], > 0, within a "
+                        "factor 1e6 of the reference length. Paper: "
+                        "21 d = 21 um.");
+      prm.declare_entry("Height",
+                        "6e-6",
+                        Double(0),
+                        "Lateral height H of the domain [m], > 0, within a "
+                        "factor 1e6 of the reference length. Paper: "
+                        "6 d = 6 um.");
+      prm.declare_entry("Lateral boundary",
+                        "slip",
+                        Selection("slip|no-slip|periodic"),
+                        "Condition on the lateral sides y = 0 and y = H: "
+                        "slip (symmetry: no normal flow, no shear stress), "
+                        "no-slip (walls), or periodic (a membrane of many "
+                        "pores).");
+      prm.declare_entry("Reference length",
+                        "0",
+                        Double(0),
+                        "Length scale [m] of the internal non-dimensional "
+                        "problem; 0 or within a factor 1e6 of the domain size. "
+                        "0 chooses it from the geometry (pore "
+                        "scene: 1 um, channel: the height, DFG: 1 m).");
+      prm.enter_subsection("Membrane");
+      {
+        prm.declare_entry("Position",
+                          "10.5e-6",
+                          Double(),
+                          "Streamwise position of the membrane's centre "
+                          "plane [m]; the membrane must lie inside (0, L). "
+                          "Paper: the middle of the domain.");
+        prm.declare_entry("Thickness",
+                          "10e-6",
+                          Double(0),
+                          "Membrane thickness [m], > 0. Paper: 10 um.");
+        prm.declare_entry("Pore width",
+                          "2e-6",
+                          Double(0),
+                          "Width D of the slit pore [m], > 0 and the pore "
+                          "must fit inside (0, H). Paper: 2, 3, 5 um.");
+        prm.declare_entry("Pore centre",
+                          "3e-6",
+                          Double(),
+                          "Lateral position of the pore's centre line [m]. "
+                          "Paper: H/2.");
+      }
+      prm.leave_subsection();
+    }
+    prm.leave_subsection();
+
+    declare_mesh(prm);
+  }
+
+  void
+  GeometryParameters::parse(ParameterHandler &prm)
+  {
+    dimension = prm.get_integer("Dimension");
+
+    prm.enter_subsection("Geometry");
+    {
+      const std::string t = prm.get("Type");
+      geometry_type       = t == "membrane pore" ? GeometryType::membrane_pore
+                            : t == "channel"     ? GeometryType::channel
+                                             : GeometryType::cylinder_in_channel;
+      length              = prm.get_double("Length");
+      height              = prm.get_double("Height");
+      const std::string l = prm.get("Lateral boundary");
+      lateral_boundary    = l == "slip"      ? LateralBoundary::slip
+                            : l == "no-slip" ? LateralBoundary::no_slip
+                                             : LateralBoundary::periodic;
+      reference_length    = prm.get_double("Reference length");
+      prm.enter_subsection("Membrane");
+      membrane_position  = prm.get_double("Position");
+      membrane_thickness = prm.get_double("Thickness");
+      pore_width         = prm.get_double("Pore width");
+      pore_centre        = prm.get_double("Pore centre");
+      prm.leave_subsection();
+    }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Mesh");
+    {
+      coarse_cell_size           = prm.get_double("Coarse cell size");
+      global_refinements         = prm.get_integer("Global refinements");
+      corner_refinements         = prm.get_integer("Corner refinements");
+      corner_refinement_radius   = prm.get_double("Corner refinement radius");
+      pore_refinements           = prm.get_integer("Pore refinements");
+      pore_refinement_margin     = prm.get_double("Pore refinement margin");
+      obstacle_refinements       = prm.get_integer("Obstacle refinements");
+      particle_refinements       = prm.get_integer("Particle refinements");
+      particle_refinement_margin = prm.get_double("Particle refinement margin");
+      particle_band = prm.get("Particle refinement region") == "moving band";
+      particle_band_update = prm.get_double("Band update fraction");
+      prm.enter_subsection("Adaptive refinement");
+      adaptive_cycles           = prm.get_integer("Cycles");
+      adaptive_refine_fraction  = prm.get_double("Refine fraction");
+      adaptive_coarsen_fraction = prm.get_double("Coarsen fraction");
+      adaptive_max_cells        = prm.get_integer("Maximum cells");
+      prm.leave_subsection();
+    }
+    prm.leave_subsection();
+  }
+
+  double
+  GeometryParameters::default_reference_length() const
+  {
+    switch (geometry_type)
+    {
+      case GeometryType::membrane_pore:
+        return 1e-6; // the paper's particle diameter
+      case GeometryType::channel:
+        return height;
+      case GeometryType::cylinder_in_channel:
+        return 1;
+    }
+    return 1;
+  }
+
+  std::string
+  to_string(GeometryType g)
+  {
+    switch (g)
+    {
+      case GeometryType::membrane_pore:
+        return "membrane pore";
+      case GeometryType::channel:
+        return "channel";
+      case GeometryType::cylinder_in_channel:
+        return "cylinder in channel";
+    }
+    return "?";
+  }
+
+} // namespace permeate
