@@ -7,7 +7,11 @@ add_library(permeate_lib STATIC
   fluid/fluid_parameters.cc
   fluid/manufactured_solution.cc
   fluid/navier_stokes.cc
+  fluid/assembly.cc
+  fluid/solvers.cc
+  fluid/integrals.cc
   fluid/immersed_assembly.cc
+  fluid/rigid_bodies.cc
   fluid/immersed_solver.cc
   fluid/checkpoint.cc
   postprocess/flow_diagnostics.cc

@@ -25,6 +25,52 @@ class Epetra_LinearProblem;
 
 namespace permeate
 {
+  namespace fluid_internal
+  {
+    /// zeta_c(x): the rigid motion of unknown c of a body with centre X in
+    /// 2D: translation e_0, e_1 and rotation e_z x (x - X).
+    template <int dim>
+    dealii::Tensor<1, dim>
+    rigid_mode(const unsigned int c, const dealii::Tensor<1, dim> &r)
+    {
+      static_assert(dim == 2, "rigid modes: 2D");
+      dealii::Tensor<1, dim> z;
+      if (c < dim)
+        z[c] = 1;
+      else
+      {
+        z[0] = -r[1];
+        z[1] = r[0];
+      }
+      return z;
+    }
+
+    constexpr unsigned int rigid_modes = 3; // 2D: V_x, V_y, omega
+
+    /// V + omega e_z x (x - X) as a (dim+1)-component function (2D).
+    template <int dim>
+    class RigidVelocity : public dealii::Function<dim>
+    {
+    public:
+      explicit RigidVelocity(const RigidMotion<dim> &m)
+          : dealii::Function<dim>(dim + 1)
+          , m(m)
+      {
+      }
+      double
+      value(const dealii::Point<dim> &p, const unsigned int c) const override
+      {
+        if (c >= 2)
+          return 0;
+        const dealii::Tensor<1, dim> r = p - m.centre;
+        return m.velocity[c] + (c == 0 ? -m.spin * r[1] : m.spin * r[0]);
+      }
+
+    private:
+      const RigidMotion<dim> m;
+    };
+  } // namespace fluid_internal
+
   template <int dim>
   struct NavierStokesSolver<dim>::ScratchData
   {

@@ -1,0 +1,562 @@
+// The flow solver's assembly: the cell terms (momentum, continuity,
+// grad-div, BDF time derivative), the outlet terms and the global loop;
+// see include/permeate/fluid/navier_stokes.h.
+#include <permeate/fluid/navier_stokes.h>
+#include <permeate/geometry/cell_box.h>
+
+#include "solver_internals.h"
+
+#include <deal.II/base/quadrature_lib.h>
+
+#include <deal.II/distributed/grid_refinement.h>
+#include <deal.II/distributed/solution_transfer.h>
+
+#include <deal.II/dofs/dof_renumbering.h>
+#include <deal.II/dofs/dof_tools.h>
+
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+
+#include <deal.II/lac/block_sparsity_pattern.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+
+#include <deal.II/numerics/error_estimator.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace permeate
+{
+  using namespace dealii;
+
+  template <int dim>
+  ConvectionTreatment
+  NavierStokesSolver<dim>::effective_convection() const
+  {
+    // A steady problem with convection is solved by Newton's method,
+    // whatever treatment the time stepping will use (and the first stage
+    // of the Reynolds-number continuation without convection).
+    if (steady && stokes_stage)
+      return ConvectionTreatment::off;
+    if (steady && prm.convection != ConvectionTreatment::off)
+      return ConvectionTreatment::implicit;
+    return prm.convection;
+  }
+
+  template <int dim>
+  bool
+  NavierStokesSolver<dim>::jacobian_is_constant() const
+  {
+    const ConvectionTreatment c = effective_convection();
+    return c == ConvectionTreatment::off || c == ConvectionTreatment::explicit_;
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::local_assemble(
+    const typename DoFHandler<dim>::active_cell_iterator &cell,
+    ScratchData                                          &s,
+    FullMatrix<double>                                   *local_matrix,
+    FullMatrix<double>                                   *local_mass,
+    FullMatrix<double>                                   *local_laplace,
+    Vector<double>                                       &local_rhs,
+    const bool                                            ignore_bodies) const
+  {
+    local_rhs = 0;
+    if (local_matrix)
+      *local_matrix = 0;
+    if (local_mass)
+      *local_mass = 0;
+    if (local_laplace)
+      *local_laplace = 0;
+
+    const CellLocation location = immersed && !ignore_bodies
+                                    ? immersed->location(cell)
+                                    : CellLocation::fluid;
+    if (location == CellLocation::fluid)
+    {
+      s.fe_values.reinit(cell);
+      assemble_volume_terms(
+        s.fe_values, s, local_matrix, local_mass, local_laplace, local_rhs);
+    }
+    else if (location == CellLocation::cut)
+    {
+      // Only the fluid part of a cut cell carries the flow equations.
+      FEValues<dim> fluid_part(s.fe_values.get_mapping(),
+                               s.fe_values.get_fe(),
+                               immersed->cut_cell(cell).fluid,
+                               s.fe_values.get_update_flags());
+      fluid_part.reinit(cell);
+      assemble_volume_terms(
+        fluid_part, s, local_matrix, local_mass, local_laplace, local_rhs);
+    }
+    // Extension and inactive cells: no fluid, no volume terms.
+    if (cell->at_boundary())
+    {
+      assemble_outlet_terms(cell, s, local_matrix, local_laplace, local_rhs);
+      assemble_outlet_backflow(cell, s, local_matrix, local_rhs);
+    }
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::assemble_volume_terms(
+    const FEValues<dim> &fv,
+    ScratchData         &s,
+    FullMatrix<double>  *local_matrix,
+    FullMatrix<double>  *local_mass,
+    FullMatrix<double>  *local_laplace,
+    Vector<double>      &local_rhs) const
+  {
+    const FEValuesExtractors::Vector velocities(0);
+    const FEValuesExtractors::Scalar pressure(dim);
+    const unsigned int               nq = fv.n_quadrature_points;
+    const unsigned int               nd = fv.dofs_per_cell;
+    s.resize(nq);
+
+    fv[velocities].get_function_values(solution, s.u);
+    fv[velocities].get_function_gradients(solution, s.grad_u);
+    fv[velocities].get_function_divergences(solution, s.div_u);
+    fv[pressure].get_function_values(solution, s.p);
+    const ConvectionTreatment conv = effective_convection();
+    if (!steady)
+    {
+      fv[velocities].get_function_values(old_solution, s.u_old);
+      fv[velocities].get_function_values(older_solution, s.u_older);
+      if (conv == ConvectionTreatment::explicit_)
+      {
+        fv[velocities].get_function_gradients(old_solution, s.grad_u_old);
+        fv[velocities].get_function_gradients(older_solution, s.grad_u_older);
+      }
+    }
+    // Extrapolation of the convecting velocity u* to the new time level:
+    // second order (2 u^n - u^{n-1}) for BDF2, first order (u^n) for BDF1.
+    const double e0 = current_order == 2 ? 2. : 1.;
+    const double e1 = current_order == 2 ? -1. : 0.;
+    const double a0 = steady ? 0. : bdf_a[0] / dt;
+
+    // The Taylor-Hood element is primitive: every shape function has one
+    // non-zero component, component[i], with scalar value phi[i] and
+    // gradient grad_phi[i]. Working with these skips the many zero
+    // products of the vector-valued form.
+    const std::vector<unsigned int> &component = s.component;
+    const bool implicit_jacobian = conv == ConvectionTreatment::implicit;
+    const bool advective_jacobian
+      = implicit_jacobian || conv == ConvectionTreatment::semi_implicit;
+    const double gamma  = prm.grad_div;
+    const bool   stress = stress_form();
+
+    for (unsigned int q = 0; q < nq; ++q)
+    {
+      const double JxW = fv.JxW(q);
+      for (unsigned int i = 0; i < nd; ++i)
+      {
+        s.phi[i]      = fv.shape_value(i, q);
+        s.grad_phi[i] = fv.shape_grad(i, q);
+      }
+
+      // Momentum residual terms tested with phi_u, apart from the
+      // viscous, pressure and grad-div terms.
+      Tensor<1, dim> r;
+      Tensor<1, dim> u_star;
+      if (!steady)
+      {
+        r += (bdf_a[0] * s.u[q] + bdf_a[1] * s.u_old[q]
+              + bdf_a[2] * s.u_older[q])
+             / dt;
+        u_star = e0 * s.u_old[q] + e1 * s.u_older[q];
+      }
+      // The convecting velocity of the (linearised) advection operator.
+      const Tensor<1, dim> w
+        = conv == ConvectionTreatment::semi_implicit && !steady ? u_star
+                                                                : s.u[q];
+      switch (conv)
+      {
+        case ConvectionTreatment::implicit:
+        case ConvectionTreatment::semi_implicit:
+          r += s.grad_u[q] * w;
+          break;
+        case ConvectionTreatment::explicit_:
+          r += (e0 * s.grad_u_old[q] + e1 * s.grad_u_older[q]) * u_star;
+          break;
+        case ConvectionTreatment::off:
+          break;
+      }
+      if (exact)
+        r -= exact->body_force(fv.quadrature_point(q),
+                               time,
+                               nu,
+                               conv != ConvectionTreatment::off);
+
+      // Viscous flux tested with grad phi_i: nu grad u (gradient form) or
+      // nu (grad u + grad u^T) (stress form, 2 nu eps(u) : eps(v)).
+      const Tensor<2, dim> viscous_flux
+        = stress ? nu * (s.grad_u[q] + transpose(s.grad_u[q]))
+                 : nu * s.grad_u[q];
+      const double gd = gamma * s.div_u[q] - s.p[q];
+      for (unsigned int i = 0; i < nd; ++i)
+      {
+        const unsigned int ci = component[i];
+        if (ci < dim)
+          local_rhs(i) -= (r[ci] * s.phi[i] + viscous_flux[ci] * s.grad_phi[i]
+                           + gd * s.grad_phi[i][ci])
+                          * JxW;
+        else
+          local_rhs(i) += s.phi[i] * s.div_u[q] * JxW;
+
+        if (local_matrix)
+        {
+          for (unsigned int j = 0; j < nd; ++j)
+          {
+            const unsigned int cj = component[j];
+            double             a  = 0;
+            if (ci < dim)
+            {
+              if (cj < dim)
+              {
+                a = gamma * s.grad_phi[i][ci] * s.grad_phi[j][cj];
+                if (stress)
+                  a += nu * s.grad_phi[j][ci] * s.grad_phi[i][cj];
+                if (ci == cj)
+                {
+                  a += nu * (s.grad_phi[i] * s.grad_phi[j])
+                       + a0 * s.phi[i] * s.phi[j];
+                  if (advective_jacobian)
+                    a += s.phi[i] * (w * s.grad_phi[j]);
+                }
+                if (implicit_jacobian)
+                  a += s.grad_u[q][ci][cj] * s.phi[j] * s.phi[i];
+              }
+              else
+                a = -s.grad_phi[i][ci] * s.phi[j];
+            }
+            else if (cj < dim)
+              a = -s.phi[i] * s.grad_phi[j][cj];
+            else
+              continue;
+            (*local_matrix)(i, j) += a * JxW;
+          }
+        }
+        if (ci == dim && (local_mass || local_laplace))
+          for (unsigned int j = 0; j < nd; ++j)
+            if (component[j] == dim)
+            {
+              if (local_mass)
+                (*local_mass)(i, j) += s.phi[i] * s.phi[j] * JxW;
+              if (local_laplace)
+                (*local_laplace)(i, j) += s.grad_phi[i] * s.grad_phi[j] * JxW;
+            }
+      }
+    }
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::assemble_outlet_backflow(
+    const typename DoFHandler<dim>::active_cell_iterator &cell,
+    ScratchData                                          &s,
+    FullMatrix<double>                                   *local_matrix,
+    Vector<double>                                       &local_rhs) const
+  {
+    // Backflow stabilisation of the do-nothing outlet (the "directional
+    // do-nothing" condition of Braack & Mucha 2014, J. Comput. Math.
+    // 32:507; Bruneau & Fabrie 1996): on the outlet
+    //   nu du/dn - p n = 1/2 (u.n)_- u,   (u.n)_- = min(u.n, 0),
+    // i.e. the residual gets -1/2 int_out (u.n)_- u.v ds. Why: tested with
+    // v = u, the convection term contributes 1/2 int_out (u.n) |u|^2 ds to
+    // the energy balance; where fluid enters through the outlet (u.n < 0)
+    // that is energy flowing in without bound, and a jet whose
+    // recirculation reaches the outlet blows up (the pore scene at Re = 50
+    // on the coarse mesh: inflow of -160 m/s at the outlet and a diverging
+    // Newton iteration within 100 steps). With the term the outlet adds
+    // 1/2 int_out (u.n)_+ |u|^2 ds >= 0: energy only leaves. Where the
+    // flow leaves (u.n >= 0) the term is zero, and the condition is the
+    // do-nothing one as before (at Re = 1 nothing changes). The convecting
+    // velocity w in (w.n)_- follows the scene's convection treatment
+    // (Newton: u, linearised exactly; semi-implicit: u*; explicit: u* on
+    // the right-hand side with u*), so that the steady states of all
+    // treatments solve the same equations.
+    const ConvectionTreatment conv = effective_convection();
+    if (conv == ConvectionTreatment::off || exact
+        || !prm.outlet_backflow_stabilization)
+      return;
+    const FEValuesExtractors::Vector velocities(0);
+    const unsigned int               nd   = s.fe_values.dofs_per_cell;
+    const double                     beta = 0.5;
+    const double                     e0   = current_order == 2 ? 2. : 1.;
+    const double                     e1   = current_order == 2 ? -1. : 0.;
+    const bool extrapolate = !steady && conv != ConvectionTreatment::implicit;
+    for (const unsigned int f : cell->face_indices())
+      if (cell->face(f)->at_boundary()
+          && cell->face(f)->boundary_id() == BoundaryIds::outlet)
+      {
+        auto &ff = s.fe_face_values;
+        ff.reinit(cell, f);
+        const unsigned int          nq = ff.n_quadrature_points;
+        std::vector<Tensor<1, dim>> u(nq), u_old(nq), u_older(nq);
+        ff[velocities].get_function_values(solution, u);
+        if (extrapolate)
+        {
+          ff[velocities].get_function_values(old_solution, u_old);
+          ff[velocities].get_function_values(older_solution, u_older);
+        }
+        for (unsigned int q = 0; q < nq; ++q)
+        {
+          const Tensor<1, dim> &n = ff.normal_vector(q);
+          const Tensor<1, dim>  w
+            = extrapolate ? e0 * u_old[q] + e1 * u_older[q] : u[q];
+          const double wn = w * n;
+          if (wn >= 0)
+            continue;
+          // The stabilised velocity: u (implicit, semi-implicit) or u*.
+          const Tensor<1, dim> v
+            = conv == ConvectionTreatment::explicit_ && !steady ? w : u[q];
+          const double JxW = ff.JxW(q);
+          for (unsigned int i = 0; i < nd; ++i)
+          {
+            const unsigned int ci = s.component[i];
+            if (ci >= dim)
+              continue;
+            const double phi_i = ff.shape_value(i, q);
+            local_rhs(i) += beta * wn * v[ci] * phi_i * JxW;
+            if (!local_matrix || conv == ConvectionTreatment::explicit_)
+              continue;
+            for (unsigned int j = 0; j < nd; ++j)
+            {
+              const unsigned int cj = s.component[j];
+              if (cj >= dim)
+                continue;
+              const double phi_j = ff.shape_value(j, q);
+              // d/du_j of -beta (w.n) u.phi_i; for Newton also of w = u.
+              double a = ci == cj ? wn * phi_j : 0.;
+              if (conv == ConvectionTreatment::implicit)
+                a += phi_j * n[cj] * u[q][ci];
+              (*local_matrix)(i, j) -= beta * a * phi_i * JxW;
+            }
+          }
+        }
+      }
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::assemble_outlet_terms(
+    const typename DoFHandler<dim>::active_cell_iterator &cell,
+    ScratchData                                          &s,
+    FullMatrix<double>                                   *local_matrix,
+    FullMatrix<double>                                   *local_laplace,
+    Vector<double>                                       &local_rhs) const
+  {
+    // Outlet faces: the traction of the manufactured solution; in the
+    // stress form the term -nu int (grad u)^T n . v, which makes the
+    // natural condition the gradient form's do-nothing condition
+    // nu du/dn - p n = 0 again (2 nu eps(u) n - nu (grad u)^T n = nu grad u
+    // n), so that both forms describe the same outflow; and the Dirichlet
+    // condition of the pressure Laplacian of the preconditioner (the
+    // do-nothing outlet fixes the pressure there), by a penalty.
+    const bool stress = stress_form();
+    if (!exact && !local_laplace && !stress)
+      return;
+    const FEValuesExtractors::Vector velocities(0);
+    const FEValuesExtractors::Scalar pressure(dim);
+    const unsigned int               nd = s.fe_values.dofs_per_cell;
+    for (const unsigned int f : cell->face_indices())
+      if (cell->face(f)->at_boundary()
+          && cell->face(f)->boundary_id() == BoundaryIds::outlet)
+      {
+        auto &ff = s.fe_face_values;
+        ff.reinit(cell, f);
+        if (stress)
+          ff[velocities].get_function_gradients(solution, s.face_grad_u);
+        const double penalty = 10. / cell->diameter();
+        for (unsigned int q = 0; q < ff.n_quadrature_points; ++q)
+        {
+          const Tensor<1, dim> &n = ff.normal_vector(q);
+          Tensor<1, dim>        traction;
+          if (exact)
+          {
+            const auto &x = ff.quadrature_point(q);
+            traction      = nu * (exact->velocity_gradient(x, time) * n)
+                       - exact->pressure(x, time) * n;
+          }
+          if (stress)
+            // -R gets + nu (grad u)^T n . v.
+            traction += nu * (transpose(s.face_grad_u[q]) * n);
+          for (unsigned int i = 0; i < nd; ++i)
+          {
+            const unsigned int ci = s.component[i];
+            if (ci < dim)
+            {
+              const double phi_i = ff.shape_value(i, q);
+              local_rhs(i) += traction[ci] * phi_i * ff.JxW(q);
+              if (stress && local_matrix)
+                for (unsigned int j = 0; j < nd; ++j)
+                  if (s.component[j] < dim)
+                    (*local_matrix)(i, j) -= nu * ff.shape_grad(j, q)[ci]
+                                             * n[s.component[j]] * phi_i
+                                             * ff.JxW(q);
+            }
+            if (local_laplace)
+              for (unsigned int j = 0; j < nd; ++j)
+                (*local_laplace)(i, j) += penalty * ff[pressure].value(i, q)
+                                          * ff[pressure].value(j, q)
+                                          * ff.JxW(q);
+          }
+        }
+      }
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::assemble(const bool with_matrix)
+  {
+    if (immersed && prm.particle_operator_update)
+    {
+      assemble_with_local_update(with_matrix);
+      return;
+    }
+    if (with_matrix)
+      factorization_current = false;
+    TimerOutput::Scope t(timer,
+                         with_matrix ? "assembly (matrix + rhs)"
+                                     : "assembly (rhs)");
+    const bool         direct  = prm.linear_solver == LinearSolverType::direct;
+    const bool         precond = with_matrix && !direct;
+    const bool         laplace = precond && !steady;
+    if (with_matrix)
+    {
+      if (direct)
+        monolithic_matrix = 0;
+      else
+      {
+        block_matrix            = 0;
+        pressure_mass_matrix    = 0;
+        pressure_laplace_matrix = 0;
+      }
+    }
+    system_rhs = 0;
+    if (immersed)
+      start_rigid_assembly(with_matrix);
+
+    ScratchData        scratch(*mapping, *fe);
+    const unsigned int nd = fe->n_dofs_per_cell();
+    FullMatrix<double> local_matrix(nd, nd), local_mass(nd, nd),
+      local_laplace(nd, nd);
+    Vector<double>                       local_rhs(nd);
+    std::vector<types::global_dof_index> indices(nd);
+
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+      {
+        const CellLocation location
+          = immersed ? immersed->location(cell) : CellLocation::fluid;
+        if (location == CellLocation::inactive
+            || location == CellLocation::extension)
+          continue;
+        local_assemble(cell,
+                       scratch,
+                       with_matrix ? &local_matrix : nullptr,
+                       precond ? &local_mass : nullptr,
+                       laplace ? &local_laplace : nullptr,
+                       local_rhs);
+        cell->get_dof_indices(indices);
+        if (location == CellLocation::cut)
+          assemble_immersed_surface(cell,
+                                    immersed->cut_cell(cell),
+                                    indices,
+                                    with_matrix ? &local_matrix : nullptr,
+                                    local_rhs);
+        zero_constraints.distribute_local_to_global(local_rhs,
+                                                    indices,
+                                                    system_rhs);
+        if (with_matrix)
+        {
+          if (direct)
+            zero_constraints.distribute_local_to_global(local_matrix,
+                                                        indices,
+                                                        monolithic_matrix);
+          else
+          {
+            zero_constraints.distribute_local_to_global(local_matrix,
+                                                        indices,
+                                                        block_matrix);
+            zero_constraints.distribute_local_to_global(local_mass,
+                                                        indices,
+                                                        pressure_mass_matrix);
+            if (laplace)
+              zero_constraints.distribute_local_to_global(
+                local_laplace, indices, pressure_laplace_matrix);
+          }
+        }
+      }
+    if (immersed)
+    {
+      assemble_ghost_penalty(with_matrix ? &monolithic_matrix : nullptr);
+      // DoFs no equation reaches: identity rows (their residual is zero).
+      if (with_matrix)
+        for (const auto i : inactive_dofs)
+          monolithic_matrix.add(i, i, 1.);
+    }
+    system_rhs.compress(VectorOperation::add);
+    if (immersed)
+      finish_rigid_rows(with_matrix);
+    if (with_matrix)
+    {
+      if (direct)
+        monolithic_matrix.compress(VectorOperation::add);
+      else
+      {
+        block_matrix.compress(VectorOperation::add);
+        pressure_mass_matrix.compress(VectorOperation::add);
+        if (laplace)
+          pressure_laplace_matrix.compress(VectorOperation::add);
+      }
+      ++stats.matrix_assemblies;
+    }
+  }
+
+  // The members defined here (the class is instantiated in
+  // navier_stokes.cc).
+  template ConvectionTreatment
+  NavierStokesSolver<2>::effective_convection() const;
+  template bool
+  NavierStokesSolver<2>::jacobian_is_constant() const;
+  template void
+  NavierStokesSolver<2>::local_assemble(
+    const typename DoFHandler<2>::active_cell_iterator &cell,
+    ScratchData                                        &s,
+    FullMatrix<double>                                 *local_matrix,
+    FullMatrix<double>                                 *local_mass,
+    FullMatrix<double>                                 *local_laplace,
+    Vector<double>                                     &local_rhs,
+    const bool                                          ignore_bodies) const;
+  template void
+  NavierStokesSolver<2>::assemble_volume_terms(
+    const FEValues<2>  &fv,
+    ScratchData        &s,
+    FullMatrix<double> *local_matrix,
+    FullMatrix<double> *local_mass,
+    FullMatrix<double> *local_laplace,
+    Vector<double>     &local_rhs) const;
+  template void
+  NavierStokesSolver<2>::assemble_outlet_backflow(
+    const typename DoFHandler<2>::active_cell_iterator &cell,
+    ScratchData                                        &s,
+    FullMatrix<double>                                 *local_matrix,
+    Vector<double>                                     &local_rhs) const;
+  template void
+  NavierStokesSolver<2>::assemble_outlet_terms(
+    const typename DoFHandler<2>::active_cell_iterator &cell,
+    ScratchData                                        &s,
+    FullMatrix<double>                                 *local_matrix,
+    FullMatrix<double>                                 *local_laplace,
+    Vector<double>                                     &local_rhs) const;
+  template void
+  NavierStokesSolver<2>::assemble(const bool with_matrix);
+} // namespace permeate

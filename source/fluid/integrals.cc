@@ -1,0 +1,329 @@
+// The flow solver's integrals of the solution: boundary forces, the rigid
+// motion functional, the manufactured-solution errors and the energy
+// budget; see include/permeate/fluid/navier_stokes.h.
+#include <permeate/fluid/navier_stokes.h>
+#include <permeate/geometry/cell_box.h>
+
+#include "solver_internals.h"
+
+#include <deal.II/base/quadrature_lib.h>
+
+#include <deal.II/distributed/grid_refinement.h>
+#include <deal.II/distributed/solution_transfer.h>
+
+#include <deal.II/dofs/dof_renumbering.h>
+#include <deal.II/dofs/dof_tools.h>
+
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+
+#include <deal.II/lac/block_sparsity_pattern.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+
+#include <deal.II/numerics/error_estimator.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace permeate
+{
+  using namespace dealii;
+
+  namespace
+  {
+    /// The manufactured solution as a (dim+1)-component function, for
+    /// error norms.
+    template <int dim>
+    class ExactSolution : public Function<dim>
+    {
+    public:
+      ExactSolution(const ManufacturedSolution<dim> &exact, const double t)
+          : Function<dim>(dim + 1, t)
+          , exact(exact)
+      {
+      }
+      double
+      value(const Point<dim> &p, const unsigned int c) const override
+      {
+        return c < dim ? exact.velocity(p, this->get_time())[c]
+                       : exact.pressure(p, this->get_time());
+      }
+      Tensor<1, dim>
+      gradient(const Point<dim> &p, const unsigned int c) const override
+      {
+        if (c == dim)
+          return Tensor<1, dim>();
+        return exact.velocity_gradient(p, this->get_time())[c];
+      }
+
+    private:
+      const ManufacturedSolution<dim> &exact;
+    };
+  } // namespace
+
+  template <int dim>
+  Tensor<1, dim>
+  NavierStokesSolver<dim>::boundary_force(const types::boundary_id id) const
+  {
+    // Test fields w_d = e_d on the boundary, zero elsewhere; kept
+    // conforming across hanging nodes.
+    AffineConstraints<double> hanging;
+    hanging.reinit(locally_relevant_dofs);
+    DoFTools::make_hanging_node_constraints(dof_handler, hanging);
+    hanging.close();
+    std::array<BlockVector, dim> w;
+    for (unsigned int d = 0; d < dim; ++d)
+    {
+      std::map<types::global_dof_index, double> values;
+      Vector<double>                            e(dim + 1);
+      e[d] = 1;
+      VectorTools::interpolate_boundary_values(
+        *mapping,
+        dof_handler,
+        id,
+        Functions::ConstantFunction<dim>(e),
+        values,
+        fe->component_mask(FEValuesExtractors::Vector(0)));
+      BlockVector owned(owned_partitioning, comm);
+      for (const auto &[i, v] : values)
+        if (locally_owned_dofs.is_element(i))
+          owned(i) = v;
+      owned.compress(VectorOperation::insert);
+      hanging.distribute(owned);
+      w[d].reinit(owned_partitioning, relevant_partitioning, comm);
+      w[d] = owned;
+    }
+
+    ScratchData        scratch(*mapping, *fe);
+    const unsigned int nd = fe->n_dofs_per_cell();
+    Vector<double>     local_rhs(nd), local_w(nd);
+    Tensor<1, dim>     force;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+      {
+        bool assembled = false;
+        for (unsigned int d = 0; d < dim; ++d)
+        {
+          cell->get_dof_values(w[d], local_w);
+          if (local_w.linfty_norm() == 0)
+            continue;
+          if (!assembled)
+          {
+            local_assemble(cell, scratch, nullptr, nullptr, nullptr, local_rhs);
+            assembled = true;
+          }
+          // local_rhs = -R_K, and F.e_d = -R(u; w_d).
+          force[d] += local_rhs * local_w;
+        }
+      }
+    for (unsigned int d = 0; d < dim; ++d)
+      force[d] = Utilities::MPI::sum(force[d], comm);
+    return force;
+  }
+
+  template <int dim>
+  double
+  NavierStokesSolver<dim>::rigid_motion_functional(
+    const types::boundary_id id,
+    const RigidMotion<dim>  &motion) const
+  {
+    // As boundary_force(), with the rigid motion as the boundary values of
+    // the test field.
+    AffineConstraints<double> hanging;
+    hanging.reinit(locally_relevant_dofs);
+    DoFTools::make_hanging_node_constraints(dof_handler, hanging);
+    hanging.close();
+    std::map<types::global_dof_index, double> values;
+    VectorTools::interpolate_boundary_values(
+      *mapping,
+      dof_handler,
+      id,
+      fluid_internal::RigidVelocity<dim>(motion),
+      values,
+      fe->component_mask(FEValuesExtractors::Vector(0)));
+    BlockVector owned(owned_partitioning, comm);
+    for (const auto &[i, v] : values)
+      if (locally_owned_dofs.is_element(i))
+        owned(i) = v;
+    owned.compress(VectorOperation::insert);
+    hanging.distribute(owned);
+    BlockVector w(owned_partitioning, relevant_partitioning, comm);
+    w = owned;
+
+    ScratchData        scratch(*mapping, *fe);
+    const unsigned int nd = fe->n_dofs_per_cell();
+    Vector<double>     local_rhs(nd), local_w(nd);
+    double             result = 0;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+      {
+        cell->get_dof_values(w, local_w);
+        if (local_w.linfty_norm() == 0)
+          continue;
+        local_assemble(cell, scratch, nullptr, nullptr, nullptr, local_rhs);
+        result += local_rhs * local_w; // local_rhs = -R_K
+      }
+    return Utilities::MPI::sum(result, comm);
+  }
+
+  template <int dim>
+  std::array<double, 3>
+  NavierStokesSolver<dim>::manufactured_errors() const
+  {
+    if (!exact)
+      return {{0, 0, 0}};
+    const ExactSolution<dim>           exact_function(*exact, time);
+    const QGauss<dim>                  quadrature(fe->degree + 3);
+    const ComponentSelectFunction<dim> velocity_mask(std::make_pair(0u, dim),
+                                                     dim + 1);
+    const ComponentSelectFunction<dim> pressure_mask(dim, dim + 1);
+    Vector<float>                      cellwise(triangulation.n_active_cells());
+    const auto norm = [&](const ComponentSelectFunction<dim> &mask,
+                          const VectorTools::NormType         type)
+    {
+      VectorTools::integrate_difference(*mapping,
+                                        dof_handler,
+                                        solution,
+                                        exact_function,
+                                        cellwise,
+                                        quadrature,
+                                        type,
+                                        &mask);
+      return VectorTools::compute_global_error(triangulation, cellwise, type);
+    };
+    const std::array<double, 3> errors
+      = {{norm(velocity_mask, VectorTools::L2_norm),
+          norm(pressure_mask, VectorTools::L2_norm),
+          norm(velocity_mask, VectorTools::H1_seminorm)}};
+    return errors;
+  }
+
+  template <int dim>
+  EnergyAndDivergence
+  NavierStokesSolver<dim>::energy_and_divergence() const
+  {
+    // Kinetic energy, dissipation and ||div u|| by quadrature; the weak
+    // divergence r_i = (psi_i, div u) and the lumped mass m_i = (psi_i, 1)
+    // of the pressure basis functions, assembled with the hanging-node
+    // constraints so that r_i is the residual of the discrete mass
+    // equation the solver satisfies.
+    const QGauss<dim>                    quadrature(fe->degree + 1);
+    FEValues<dim>                        fv(*mapping,
+                     *fe,
+                     quadrature,
+                     update_values | update_gradients | update_JxW_values);
+    const FEValuesExtractors::Vector     velocities(0);
+    const FEValuesExtractors::Scalar     pressure(dim);
+    const unsigned int                   nd = fe->n_dofs_per_cell();
+    std::vector<Tensor<1, dim>>          u;
+    std::vector<Tensor<2, dim>>          grad_u;
+    std::vector<double>                  div_u;
+    std::vector<types::global_dof_index> indices(nd);
+    Vector<double>                       local_r(nd), local_m(nd);
+    BlockVector r(owned_partitioning, comm), m(owned_partitioning, comm),
+      near_body(owned_partitioning, comm);
+    double sums[3] = {0, 0, 0};
+    // With immersed bodies: over the fluid only (the field in extension
+    // and inactive cells is not part of the physical system).
+    std::unique_ptr<FEValues<dim>> cut_values;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+      {
+        const CellLocation location
+          = immersed ? immersed->location(cell) : CellLocation::fluid;
+        if (location != CellLocation::fluid)
+        {
+          // Pressure rows near a body also hold the Nitsche and ghost
+          // penalty terms: (psi_i, div u) alone is not their residual.
+          cell->get_dof_indices(indices);
+          for (const auto i : indices)
+            if (locally_owned_dofs.is_element(i))
+              near_body(i) = 1;
+        }
+        if (location == CellLocation::extension
+            || location == CellLocation::inactive)
+          continue;
+        FEValues<dim> *f = &fv;
+        if (location == CellLocation::cut)
+        {
+          cut_values
+            = std::make_unique<FEValues<dim>>(*mapping,
+                                              *fe,
+                                              immersed->cut_cell(cell).fluid,
+                                              update_values | update_gradients
+                                                | update_JxW_values);
+          f = cut_values.get();
+        }
+        f->reinit(cell);
+        const unsigned int nq = f->n_quadrature_points;
+        u.resize(nq);
+        grad_u.resize(nq);
+        div_u.resize(nq);
+        (*f)[velocities].get_function_values(solution, u);
+        (*f)[velocities].get_function_gradients(solution, grad_u);
+        (*f)[velocities].get_function_divergences(solution, div_u);
+        local_r = 0;
+        local_m = 0;
+        for (unsigned int q = 0; q < nq; ++q)
+        {
+          const double w = f->JxW(q);
+          sums[0] += 0.5 * u[q].norm_square() * w;
+          const SymmetricTensor<2, dim> e = symmetrize(grad_u[q]);
+          sums[1] += 2 * nu * (e * e) * w;
+          sums[2] += div_u[q] * div_u[q] * w;
+          for (unsigned int i = 0; i < nd; ++i)
+            if (fe->system_to_component_index(i).first == dim)
+            {
+              const double psi = (*f)[pressure].value(i, q);
+              local_r[i] += psi * div_u[q] * w;
+              local_m[i] += psi * w;
+            }
+        }
+        cell->get_dof_indices(indices);
+        zero_constraints.distribute_local_to_global(local_r, indices, r);
+        zero_constraints.distribute_local_to_global(local_m, indices, m);
+      }
+    // ... and so do those of the ghost-penalty faces' cells.
+    for (const auto &g : ghost_faces)
+      for (const auto &c : {g.cell, g.neighbor})
+      {
+        c->get_dof_indices(indices);
+        for (const auto i : indices)
+          if (locally_owned_dofs.is_element(i))
+            near_body(i) = 1;
+      }
+    r.compress(VectorOperation::add);
+    m.compress(VectorOperation::add);
+    near_body.compress(VectorOperation::insert);
+    double weak = 0;
+    for (const auto i : r.block(1).locally_owned_elements())
+      if (m.block(1)[i] > 0 && near_body.block(1)[i] == 0)
+        weak = std::max(weak, std::abs(r.block(1)[i]) / m.block(1)[i]);
+    Utilities::MPI::sum(sums, comm, sums);
+    EnergyAndDivergence e;
+    e.kinetic_energy      = sums[0];
+    e.dissipation         = sums[1];
+    e.divergence_l2       = std::sqrt(sums[2]);
+    e.weak_divergence_max = Utilities::MPI::max(weak, comm);
+    return e;
+  }
+
+  // The members defined here (the class is instantiated in
+  // navier_stokes.cc).
+  template Tensor<1, 2>
+  NavierStokesSolver<2>::boundary_force(const types::boundary_id id) const;
+  template double
+  NavierStokesSolver<2>::rigid_motion_functional(
+    const types::boundary_id id,
+    const RigidMotion<2>    &motion) const;
+  template std::array<double, 3>
+  NavierStokesSolver<2>::manufactured_errors() const;
+  template EnergyAndDivergence
+  NavierStokesSolver<2>::energy_and_divergence() const;
+} // namespace permeate

@@ -1,0 +1,592 @@
+// The flow solver's linear solvers and preconditioners, Newton and the Re
+// continuation, and BDF time stepping; see
+// include/permeate/fluid/navier_stokes.h.
+#include <permeate/fluid/navier_stokes.h>
+#include <permeate/geometry/cell_box.h>
+
+#include "solver_internals.h"
+
+#include <deal.II/base/quadrature_lib.h>
+
+#include <deal.II/distributed/grid_refinement.h>
+#include <deal.II/distributed/solution_transfer.h>
+
+#include <deal.II/dofs/dof_renumbering.h>
+#include <deal.II/dofs/dof_tools.h>
+
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+
+#include <deal.II/lac/block_sparsity_pattern.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+
+#include <deal.II/numerics/error_estimator.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace permeate
+{
+  using namespace dealii;
+
+  namespace
+  {
+    /// Upper block-triangular preconditioner for the Jacobian
+    ///   [ A  B^T ]        P = [ A  B^T ]
+    ///   [ B   0  ],           [ 0   S  ],  S = -B A^-1 B^T.
+    /// A^-1 is one AMG V-cycle. S^-1 is the Cahouet-Chabard approximation
+    ///   S^-1 ~ -(nu + gamma) M_p^-1 - (a0/dt) L_p^-1,
+    /// with M_p the pressure mass matrix and L_p the pressure Laplacian
+    /// (Dirichlet at the outlet); the second term is absent in steady runs.
+    /// Used inside FGMRES, so the inexact inner solves are allowed.
+    class BlockSchurPreconditioner : public Subscriptor
+    {
+    public:
+      BlockSchurPreconditioner(
+        const TrilinosWrappers::BlockSparseMatrix &jacobian,
+        const TrilinosWrappers::PreconditionBase  &velocity_amg,
+        const TrilinosWrappers::PreconditionILU   &mass_ilu,
+        const TrilinosWrappers::PreconditionAMG   *laplace_amg,
+        const double                               viscous_coefficient,
+        const double                               time_coefficient)
+          : jacobian(jacobian)
+          , velocity_amg(velocity_amg)
+          , mass_ilu(mass_ilu)
+          , laplace_amg(laplace_amg)
+          , viscous_coefficient(viscous_coefficient)
+          , time_coefficient(time_coefficient)
+      {
+      }
+
+      void
+      vmult(BlockVector &dst, const BlockVector &src) const
+      {
+        mass_ilu.vmult(dst.block(1), src.block(1));
+        dst.block(1) *= -viscous_coefficient;
+        if (laplace_amg)
+        {
+          pressure_tmp.reinit(src.block(1), true);
+          laplace_amg->vmult(pressure_tmp, src.block(1));
+          dst.block(1).add(-time_coefficient, pressure_tmp);
+        }
+        velocity_tmp.reinit(src.block(0), true);
+        jacobian.block(0, 1).vmult(velocity_tmp, dst.block(1));
+        velocity_tmp.sadd(-1., src.block(0));
+        velocity_amg.vmult(dst.block(0), velocity_tmp);
+      }
+
+    private:
+      const TrilinosWrappers::BlockSparseMatrix &jacobian;
+      const TrilinosWrappers::PreconditionBase  &velocity_amg;
+      const TrilinosWrappers::PreconditionILU   &mass_ilu;
+      const TrilinosWrappers::PreconditionAMG   *laplace_amg;
+      const double                               viscous_coefficient;
+      const double                               time_coefficient;
+      mutable TrilinosWrappers::MPI::Vector      velocity_tmp, pressure_tmp;
+    };
+  } // namespace
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::update_immersed_operator()
+  {
+    // A new geometry: new inactive DoFs and ghost faces, and with them
+    // (when they changed) a new sparsity pattern.
+    if (!immersed || immersed->generation() == matrix_generation)
+      return;
+    TimerOutput::Scope t(timer, "immersed geometry");
+    const auto         old_inactive = inactive_dofs;
+    mark_inactive_dofs();
+    const bool faces_changed = find_ghost_faces();
+    const bool dofs_changed
+      = Utilities::MPI::logical_or(old_inactive != inactive_dofs, comm);
+    // The local-update solver keeps the particle-free pattern of A0.
+    if (!prm.particle_operator_update
+        && (faces_changed || dofs_changed || !monolithic_pattern))
+      make_monolithic_pattern();
+    matrix_generation = immersed->generation();
+    matrix_valid      = false;
+  }
+
+  template <int dim>
+  unsigned int
+  NavierStokesSolver<dim>::solve_linear_system(const bool rebuild)
+  {
+    TimerOutput::Scope t(timer, "linear solve");
+    ++stats.linear_solves;
+    if (immersed && prm.particle_operator_update)
+      return solve_with_local_update();
+    if (prm.linear_solver == LinearSolverType::direct)
+    {
+      if (rebuild || !direct_solver || !factorization_current)
+      {
+        factorization_current = true;
+        direct_control        = std::make_unique<SolverControl>(1, 0);
+        direct_solver = std::make_unique<TrilinosWrappers::SolverDirect>(
+          *direct_control,
+          TrilinosWrappers::SolverDirect::AdditionalData(
+            false, prm.direct_solver_package));
+        direct_solver->initialize(monolithic_matrix);
+        ++stats.preconditioner_builds;
+        rigid_schur_valid = false;
+      }
+      // The direct solver sees one vector in the numbering of the DoF
+      // handler: block 0 is [0, n_u), block 1 is [n_u, n_u + n_p).
+      TrilinosWrappers::MPI::Vector b(locally_owned_dofs, comm),
+        x(locally_owned_dofs, comm);
+      for (const auto i : owned_partitioning[0])
+        b[i] = system_rhs.block(0)[i];
+      for (const auto i : owned_partitioning[1])
+        b[n_velocity_dofs + i] = system_rhs.block(1)[i];
+      b.compress(VectorOperation::insert);
+      direct_solver->solve(x, b);
+      if (!rigid_solution.empty())
+        eliminate_rigid_unknowns(x);
+      for (const auto i : owned_partitioning[0])
+        newton_update.block(0)[i] = x[i];
+      for (const auto i : owned_partitioning[1])
+        newton_update.block(1)[i] = x[n_velocity_dofs + i];
+      newton_update.compress(VectorOperation::insert);
+      zero_constraints.distribute(newton_update);
+      return 0;
+    }
+
+    if (rebuild || !velocity_amg || !factorization_current)
+    {
+      factorization_current = true;
+      TimerOutput::Scope             t2(timer, "preconditioner setup");
+      std::vector<std::vector<bool>> constant_modes;
+      DoFTools::extract_constant_modes(dof_handler,
+                                       fe->component_mask(
+                                         FEValuesExtractors::Vector(0)),
+                                       constant_modes);
+      TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
+      amg_data.constant_modes        = constant_modes;
+      amg_data.elliptic              = jacobian_is_constant();
+      amg_data.higher_order_elements = true;
+      amg_data.smoother_sweeps       = 2;
+      amg_data.aggregation_threshold = 0.02;
+      // AMG suits the (symmetric, elliptic) velocity block of Stokes or
+      // explicit convection; the non-symmetric Newton/Oseen block, in
+      // particular with grad-div, defeats ML's smoothers (measured: see
+      // doc/fluid.md), and an incomplete LU factorisation is the robust
+      // choice there for 2D problems.
+      const bool use_ilu
+        = prm.velocity_preconditioner == "ILU"
+          || (prm.velocity_preconditioner == "auto" && !jacobian_is_constant());
+      if (use_ilu)
+      {
+        auto ilu = std::make_unique<TrilinosWrappers::PreconditionILU>();
+        ilu->initialize(block_matrix.block(0, 0),
+                        TrilinosWrappers::PreconditionILU::AdditionalData(
+                          prm.ilu_fill));
+        velocity_amg = std::move(ilu);
+      }
+      else
+      {
+        auto amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+        amg->initialize(block_matrix.block(0, 0), amg_data);
+        velocity_amg = std::move(amg);
+      }
+      pressure_mass_ilu = std::make_unique<TrilinosWrappers::PreconditionILU>();
+      pressure_mass_ilu->initialize(pressure_mass_matrix.block(1, 1));
+      if (!steady)
+      {
+        TrilinosWrappers::PreconditionAMG::AdditionalData lp_data;
+        lp_data.elliptic = true;
+        pressure_laplace_amg
+          = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+        pressure_laplace_amg->initialize(pressure_laplace_matrix.block(1, 1),
+                                         lp_data);
+      }
+      else
+        pressure_laplace_amg.reset();
+      ++stats.preconditioner_builds;
+    }
+    const BlockSchurPreconditioner preconditioner(block_matrix,
+                                                  *velocity_amg,
+                                                  *pressure_mass_ilu,
+                                                  pressure_laplace_amg.get(),
+                                                  nu + prm.grad_div,
+                                                  steady ? 0. : bdf_a[0] / dt);
+    SolverControl                  control(prm.linear_max_iterations,
+                          prm.linear_tolerance * system_rhs.l2_norm(),
+                          false,
+                          false);
+    SolverFGMRES<BlockVector>      solver(
+      control, SolverFGMRES<BlockVector>::AdditionalData(100));
+    newton_update = 0;
+    try
+    {
+      solver.solve(block_matrix, newton_update, system_rhs, preconditioner);
+    }
+    catch (const SolverControl::NoConvergence &e)
+    {
+      std::ostringstream s;
+      s << "the linear solver (FGMRES) did not converge in " << e.last_step
+        << " iterations (residual " << e.last_residual
+        << "); raise `Fluid solver/Linear max iterations' or use "
+           "`Linear solver = direct'";
+      throw std::runtime_error(s.str());
+    }
+    zero_constraints.distribute(newton_update);
+    stats.linear_iterations += control.last_step();
+    return control.last_step();
+  }
+
+  template <int dim>
+  unsigned int
+  NavierStokesSolver<dim>::newton(const bool stop_on_failure)
+  {
+    ++stats.nonlinear_solves;
+    {
+      // Impose the boundary data of the current time on the iterate, so
+      // that all updates satisfy homogeneous constraints.
+      BlockVector owned(owned_partitioning, comm);
+      owned = solution;
+      nonzero_constraints.distribute(owned);
+      solution = owned;
+    }
+    if (immersed)
+    {
+      update_immersed_operator();
+      init_rigid_unknowns();
+      set_inactive_dofs_to_rigid_motion();
+    }
+    const double time_coefficient = steady ? 0. : bdf_a[0] / dt;
+    // With implicit convection the problem is nonlinear; otherwise one
+    // iteration solves it (to the accuracy of the linear solver).
+    const bool nonlinear
+      = effective_convection() == ConvectionTreatment::implicit;
+    // Modified Newton: with `Jacobian reuse', the factorised (or
+    // preconditioned) Jacobian of an earlier iteration -- or time step --
+    // is kept while the residual falls by at least a factor 4 per
+    // iteration; a slower reduction rebuilds it. At the low Reynolds
+    // numbers of microfiltration this replaces most factorisations by
+    // back-substitutions.
+    const bool may_reuse = nonlinear && prm.jacobian_reuse;
+    double     residual  = 0;
+    double     previous  = std::numeric_limits<double>::max();
+    double     first     = 0;
+    for (unsigned int it = 0; it <= prm.nonlinear_max_iterations; ++it)
+    {
+      const bool time_coefficient_changed
+        = std::abs(matrix_time_coeff - time_coefficient)
+          > 1e-14 * std::abs(time_coefficient);
+      bool rebuild = !matrix_valid || time_coefficient_changed
+                     || (!jacobian_is_constant() && !may_reuse);
+      if (!jacobian_is_constant() && !may_reuse)
+        jacobian_stale = true;
+      assemble(rebuild);
+      if (rebuild)
+      {
+        matrix_valid      = true;
+        matrix_time_coeff = time_coefficient;
+      }
+      residual = system_rhs.l2_norm();
+      for (const double r : rigid_residual)
+        residual = std::sqrt(residual * residual + r * r);
+      if (it == 0)
+        first = residual;
+      last_residual = residual;
+      if (!stop_on_failure
+          && (!std::isfinite(residual) || residual > 1e3 * first))
+        return numbers::invalid_unsigned_int;
+      if (!std::isfinite(residual))
+      {
+        std::ostringstream s;
+        s << std::setprecision(10)
+          << "the flow residual is not finite (NaN or Inf) at t = "
+          << time * domain.scaling().time()
+          << " s; reduce `Time stepping/Time step' or use implicit "
+             "convection";
+        throw std::runtime_error(s.str());
+      }
+      if (nonlinear && residual < prm.nonlinear_tolerance)
+      {
+        stats.nonlinear_iterations += it;
+        compute_body_states();
+        return it;
+      }
+      if (it == prm.nonlinear_max_iterations)
+        break;
+      if (may_reuse && !rebuild && it > 0 && residual > 0.25 * previous)
+      {
+        jacobian_stale = true;
+        assemble(true);
+        rebuild = true;
+      }
+      previous = residual;
+      solve_linear_system(rebuild);
+      BlockVector owned(owned_partitioning, comm);
+      owned = solution;
+      owned.add(1., newton_update);
+      solution = owned;
+      for (unsigned int k = 0; k < rigid_update.size(); ++k)
+        rigid_solution[k] += rigid_update[k];
+      if (!nonlinear)
+      {
+        stats.nonlinear_iterations += 1;
+        compute_body_states();
+        return 1;
+      }
+    }
+    if (!stop_on_failure)
+      return numbers::invalid_unsigned_int;
+    std::ostringstream s;
+    s << "Newton's method did not converge in " << prm.nonlinear_max_iterations
+      << " iterations (residual " << residual << " > "
+      << prm.nonlinear_tolerance
+      << "); raise `Fluid solver/Nonlinear max iterations' or reduce the "
+         "time step";
+    throw std::runtime_error(s.str());
+  }
+
+  template <int dim>
+  unsigned int
+  NavierStokesSolver<dim>::solve_steady()
+  {
+    steady = true;
+    make_constraints(nonzero_constraints, false);
+    if (effective_convection() != ConvectionTreatment::implicit)
+      return newton();
+    // Newton from the current solution (u = 0 with the boundary data, or
+    // the last solution): enough at the low Reynolds numbers of
+    // microfiltration. When it does not converge, the continuation below.
+    const BlockVector         start       = solution;
+    const std::vector<double> rigid_start = rigid_solution;
+    const unsigned int        it          = newton(false);
+    if (it != numbers::invalid_unsigned_int)
+      return it;
+    solution       = start;
+    rigid_solution = rigid_start;
+    return solve_steady_by_continuation();
+  }
+
+  template <int dim>
+  unsigned int
+  NavierStokesSolver<dim>::solve_steady_by_continuation()
+  {
+    // Continuation in the Reynolds number (natural-parameter continuation,
+    // e.g. Keller 1977; Elman, Silvester & Wathen 2014, section 8.4):
+    // the steady equations
+    //   (u.grad) u - (1/Re) lap u + grad p = 0,  div u = 0
+    // are solved at a sequence Re_1 < Re_2 < ... < Re_N = Re, each by
+    // Newton's method started from the solution at the previous Re. Newton
+    // converges quadratically only from close enough to the solution, and
+    // the distance grows with Re (at Re = 0 the problem is the linear
+    // Stokes problem, solved exactly in one step); the solution branch
+    // u(Re) is smooth where the Jacobian is regular, so a small enough
+    // step in Re always gives Newton a start inside its basin. Here: the
+    // Stokes solution, then Re_1 = min(1, Re), and Re_{k+1} = f Re_k
+    // (capped at the scene's Re), with f = 2 at first, squared (up to 16)
+    // after a step that converged in at most 5 iterations; a step that
+    // does not converge is repeated from the last solution with f
+    // replaced by sqrt(f). Below f = 1.01 the steady problem is taken to
+    // have no solution reachable from Stokes on this mesh (a turning point
+    // of the branch, or an under-resolved flow), and the run stops; so it
+    // does, naming the tolerance, when already the first step (Re <= 1)
+    // fails.
+    const double       nu_scene = nu;
+    const double       re_scene = 1. / nu_scene;
+    unsigned int       total    = 0;
+    std::ostringstream log;
+    log << std::setprecision(4);
+
+    stokes_stage = true;
+    matrix_valid = false;
+    total += newton();
+    stokes_stage = false;
+    log << "Stokes";
+
+    double re     = 0; // the Re of the current solution (Stokes: 0)
+    double factor = 2;
+    double next   = std::min(1., re_scene);
+    while (re < re_scene)
+    {
+      const BlockVector         last       = solution;
+      const std::vector<double> rigid_last = rigid_solution;
+
+      nu                    = 1. / next;
+      matrix_valid          = false; // the Jacobian depends on nu
+      jacobian_stale        = true;
+      const unsigned int it = newton(false);
+      if (it != numbers::invalid_unsigned_int)
+      {
+        total += it;
+        re = next;
+        log << ", " << re;
+        if (it <= 5)
+          factor = std::min(factor * factor, 16.);
+        next = std::min(re_scene, re * factor);
+        continue;
+      }
+      // No convergence: back to the last solution, a smaller step.
+      log << ", " << next << " (no convergence)";
+      solution       = last;
+      rigid_solution = rigid_last;
+      nu             = nu_scene;
+      matrix_valid   = false;
+      jacobian_stale = true;
+      if (re == 0)
+      {
+        // Not even the first step from the Stokes solution, at Re <= 1
+        // where convection is a small perturbation: the cause is not the
+        // Reynolds number (e.g. a residual that stagnates above the
+        // tolerance at round-off), and smaller steps would not help.
+        std::ostringstream s;
+        s << "Newton's method did not converge in "
+          << prm.nonlinear_max_iterations << " iterations (residual "
+          << last_residual << " > " << prm.nonlinear_tolerance
+          << "), neither from the initial state at Re = " << re_scene
+          << " nor from the Stokes solution at Re = " << next
+          << "; raise `Fluid solver/Nonlinear max iterations' or `Fluid "
+             "solver/Nonlinear tolerance'";
+        throw std::runtime_error(s.str());
+      }
+      factor = std::sqrt(factor);
+      next   = std::min(re_scene, re * factor);
+      if (factor < 1.01)
+      {
+        std::ostringstream s;
+        s << std::setprecision(6) << "the steady flow at Re = " << re_scene
+          << " (reference scales) could not be reached: Newton's method "
+             "with Reynolds-number continuation from the Stokes solution "
+             "stalled at Re = "
+          << re
+          << " (no convergence in `Fluid solver/Nonlinear max iterations' "
+             "= "
+          << prm.nonlinear_max_iterations
+          << " however small the step in Re; steps: " << log.str()
+          << "). Refine the mesh (`Mesh/Global refinements') or start the "
+             "time stepping from rest (`Time stepping/Initial condition = "
+             "rest') with `Fluid solver/Convection = implicit'";
+        throw std::runtime_error(s.str());
+      }
+    }
+    nu             = nu_scene;
+    matrix_valid   = false;
+    jacobian_stale = true;
+    pcout << "  steady solve: Newton from the initial state did not "
+             "converge at Re = "
+          << re_scene << "; continuation in Re: " << log.str() << std::endl;
+    return total;
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::start_time_stepping(const double t0,
+                                               const double time_step)
+  {
+    steady         = false;
+    time           = t0;
+    dt             = time_step;
+    step_number    = 0;
+    matrix_valid   = false;
+    old_solution   = solution;
+    older_solution = solution;
+    // The reference of check_velocity_bounded(): U = 1, the initial flow
+    // and boundary data, and the immersed bodies' initial velocities.
+    BlockVector owned(owned_partitioning, comm);
+    owned        = solution;
+    double u_ref = std::max(1., owned.block(0).linfty_norm());
+    if (immersed)
+      for (const auto &b : immersed->bodies())
+        u_ref = std::max(u_ref, b.velocity.norm());
+    velocity_limit = 1e3 * u_ref;
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::advance()
+  {
+    ++step_number;
+    // BDF2 starts with one BDF1 step.
+    current_order = (prm.bdf_order == 2 && step_number >= 2) ? 2 : 1;
+    if (current_order == 1)
+    {
+      bdf_a[0] = 1;
+      bdf_a[1] = -1;
+      bdf_a[2] = 0;
+    }
+    else
+    {
+      bdf_a[0] = 1.5;
+      bdf_a[1] = -2;
+      bdf_a[2] = 0.5;
+    }
+    older_solution = old_solution;
+    old_solution   = solution;
+    time += dt;
+    if (exact || prm.inflow_time_dependence != "constant")
+      make_constraints(nonzero_constraints, false);
+    newton();
+    check_velocity_bounded();
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::check_velocity_bounded() const
+  {
+    // An unstable time discretisation (explicit convection beyond its
+    // stability limit: the pore scene at Re = 50 reached |u| ~ 1e140 U in
+    // 20 steps of the paper's time step, and still blew up at 1/100 of
+    // it) grows the velocity geometrically while every value stays
+    // finite: without this check such a run ended "successfully" with a
+    // blown-up time series. The limit is 1e3 times the largest velocity at
+    // the start (the initial flow, the boundary data, the bodies'
+    // velocities; at least the scale U): no stable flow of these scenes
+    // exceeds its boundary and initial velocities by more than the
+    // contraction of the flux (U H / D = 3..7.5 for the pore scenes; a
+    // piston-like particle moves at Q / D), and 1e3 is still long before
+    // the blow-up loses all digits.
+    BlockVector owned(owned_partitioning, comm);
+    owned              = solution;
+    const double u_max = owned.block(0).linfty_norm();
+    if (u_max <= velocity_limit)
+      return;
+    const Scaling     &sc = domain.scaling();
+    std::ostringstream s;
+    s << std::setprecision(10) << "the flow blew up at t = " << time * sc.time()
+      << " s (time step " << step_number << "): the largest velocity is "
+      << std::setprecision(4) << u_max * sc.velocity
+      << " m/s, more than 1000 times the largest at the start (or the "
+         "velocity scale), "
+      << velocity_limit / 1e3 * sc.velocity
+      << " m/s, far above any stable flow of the scene. ";
+    if (effective_convection() == ConvectionTreatment::explicit_)
+      s << "Explicit convection is stable only for time steps well below "
+           "the convective time h/|u| of the mesh; use `Fluid solver/"
+           "Convection = implicit' (or semi-implicit), or reduce `Time "
+           "stepping/Time step'";
+    else
+      s << "Reduce `Time stepping/Time step' or refine the mesh";
+    throw std::runtime_error(s.str());
+  }
+
+  // The members defined here (the class is instantiated in
+  // navier_stokes.cc).
+  template void
+  NavierStokesSolver<2>::update_immersed_operator();
+  template unsigned int
+  NavierStokesSolver<2>::solve_linear_system(const bool rebuild);
+  template unsigned int
+  NavierStokesSolver<2>::newton(const bool stop_on_failure);
+  template unsigned int
+  NavierStokesSolver<2>::solve_steady();
+  template unsigned int
+  NavierStokesSolver<2>::solve_steady_by_continuation();
+  template void
+  NavierStokesSolver<2>::start_time_stepping(const double t0,
+                                             const double time_step);
+  template void
+  NavierStokesSolver<2>::advance();
+  template void
+  NavierStokesSolver<2>::check_velocity_bounded() const;
+} // namespace permeate
