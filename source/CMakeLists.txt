@@ -27,6 +27,7 @@ add_library(permeate_lib STATIC
   simulator/parameters.cc
   simulator/parameter_checks.cc
   simulator/simulation.cc
+  simulator/convergence_study.cc
 )
 target_include_directories(permeate_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(permeate_lib permeate_dem)

@@ -105,6 +105,98 @@ namespace permeate
                + xi[d] * (box.upper_bound(d) - box.lower_bound(d));
       return x;
     }
+
+    template <int dim>
+    bool
+    same_disk(const Disk<dim> &a, const Disk<dim> &b)
+    {
+      return a.body == b.body && a.centre == b.centre && a.radius == b.radius
+             && a.extension == b.extension;
+    }
+
+    /// Whether the bodies are free alike and the held or prescribed ones
+    /// move alike (the cut cells' data then need no update).
+    template <int dim>
+    bool
+    same_rigid_motions(const std::vector<ImmersedBody<dim>> &a,
+                       const std::vector<ImmersedBody<dim>> &b)
+    {
+      if (a.size() != b.size())
+        return false;
+      for (unsigned int i = 0; i < a.size(); ++i)
+        if (a[i].free != b[i].free
+            || (!a[i].free
+                && (a[i].velocity != b[i].velocity || a[i].spin != b[i].spin)))
+          return false;
+      return true;
+    }
+
+    /// Where a cell with bounding box @p box lies against @p disks (inside
+    /// one wins over the extension band of another, which wins over a
+    /// cut); the disks whose surface cuts it in @p cutting.
+    template <int dim>
+    CellLocation
+    classify_cell(const BoundingBox<dim>       &box,
+                  const std::vector<Disk<dim>> &disks,
+                  std::vector<unsigned int>    &cutting)
+    {
+      bool inactive = false, extension = false;
+      cutting.clear();
+      for (unsigned int k = 0; k < disks.size(); ++k)
+      {
+        const auto [near, far] = near_and_far(box, disks[k].centre);
+        const double r         = disks[k].radius;
+        if (near >= r)
+          continue;
+        if (far <= r - disks[k].extension)
+          inactive = true;
+        else if (far <= r)
+          extension = true;
+        else
+          cutting.push_back(k);
+      }
+      if (inactive)
+        return CellLocation::inactive;
+      if (extension)
+        return CellLocation::extension;
+      return cutting.empty() ? CellLocation::fluid : CellLocation::cut;
+    }
+
+    /// The piece of @p disk's surface in the cell of bounding box @p box
+    /// from the generator's unit-cell rule, without the points @p skip
+    /// rejects (inside another disk). Real ds = w det(J) |J^-T n_xi| for the
+    /// diagonal map J; the normals point out of the fluid (toward the
+    /// centre). No normals: no piece.
+    template <int dim, typename Skip>
+    SurfacePiece<dim>
+    surface_piece(const NonMatching::ImmersedSurfaceQuadrature<dim> &surface,
+                  const BoundingBox<dim>                            &box,
+                  const Disk<dim>                                   &disk,
+                  const double unit_measure,
+                  const Skip  &skip)
+    {
+      SurfacePiece<dim>       piece;
+      std::vector<Point<dim>> points;
+      std::vector<double>     weights;
+      piece.body   = disk.body;
+      piece.centre = disk.centre;
+      for (unsigned int q = 0; q < surface.size(); ++q)
+      {
+        const Point<dim> x = to_real(box, surface.point(q));
+        if (skip(x))
+          continue;
+        Tensor<1, dim> n_real;
+        for (unsigned int d = 0; d < dim; ++d)
+          n_real[d] = surface.normal_vector(q)[d]
+                      / (box.upper_bound(d) - box.lower_bound(d));
+        points.push_back(surface.point(q));
+        weights.push_back(surface.weight(q) * unit_measure * n_real.norm());
+        piece.normals.push_back((disk.centre - x) / x.distance(disk.centre));
+      }
+      if (!points.empty())
+        piece.quadrature = Quadrature<dim>(points, weights);
+      return piece;
+    }
   } // namespace
 
   template <int dim>
@@ -120,28 +212,14 @@ namespace permeate
                                const std::vector<Disk<dim>>         &disks,
                                const bool mesh_changed)
   {
-    const auto same_disk = [](const Disk<dim> &a, const Disk<dim> &b)
-    {
-      return a.body == b.body && a.centre == b.centre && a.radius == b.radius
-             && a.extension == b.extension;
-    };
-    const bool same_motion = [&]()
-    {
-      if (bodies.size() != body_list.size())
-        return false;
-      for (unsigned int i = 0; i < bodies.size(); ++i)
-        if (bodies[i].free != body_list[i].free
-            || (!bodies[i].free
-                && (bodies[i].velocity != body_list[i].velocity
-                    || bodies[i].spin != body_list[i].spin)))
-          return false;
-      return true;
-    }();
-    const bool unchanged
-      = !mesh_changed && generation_counter > 0 && same_motion
-        && disks.size() == disk_list.size()
-        && std::equal(disks.begin(), disks.end(), disk_list.begin(), same_disk)
-        && locations.size() == tria.n_active_cells();
+    const bool same_motion = same_rigid_motions(bodies, body_list);
+    const bool unchanged   = !mesh_changed && generation_counter > 0
+                           && same_motion && disks.size() == disk_list.size()
+                           && std::equal(disks.begin(),
+                                         disks.end(),
+                                         disk_list.begin(),
+                                         same_disk<dim>)
+                           && locations.size() == tria.n_active_cells();
     body_list = bodies;
     if (unchanged)
       return;
@@ -173,34 +251,15 @@ namespace permeate
     {
       if (cell->is_artificial())
         continue;
-      const BoundingBox<dim> box      = cell_bounding_box<dim>(cell);
-      bool                   inactive = false, extension = false;
-      cutting.clear();
-      for (unsigned int k = 0; k < disks.size(); ++k)
+      const BoundingBox<dim> box   = cell_bounding_box<dim>(cell);
+      const unsigned int     index = cell->active_cell_index();
+      const CellLocation     where = classify_cell(box, disks, cutting);
+      if (where == CellLocation::inactive || where == CellLocation::extension)
       {
-        const auto [near, far] = near_and_far(box, disks[k].centre);
-        const double r         = disks[k].radius;
-        if (near >= r)
-          continue;
-        if (far <= r - disks[k].extension)
-          inactive = true;
-        else if (far <= r)
-          extension = true;
-        else
-          cutting.push_back(k);
-      }
-      const unsigned int index = cell->active_cell_index();
-      if (inactive)
-      {
-        locations[index] = CellLocation::inactive;
+        locations[index] = where;
         continue;
       }
-      if (extension)
-      {
-        locations[index] = CellLocation::extension;
-        continue;
-      }
-      if (cutting.empty())
+      if (where == CellLocation::fluid)
         continue;
 
       CutCell<dim>            cut;
@@ -222,32 +281,15 @@ namespace permeate
             fluid_points.push_back(outside.point(q));
             fluid_weights.push_back(outside.weight(q));
           }
-        // Surface: real ds = w det(J) |J^-T n_xi| for the diagonal map J.
-        const auto             &surface = generator.get_surface_quadrature();
-        SurfacePiece<dim>       piece;
-        std::vector<Point<dim>> points;
-        std::vector<double>     weights;
-        piece.body   = disk.body;
-        piece.centre = disk.centre;
-        for (unsigned int q = 0; q < surface.size(); ++q)
-        {
-          const Point<dim> x = to_real(box, surface.point(q));
-          if (cutting.size() > 1 && inside_other(x, k))
-            continue;
-          Tensor<1, dim> n_real;
-          for (unsigned int d = 0; d < dim; ++d)
-            n_real[d] = surface.normal_vector(q)[d]
-                        / (box.upper_bound(d) - box.lower_bound(d));
-          points.push_back(surface.point(q));
-          weights.push_back(surface.weight(q) * unit_measure * n_real.norm());
-          // Out of the fluid: toward the centre.
-          piece.normals.push_back((disk.centre - x) / x.distance(disk.centre));
-        }
-        if (!points.empty())
-        {
-          piece.quadrature = Quadrature<dim>(points, weights);
+        SurfacePiece<dim> piece
+          = surface_piece(generator.get_surface_quadrature(),
+                          box,
+                          disk,
+                          unit_measure,
+                          [&](const Point<dim> &x)
+                          { return cutting.size() > 1 && inside_other(x, k); });
+        if (!piece.normals.empty())
           cut.surface.push_back(std::move(piece));
-        }
       }
       // With several disks the fluid part is cell minus the union: the
       // outside rule of one disk restricted to points outside the others.

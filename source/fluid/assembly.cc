@@ -35,6 +35,72 @@ namespace permeate
 {
   using namespace dealii;
 
+  namespace
+  {
+    /// Penalty factor (times 1/h) of the pressure Laplacian's Dirichlet
+    /// condition at the outlet (preconditioner only: it does not change
+    /// the solution, only how well the Schur approximation fits).
+    constexpr double outlet_laplace_penalty = 10.;
+
+    /// The coefficients of the cell Jacobian: grad-div gamma, viscosity nu,
+    /// BDF a0/dt, and which terms it has.
+    struct JacobianCoefficients
+    {
+      double gamma, nu, a0;
+      bool   stress, advective, implicit;
+    };
+
+    /// Row @p i of the cell Jacobian at one quadrature point, for the
+    /// primitive Taylor-Hood shape functions of @p s (s.component[i], their
+    /// values s.phi and gradients s.grad_phi): momentum (mass, viscous in
+    /// gradient or stress form, grad-div, linearised advection with the
+    /// convecting velocity @p w and the Newton term grad u) and continuity.
+    template <int dim, typename Scratch>
+    void
+    add_jacobian_row(const Scratch              &s,
+                     const unsigned int          i,
+                     const unsigned int          nd,
+                     const Tensor<1, dim>       &w,
+                     const Tensor<2, dim>       &grad_u,
+                     const JacobianCoefficients &k,
+                     const double                JxW,
+                     FullMatrix<double>         &matrix)
+    {
+      const std::vector<unsigned int> &component = s.component;
+      const unsigned int               ci        = component[i];
+      for (unsigned int j = 0; j < nd; ++j)
+      {
+        const unsigned int cj = component[j];
+        double             a  = 0;
+        if (ci < dim)
+        {
+          if (cj < dim)
+          {
+            a = k.gamma * s.grad_phi[i][ci] * s.grad_phi[j][cj];
+            if (k.stress)
+              a += k.nu * s.grad_phi[j][ci] * s.grad_phi[i][cj];
+            if (ci == cj)
+            {
+              a += k.nu * (s.grad_phi[i] * s.grad_phi[j])
+                   + k.a0 * s.phi[i] * s.phi[j];
+              if (k.advective)
+                a += s.phi[i] * (w * s.grad_phi[j]);
+            }
+            if (k.implicit)
+              a += grad_u[ci][cj] * s.phi[j] * s.phi[i];
+          }
+          else
+            a = -s.grad_phi[i][ci] * s.phi[j];
+        }
+        else if (cj < dim)
+          a = -s.phi[i] * s.grad_phi[j][cj];
+        else
+          continue;
+        matrix(i, j) += a * JxW;
+      }
+    }
+  } // namespace
+
   template <int dim>
   ConvectionTreatment
   NavierStokesSolver<dim>::effective_convection() const
@@ -106,6 +172,31 @@ namespace permeate
 
   template <int dim>
   void
+  NavierStokesSolver<dim>::evaluate_solution(
+    const FEValues<dim>      &fv,
+    ScratchData              &s,
+    const ConvectionTreatment conv) const
+  {
+    const FEValuesExtractors::Vector velocities(0);
+    const FEValuesExtractors::Scalar pressure(dim);
+    fv[velocities].get_function_values(solution, s.u);
+    fv[velocities].get_function_gradients(solution, s.grad_u);
+    fv[velocities].get_function_divergences(solution, s.div_u);
+    fv[pressure].get_function_values(solution, s.p);
+    if (!steady)
+    {
+      fv[velocities].get_function_values(old_solution, s.u_old);
+      fv[velocities].get_function_values(older_solution, s.u_older);
+      if (conv == ConvectionTreatment::explicit_)
+      {
+        fv[velocities].get_function_gradients(old_solution, s.grad_u_old);
+        fv[velocities].get_function_gradients(older_solution, s.grad_u_older);
+      }
+    }
+  }
+
+  template <int dim>
+  void
   NavierStokesSolver<dim>::assemble_volume_terms(
     const FEValues<dim> &fv,
     ScratchData         &s,
@@ -120,21 +211,9 @@ namespace permeate
     const unsigned int               nd = fv.dofs_per_cell;
     s.resize(nq);
 
-    fv[velocities].get_function_values(solution, s.u);
-    fv[velocities].get_function_gradients(solution, s.grad_u);
-    fv[velocities].get_function_divergences(solution, s.div_u);
-    fv[pressure].get_function_values(solution, s.p);
     const ConvectionTreatment conv = effective_convection();
-    if (!steady)
-    {
-      fv[velocities].get_function_values(old_solution, s.u_old);
-      fv[velocities].get_function_values(older_solution, s.u_older);
-      if (conv == ConvectionTreatment::explicit_)
-      {
-        fv[velocities].get_function_gradients(old_solution, s.grad_u_old);
-        fv[velocities].get_function_gradients(older_solution, s.grad_u_older);
-      }
-    }
+    evaluate_solution(fv, s, conv);
+
     // Extrapolation of the convecting velocity u* to the new time level:
     // second order (2 u^n - u^{n-1}) for BDF2, first order (u^n) for BDF1.
     const double e0 = current_order == 2 ? 2. : 1.;
@@ -211,38 +290,16 @@ namespace permeate
           local_rhs(i) += s.phi[i] * s.div_u[q] * JxW;
 
         if (local_matrix)
-        {
-          for (unsigned int j = 0; j < nd; ++j)
-          {
-            const unsigned int cj = component[j];
-            double             a  = 0;
-            if (ci < dim)
-            {
-              if (cj < dim)
-              {
-                a = gamma * s.grad_phi[i][ci] * s.grad_phi[j][cj];
-                if (stress)
-                  a += nu * s.grad_phi[j][ci] * s.grad_phi[i][cj];
-                if (ci == cj)
-                {
-                  a += nu * (s.grad_phi[i] * s.grad_phi[j])
-                       + a0 * s.phi[i] * s.phi[j];
-                  if (advective_jacobian)
-                    a += s.phi[i] * (w * s.grad_phi[j]);
-                }
-                if (implicit_jacobian)
-                  a += s.grad_u[q][ci][cj] * s.phi[j] * s.phi[i];
-              }
-              else
-                a = -s.grad_phi[i][ci] * s.phi[j];
-            }
-            else if (cj < dim)
-              a = -s.phi[i] * s.grad_phi[j][cj];
-            else
-              continue;
-            (*local_matrix)(i, j) += a * JxW;
-          }
-        }
+          add_jacobian_row(
+            s,
+            i,
+            nd,
+            w,
+            s.grad_u[q],
+            JacobianCoefficients{
+              gamma, nu, a0, stress, advective_jacobian, implicit_jacobian},
+            JxW,
+            *local_matrix);
         if (ci == dim && (local_mass || local_laplace))
           for (unsigned int j = 0; j < nd; ++j)
             if (component[j] == dim)
@@ -374,7 +431,7 @@ namespace permeate
         ff.reinit(cell, f);
         if (stress)
           ff[velocities].get_function_gradients(solution, s.face_grad_u);
-        const double penalty = 10. / cell->diameter();
+        const double penalty = outlet_laplace_penalty / cell->diameter();
         for (unsigned int q = 0; q < ff.n_quadrature_points; ++q)
         {
           const Tensor<1, dim> &n = ff.normal_vector(q);
@@ -536,6 +593,10 @@ namespace permeate
     FullMatrix<double>                                 *local_laplace,
     Vector<double>                                     &local_rhs,
     const bool                                          ignore_bodies) const;
+  template void
+  NavierStokesSolver<2>::evaluate_solution(const FEValues<2> &,
+                                           ScratchData &,
+                                           const ConvectionTreatment) const;
   template void
   NavierStokesSolver<2>::assemble_volume_terms(
     const FEValues<2>  &fv,

@@ -71,6 +71,50 @@ namespace permeate
   using fluid_internal::rigid_mode;
   using fluid_internal::rigid_modes;
 
+  namespace
+  {
+    /// Row @p i of the cell matrix of the Nitsche terms at surface point
+    /// @p q: consistency, symmetry and penalty for the velocity rows, the
+    /// continuity coupling -(q n, u) for the pressure rows; @p eps_i_n is
+    /// 2 nu eps(v_i) n of the row's shape function.
+    template <int dim>
+    void
+    add_nitsche_row(const FEValues<dim>             &fs,
+                    const unsigned int               q,
+                    const unsigned int               i,
+                    const std::vector<unsigned int> &component,
+                    const Tensor<1, dim>            &eps_i_n,
+                    const Tensor<1, dim>            &n,
+                    const double                     nu,
+                    const double                     penalty,
+                    const double                     JxW,
+                    FullMatrix<double>              &matrix)
+    {
+      const unsigned int ci    = component[i];
+      const double       phi_i = fs.shape_value(i, q);
+      for (unsigned int j = 0; j < component.size(); ++j)
+      {
+        const unsigned int    cj    = component[j];
+        const double          phi_j = fs.shape_value(j, q);
+        const Tensor<1, dim> &gj    = fs.shape_grad(j, q);
+        double                a     = 0;
+        if (ci < dim && cj < dim)
+        {
+          // -(2 nu eps(phi_j) n)_ci phi_i - (2 nu eps(v_i) n)_cj phi_j
+          const double eps_j_n_ci
+            = nu * (gj[ci] * n[cj] + (ci == cj ? gj * n : 0.));
+          a = -eps_j_n_ci * phi_i - eps_i_n[cj] * phi_j
+              + (ci == cj ? penalty * phi_i * phi_j : 0.);
+        }
+        else if (ci < dim)
+          a = phi_j * n[ci] * phi_i;
+        else if (cj < dim)
+          a = phi_i * n[cj] * phi_j;
+        matrix(i, j) += a * JxW;
+      }
+    }
+  } // namespace
+
   template <int dim>
   void
   NavierStokesSolver<dim>::set_immersed_boundary(
@@ -425,28 +469,9 @@ namespace permeate
           }
           local_rhs(i) -= R_i * JxW;
 
-          if (!local_matrix)
-            continue;
-          for (unsigned int j = 0; j < nd; ++j)
-          {
-            const unsigned int    cj    = component[j];
-            const double          phi_j = fs.shape_value(j, q);
-            const Tensor<1, dim> &gj    = fs.shape_grad(j, q);
-            double                a     = 0;
-            if (ci < dim && cj < dim)
-            {
-              // -(2 nu eps(phi_j) n)_ci phi_i - (2 nu eps(v_i) n)_cj phi_j
-              const double eps_j_n_ci
-                = nu * (gj[ci] * n[cj] + (ci == cj ? gj * n : 0.));
-              a = -eps_j_n_ci * phi_i - eps_i_n[cj] * phi_j
-                  + (ci == cj ? penalty * phi_i * phi_j : 0.);
-            }
-            else if (ci < dim)
-              a = phi_j * n[ci] * phi_i;
-            else if (cj < dim)
-              a = phi_i * n[cj] * phi_j;
-            (*local_matrix)(i, j) += a * JxW;
-          }
+          if (local_matrix)
+            add_nitsche_row(
+              fs, q, i, component, eps_i_n, n, nu, penalty, JxW, *local_matrix);
         }
 
         if (first >= 0)

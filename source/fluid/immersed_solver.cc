@@ -469,11 +469,7 @@ namespace permeate
 
     // Right-hand side f - B D^-1 g, in the direct solver's numbering.
     TrilinosVector b(locally_owned_dofs, comm), x(locally_owned_dofs, comm);
-    for (const auto i : owned_partitioning[0])
-      b[i] = system_rhs.block(0)[i];
-    for (const auto i : owned_partitioning[1])
-      b[n_velocity_dofs + i] = system_rhs.block(1)[i];
-    b.compress(VectorOperation::insert);
+    to_monolithic(system_rhs, b);
     Vector<double> g(m), Dg(m);
     for (unsigned int k = 0; k < m; ++k)
       g(k) = rigid_residual[k];
@@ -505,9 +501,6 @@ namespace permeate
       throw std::runtime_error(s.str());
     }
     ps.iterations = control.last_step();
-    if (std::getenv("PERMEATE_DEBUG_PATCH"))
-      pcout << "    patch " << n << " DoFs, FGMRES " << control.last_step()
-            << " its" << std::endl;
     stats.linear_iterations += control.last_step();
 
     // W = D^-1 (g - B^T x).
@@ -518,11 +511,7 @@ namespace permeate
     rigid_update.assign(dW.begin(), dW.end());
     project_onto_allowed_motions(rigid_update); // contact constraints
 
-    for (const auto i : owned_partitioning[0])
-      newton_update.block(0)[i] = x[i];
-    for (const auto i : owned_partitioning[1])
-      newton_update.block(1)[i] = x[n_velocity_dofs + i];
-    newton_update.compress(VectorOperation::insert);
+    from_monolithic(x, newton_update);
     zero_constraints.distribute(newton_update);
     return control.last_step();
   }

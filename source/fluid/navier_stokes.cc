@@ -245,7 +245,7 @@ namespace permeate
 
     matrix_valid = false;
     direct_solver.reset();
-    velocity_amg.reset();
+    velocity_block_preconditioner.reset();
     // A new mesh: the immersed operator's DoF data start afresh.
     patch.reset();
     matrix_generation = std::numeric_limits<unsigned long>::max();

@@ -71,12 +71,7 @@ namespace permeate
       {
         rigid_column_assembly[k].compress(VectorOperation::add);
         rigid_columns[k].reinit(locally_owned_dofs, comm);
-        for (const auto i : owned_partitioning[0])
-          rigid_columns[k][i] = rigid_column_assembly[k].block(0)[i];
-        for (const auto i : owned_partitioning[1])
-          rigid_columns[k][n_velocity_dofs + i]
-            = rigid_column_assembly[k].block(1)[i];
-        rigid_columns[k].compress(VectorOperation::insert);
+        to_monolithic(rigid_column_assembly[k], rigid_columns[k]);
       }
       rigid_schur_valid = false;
     }

@@ -37,6 +37,18 @@ namespace permeate
 
   namespace
   {
+    /// ML's aggregation threshold of the velocity AMG: drop weaker
+    /// couplings; 0.02 is the value of deal.II's step-31/32 for
+    /// higher-order elements.
+    constexpr double amg_aggregation_threshold = 0.02;
+    /// FGMRES restart length: the Schur preconditioner keeps the iteration
+    /// counts far below it (doc/fluid.md), so restarts are rare.
+    constexpr unsigned int fgmres_restart = 100;
+    /// Newton with a reused Jacobian: refresh it when a step reduces the
+    /// residual by less than this factor (a contraction rate of 1/4 keeps
+    /// the reused iteration cheaper than a new factorisation).
+    constexpr double jacobian_refresh_rate = 0.25;
+
     /// Upper block-triangular preconditioner for the Jacobian
     ///   [ A  B^T ]        P = [ A  B^T ]
     ///   [ B   0  ],           [ 0   S  ],  S = -B A^-1 B^T.
@@ -50,13 +62,13 @@ namespace permeate
     public:
       BlockSchurPreconditioner(
         const TrilinosWrappers::BlockSparseMatrix &jacobian,
-        const TrilinosWrappers::PreconditionBase  &velocity_amg,
-        const TrilinosWrappers::PreconditionILU   &mass_ilu,
-        const TrilinosWrappers::PreconditionAMG   *laplace_amg,
-        const double                               viscous_coefficient,
-        const double                               time_coefficient)
+        const TrilinosWrappers::PreconditionBase &velocity_block_preconditioner,
+        const TrilinosWrappers::PreconditionILU  &mass_ilu,
+        const TrilinosWrappers::PreconditionAMG  *laplace_amg,
+        const double                              viscous_coefficient,
+        const double                              time_coefficient)
           : jacobian(jacobian)
-          , velocity_amg(velocity_amg)
+          , velocity_block_preconditioner(velocity_block_preconditioner)
           , mass_ilu(mass_ilu)
           , laplace_amg(laplace_amg)
           , viscous_coefficient(viscous_coefficient)
@@ -78,12 +90,12 @@ namespace permeate
         velocity_tmp.reinit(src.block(0), true);
         jacobian.block(0, 1).vmult(velocity_tmp, dst.block(1));
         velocity_tmp.sadd(-1., src.block(0));
-        velocity_amg.vmult(dst.block(0), velocity_tmp);
+        velocity_block_preconditioner.vmult(dst.block(0), velocity_tmp);
       }
 
     private:
       const TrilinosWrappers::BlockSparseMatrix &jacobian;
-      const TrilinosWrappers::PreconditionBase  &velocity_amg;
+      const TrilinosWrappers::PreconditionBase  &velocity_block_preconditioner;
       const TrilinosWrappers::PreconditionILU   &mass_ilu;
       const TrilinosWrappers::PreconditionAMG   *laplace_amg;
       const double                               viscous_coefficient;
@@ -115,6 +127,114 @@ namespace permeate
   }
 
   template <int dim>
+  void
+  NavierStokesSolver<dim>::to_monolithic(const BlockVector             &v,
+                                         TrilinosWrappers::MPI::Vector &x) const
+  {
+    for (const auto i : owned_partitioning[0])
+      x[i] = v.block(0)[i];
+    for (const auto i : owned_partitioning[1])
+      x[n_velocity_dofs + i] = v.block(1)[i];
+    x.compress(VectorOperation::insert);
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::from_monolithic(
+    const TrilinosWrappers::MPI::Vector &x,
+    BlockVector                         &v) const
+  {
+    for (const auto i : owned_partitioning[0])
+      v.block(0)[i] = x[i];
+    for (const auto i : owned_partitioning[1])
+      v.block(1)[i] = x[n_velocity_dofs + i];
+    v.compress(VectorOperation::insert);
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::solve_direct(const bool rebuild)
+  {
+    if (rebuild || !direct_solver || !factorization_current)
+    {
+      factorization_current = true;
+      direct_control        = std::make_unique<SolverControl>(1, 0);
+      direct_solver         = std::make_unique<TrilinosWrappers::SolverDirect>(
+        *direct_control,
+        TrilinosWrappers::SolverDirect::AdditionalData(
+          false, prm.direct_solver_package));
+      direct_solver->initialize(monolithic_matrix);
+      ++stats.preconditioner_builds;
+      rigid_schur_valid = false;
+    }
+    // The direct solver sees one vector in the numbering of the DoF
+    // handler: block 0 is [0, n_u), block 1 is [n_u, n_u + n_p).
+    TrilinosWrappers::MPI::Vector b(locally_owned_dofs, comm),
+      x(locally_owned_dofs, comm);
+    to_monolithic(system_rhs, b);
+    direct_solver->solve(x, b);
+    if (!rigid_solution.empty())
+      eliminate_rigid_unknowns(x);
+    from_monolithic(x, newton_update);
+    zero_constraints.distribute(newton_update);
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::build_block_preconditioner()
+  {
+    factorization_current = true;
+    TimerOutput::Scope             t2(timer, "preconditioner setup");
+    std::vector<std::vector<bool>> constant_modes;
+    DoFTools::extract_constant_modes(dof_handler,
+                                     fe->component_mask(
+                                       FEValuesExtractors::Vector(0)),
+                                     constant_modes);
+    TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
+    amg_data.constant_modes        = constant_modes;
+    amg_data.elliptic              = jacobian_is_constant();
+    amg_data.higher_order_elements = true;
+    amg_data.smoother_sweeps       = 2;
+    amg_data.aggregation_threshold = amg_aggregation_threshold;
+    // AMG suits the (symmetric, elliptic) velocity block of Stokes or
+    // explicit convection; the non-symmetric Newton/Oseen block, in
+    // particular with grad-div, defeats ML's smoothers (measured: see
+    // doc/fluid.md), and an incomplete LU factorisation is the robust
+    // choice there for 2D problems.
+    const bool use_ilu
+      = prm.velocity_preconditioner == "ILU"
+        || (prm.velocity_preconditioner == "auto" && !jacobian_is_constant());
+    if (use_ilu)
+    {
+      auto ilu = std::make_unique<TrilinosWrappers::PreconditionILU>();
+      ilu->initialize(block_matrix.block(0, 0),
+                      TrilinosWrappers::PreconditionILU::AdditionalData(
+                        prm.ilu_fill));
+      velocity_block_preconditioner = std::move(ilu);
+    }
+    else
+    {
+      auto amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+      amg->initialize(block_matrix.block(0, 0), amg_data);
+      velocity_block_preconditioner = std::move(amg);
+    }
+    pressure_mass_ilu = std::make_unique<TrilinosWrappers::PreconditionILU>();
+    pressure_mass_ilu->initialize(pressure_mass_matrix.block(1, 1));
+    if (!steady)
+    {
+      TrilinosWrappers::PreconditionAMG::AdditionalData lp_data;
+      lp_data.elliptic = true;
+      pressure_laplace_amg
+        = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+      pressure_laplace_amg->initialize(pressure_laplace_matrix.block(1, 1),
+                                       lp_data);
+    }
+    else
+      pressure_laplace_amg.reset();
+    ++stats.preconditioner_builds;
+  }
+
+  template <int dim>
   unsigned int
   NavierStokesSolver<dim>::solve_linear_system(const bool rebuild)
   {
@@ -124,103 +244,25 @@ namespace permeate
       return solve_with_local_update();
     if (prm.linear_solver == LinearSolverType::direct)
     {
-      if (rebuild || !direct_solver || !factorization_current)
-      {
-        factorization_current = true;
-        direct_control        = std::make_unique<SolverControl>(1, 0);
-        direct_solver = std::make_unique<TrilinosWrappers::SolverDirect>(
-          *direct_control,
-          TrilinosWrappers::SolverDirect::AdditionalData(
-            false, prm.direct_solver_package));
-        direct_solver->initialize(monolithic_matrix);
-        ++stats.preconditioner_builds;
-        rigid_schur_valid = false;
-      }
-      // The direct solver sees one vector in the numbering of the DoF
-      // handler: block 0 is [0, n_u), block 1 is [n_u, n_u + n_p).
-      TrilinosWrappers::MPI::Vector b(locally_owned_dofs, comm),
-        x(locally_owned_dofs, comm);
-      for (const auto i : owned_partitioning[0])
-        b[i] = system_rhs.block(0)[i];
-      for (const auto i : owned_partitioning[1])
-        b[n_velocity_dofs + i] = system_rhs.block(1)[i];
-      b.compress(VectorOperation::insert);
-      direct_solver->solve(x, b);
-      if (!rigid_solution.empty())
-        eliminate_rigid_unknowns(x);
-      for (const auto i : owned_partitioning[0])
-        newton_update.block(0)[i] = x[i];
-      for (const auto i : owned_partitioning[1])
-        newton_update.block(1)[i] = x[n_velocity_dofs + i];
-      newton_update.compress(VectorOperation::insert);
-      zero_constraints.distribute(newton_update);
+      solve_direct(rebuild);
       return 0;
     }
 
-    if (rebuild || !velocity_amg || !factorization_current)
-    {
-      factorization_current = true;
-      TimerOutput::Scope             t2(timer, "preconditioner setup");
-      std::vector<std::vector<bool>> constant_modes;
-      DoFTools::extract_constant_modes(dof_handler,
-                                       fe->component_mask(
-                                         FEValuesExtractors::Vector(0)),
-                                       constant_modes);
-      TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
-      amg_data.constant_modes        = constant_modes;
-      amg_data.elliptic              = jacobian_is_constant();
-      amg_data.higher_order_elements = true;
-      amg_data.smoother_sweeps       = 2;
-      amg_data.aggregation_threshold = 0.02;
-      // AMG suits the (symmetric, elliptic) velocity block of Stokes or
-      // explicit convection; the non-symmetric Newton/Oseen block, in
-      // particular with grad-div, defeats ML's smoothers (measured: see
-      // doc/fluid.md), and an incomplete LU factorisation is the robust
-      // choice there for 2D problems.
-      const bool use_ilu
-        = prm.velocity_preconditioner == "ILU"
-          || (prm.velocity_preconditioner == "auto" && !jacobian_is_constant());
-      if (use_ilu)
-      {
-        auto ilu = std::make_unique<TrilinosWrappers::PreconditionILU>();
-        ilu->initialize(block_matrix.block(0, 0),
-                        TrilinosWrappers::PreconditionILU::AdditionalData(
-                          prm.ilu_fill));
-        velocity_amg = std::move(ilu);
-      }
-      else
-      {
-        auto amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
-        amg->initialize(block_matrix.block(0, 0), amg_data);
-        velocity_amg = std::move(amg);
-      }
-      pressure_mass_ilu = std::make_unique<TrilinosWrappers::PreconditionILU>();
-      pressure_mass_ilu->initialize(pressure_mass_matrix.block(1, 1));
-      if (!steady)
-      {
-        TrilinosWrappers::PreconditionAMG::AdditionalData lp_data;
-        lp_data.elliptic = true;
-        pressure_laplace_amg
-          = std::make_unique<TrilinosWrappers::PreconditionAMG>();
-        pressure_laplace_amg->initialize(pressure_laplace_matrix.block(1, 1),
-                                         lp_data);
-      }
-      else
-        pressure_laplace_amg.reset();
-      ++stats.preconditioner_builds;
-    }
-    const BlockSchurPreconditioner preconditioner(block_matrix,
-                                                  *velocity_amg,
-                                                  *pressure_mass_ilu,
-                                                  pressure_laplace_amg.get(),
-                                                  nu + prm.grad_div,
-                                                  steady ? 0. : bdf_a[0] / dt);
-    SolverControl                  control(prm.linear_max_iterations,
+    if (rebuild || !velocity_block_preconditioner || !factorization_current)
+      build_block_preconditioner();
+    const BlockSchurPreconditioner preconditioner(
+      block_matrix,
+      *velocity_block_preconditioner,
+      *pressure_mass_ilu,
+      pressure_laplace_amg.get(),
+      nu + prm.grad_div,
+      steady ? 0. : bdf_a[0] / dt);
+    SolverControl             control(prm.linear_max_iterations,
                           prm.linear_tolerance * system_rhs.l2_norm(),
                           false,
                           false);
-    SolverFGMRES<BlockVector>      solver(
-      control, SolverFGMRES<BlockVector>::AdditionalData(100));
+    SolverFGMRES<BlockVector> solver(
+      control, SolverFGMRES<BlockVector>::AdditionalData(fgmres_restart));
     newton_update = 0;
     try
     {
@@ -316,7 +358,8 @@ namespace permeate
       }
       if (it == prm.nonlinear_max_iterations)
         break;
-      if (may_reuse && !rebuild && it > 0 && residual > 0.25 * previous)
+      if (may_reuse && !rebuild && it > 0
+          && residual > jacobian_refresh_rate * previous)
       {
         jacobian_stale = true;
         assemble(true);
@@ -574,6 +617,16 @@ namespace permeate
   // navier_stokes.cc).
   template void
   NavierStokesSolver<2>::update_immersed_operator();
+  template void
+  NavierStokesSolver<2>::to_monolithic(const BlockVector &,
+                                       TrilinosWrappers::MPI::Vector &) const;
+  template void
+  NavierStokesSolver<2>::from_monolithic(const TrilinosWrappers::MPI::Vector &,
+                                         BlockVector &) const;
+  template void
+  NavierStokesSolver<2>::solve_direct(const bool rebuild);
+  template void
+  NavierStokesSolver<2>::build_block_preconditioner();
   template unsigned int
   NavierStokesSolver<2>::solve_linear_system(const bool rebuild);
   template unsigned int

@@ -1,4 +1,4 @@
-// Declaration and parsing of `Dimension', `Geometry' and `Mesh'; see
+// Declaration and parsing of `Geometry' and `Mesh'; see
 // include/permeate/geometry/geometry_parameters.h.
 #include <permeate/geometry/geometry_parameters.h>
 
@@ -121,12 +121,6 @@ namespace permeate
   void
   GeometryParameters::declare(ParameterHandler &prm)
   {
-    prm.declare_entry("Dimension",
-                      "2",
-                      Integer(2, 3),
-                      "Space dimension of the scene. Allowed: 2 (3 is "
-                      "reserved for the 3D extension and refused for now).");
-
     prm.enter_subsection("Geometry");
     {
       prm.declare_entry(
@@ -198,8 +192,6 @@ namespace permeate
   void
   GeometryParameters::parse(ParameterHandler &prm)
   {
-    dimension = prm.get_integer("Dimension");
-
     prm.enter_subsection("Geometry");
     {
       const std::string t = prm.get("Type");

@@ -9,55 +9,14 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <stdexcept>
 
 namespace permeate
 {
   using namespace dealii;
 
-  template <int dim>
-  FlowDiagnostics<dim>::FlowDiagnostics(const OutputParameters        &prm,
-                                        const Domain<dim>             &domain,
-                                        const NavierStokesSolver<dim> &solver)
-      : prm(prm)
-      , domain(domain)
-      , solver(solver)
-  {
-  }
 
-  template <int dim>
-  std::vector<std::string>
-  FlowDiagnostics<dim>::names() const
-  {
-    std::vector<std::string> n;
-    switch (domain.type())
-    {
-      case GeometryType::membrane_pore:
-        n = {"tmp_corner", "tmp_vertex", "tmp_plane", "dp_total", "flux"};
-        break;
-      case GeometryType::cylinder_in_channel:
-        n = {"drag",
-             "lift",
-             "drag_coefficient",
-             "lift_coefficient",
-             "dp_probe",
-             "dp_total"};
-        break;
-      case GeometryType::channel:
-        n = {"dp_total", "flux"};
-        break;
-    }
-    if (prm.energy_diagnostics)
-      for (const char *e : {"kinetic_energy",
-                            "dissipation",
-                            "divergence_l2",
-                            "weak_divergence_max"})
-        n.emplace_back(e);
-    if (solver.parameters().has_manufactured_solution())
-      for (const char *e :
-           {"velocity_l2_error", "pressure_l2_error", "velocity_h1_error"})
-        n.emplace_back(e);
-    return n;
-  }
 
   template <int dim>
   double
@@ -264,74 +223,209 @@ namespace permeate
             integral_u * domain.scaling().flux_per_depth()};
   }
 
+  namespace
+  {
+    /// Mean pressure over the inlet minus that over the outlet [Pa].
+    template <int dim>
+    double
+    total_pressure_drop(const FlowDiagnostics<dim> &d)
+    {
+      return d.boundary_mean_pressure_and_flux(BoundaryIds::inlet).first
+             - d.boundary_mean_pressure_and_flux(BoundaryIds::outlet).first;
+    }
+  } // namespace
+
+  namespace
+  {
+    /// membrane pore: the TMPs, the pressure drop and the pore flux.
+    template <int dim>
+    class PoreDiagnostics : public FlowPostprocessor<dim>
+    {
+    public:
+      std::vector<std::string>
+      names() const override
+      {
+        return {"tmp_corner", "tmp_vertex", "tmp_plane", "dp_total", "flux"};
+      }
+
+      std::vector<double>
+      values(const FlowDiagnostics<dim> &d) const override
+      {
+        const Domain<dim> &domain = d.get_domain();
+        const auto         probes = domain.corner_probe_points(
+          d.parameters().corner_probe_distance / domain.scaling().length);
+        const auto corners = domain.pore_corners();
+        const auto in
+          = d.plane_mean_pressure_and_flux(domain.x0, domain.y0, domain.y1);
+        const auto out
+          = d.plane_mean_pressure_and_flux(domain.x1, domain.y0, domain.y1);
+        return {d.pressure_at(probes[0]) - d.pressure_at(probes[1]),
+                d.pressure_at(corners[0]) - d.pressure_at(corners[2]),
+                in.first - out.first,
+                total_pressure_drop(d),
+                in.second};
+      }
+    };
+
+    /// cylinder in channel (DFG): force, coefficients, pressure drops.
+    template <int dim>
+    class CylinderDiagnostics : public FlowPostprocessor<dim>
+    {
+    public:
+      std::vector<std::string>
+      names() const override
+      {
+        return {"drag",
+                "lift",
+                "drag_coefficient",
+                "lift_coefficient",
+                "dp_probe",
+                "dp_total"};
+      }
+
+      std::vector<double>
+      values(const FlowDiagnostics<dim> &d) const override
+      {
+        const Domain<dim>   &domain = d.get_domain();
+        const Scaling       &sc     = domain.scaling();
+        const Tensor<1, dim> f
+          = d.get_solver().boundary_force(BoundaryIds::obstacle);
+        // C = 2 F / (rho U^2 D): non-dimensional F' = F / (rho U^2 L).
+        const double c = 2. / domain.obstacle_diameter;
+        return {f[0] * sc.force_per_depth(),
+                f[1] * sc.force_per_depth(),
+                c * f[0],
+                c * f[1],
+                d.pressure_at(Point<dim>(0.15 / sc.length, 0.2 / sc.length))
+                  - d.pressure_at(
+                    Point<dim>(0.25 / sc.length, 0.2 / sc.length)),
+                total_pressure_drop(d)};
+      }
+    };
+
+    /// channel: the pressure drop and the flux through the outlet.
+    template <int dim>
+    class ChannelDiagnostics : public FlowPostprocessor<dim>
+    {
+    public:
+      std::vector<std::string>
+      names() const override
+      {
+        return {"dp_total", "flux"};
+      }
+
+      std::vector<double>
+      values(const FlowDiagnostics<dim> &d) const override
+      {
+        return {total_pressure_drop(d),
+                d.boundary_mean_pressure_and_flux(BoundaryIds::outlet).second};
+      }
+    };
+
+    /// `Output/Energy diagnostics': the kinetic energy, the dissipation and
+    /// the divergence of the discrete velocity.
+    template <int dim>
+    class EnergyDiagnostics : public FlowPostprocessor<dim>
+    {
+    public:
+      std::vector<std::string>
+      names() const override
+      {
+        return {"kinetic_energy",
+                "dissipation",
+                "divergence_l2",
+                "weak_divergence_max"};
+      }
+
+      std::vector<double>
+      values(const FlowDiagnostics<dim> &d) const override
+      {
+        // SI per unit depth: energy rho U^2 L^2 [J/m], power rho U^3 L
+        // [W/m], ||div u|| (U/L) L [m/s], mean divergence U/L [1/s].
+        const auto     e  = d.get_solver().energy_and_divergence();
+        const Scaling &sc = d.get_domain().scaling();
+        const double   U = sc.velocity, L = sc.length, rho = sc.density;
+        return {e.kinetic_energy * rho * U * U * L * L,
+                e.dissipation * rho * U * U * U * L,
+                e.divergence_l2 * U,
+                e.weak_divergence_max * U / L};
+      }
+    };
+
+    /// A manufactured solution: the errors of the discrete solution
+    /// (non-dimensional).
+    template <int dim>
+    class ManufacturedErrors : public FlowPostprocessor<dim>
+    {
+    public:
+      std::vector<std::string>
+      names() const override
+      {
+        return {"velocity_l2_error", "pressure_l2_error", "velocity_h1_error"};
+      }
+
+      std::vector<double>
+      values(const FlowDiagnostics<dim> &d) const override
+      {
+        const auto e = d.get_solver().manufactured_errors();
+        return {e[0], e[1], e[2]};
+      }
+    };
+  } // namespace
+
+  template <int dim>
+  FlowDiagnostics<dim>::FlowDiagnostics(const OutputParameters        &prm,
+                                        const Domain<dim>             &domain,
+                                        const NavierStokesSolver<dim> &solver)
+      : prm(prm)
+      , domain(domain)
+      , solver(solver)
+  {
+    switch (domain.type())
+    {
+      case GeometryType::membrane_pore:
+        postprocessors.push_back(std::make_unique<PoreDiagnostics<dim>>());
+        break;
+      case GeometryType::cylinder_in_channel:
+        postprocessors.push_back(std::make_unique<CylinderDiagnostics<dim>>());
+        break;
+      case GeometryType::channel:
+        postprocessors.push_back(std::make_unique<ChannelDiagnostics<dim>>());
+        break;
+    }
+    if (prm.energy_diagnostics)
+      postprocessors.push_back(std::make_unique<EnergyDiagnostics<dim>>());
+    if (solver.parameters().has_manufactured_solution())
+      postprocessors.push_back(std::make_unique<ManufacturedErrors<dim>>());
+  }
+
+  template <int dim>
+  std::vector<std::string>
+  FlowDiagnostics<dim>::names() const
+  {
+    std::vector<std::string> n;
+    for (const auto &p : postprocessors)
+      for (const auto &name : p->names())
+        n.push_back(name);
+    return n;
+  }
+
   template <int dim>
   NamedValues
   FlowDiagnostics<dim>::evaluate() const
   {
-    NamedValues  v;
-    const auto  &sc = domain.scaling();
-    const double dp_total
-      = boundary_mean_pressure_and_flux(BoundaryIds::inlet).first
-        - boundary_mean_pressure_and_flux(BoundaryIds::outlet).first;
-    switch (domain.type())
+    NamedValues v;
+    for (const auto &p : postprocessors)
     {
-      case GeometryType::membrane_pore:
-      {
-        const auto probes
-          = domain.corner_probe_points(prm.corner_probe_distance / sc.length);
-        const auto corners = domain.pore_corners();
-        const auto in
-          = plane_mean_pressure_and_flux(domain.x0, domain.y0, domain.y1);
-        const auto out
-          = plane_mean_pressure_and_flux(domain.x1, domain.y0, domain.y1);
-        v.emplace_back("tmp_corner",
-                       pressure_at(probes[0]) - pressure_at(probes[1]));
-        v.emplace_back("tmp_vertex",
-                       pressure_at(corners[0]) - pressure_at(corners[2]));
-        v.emplace_back("tmp_plane", in.first - out.first);
-        v.emplace_back("dp_total", dp_total);
-        v.emplace_back("flux", in.second);
-        break;
-      }
-      case GeometryType::cylinder_in_channel:
-      {
-        const Tensor<1, dim> f = solver.boundary_force(BoundaryIds::obstacle);
-        // C = 2 F / (rho U^2 D): non-dimensional F' = F / (rho U^2 L).
-        const double c = 2. / domain.obstacle_diameter;
-        v.emplace_back("drag", f[0] * sc.force_per_depth());
-        v.emplace_back("lift", f[1] * sc.force_per_depth());
-        v.emplace_back("drag_coefficient", c * f[0]);
-        v.emplace_back("lift_coefficient", c * f[1]);
-        v.emplace_back(
-          "dp_probe",
-          pressure_at(Point<dim>(0.15 / sc.length, 0.2 / sc.length))
-            - pressure_at(Point<dim>(0.25 / sc.length, 0.2 / sc.length)));
-        v.emplace_back("dp_total", dp_total);
-        break;
-      }
-      case GeometryType::channel:
-        v.emplace_back("dp_total", dp_total);
-        v.emplace_back(
-          "flux", boundary_mean_pressure_and_flux(BoundaryIds::outlet).second);
-        break;
-    }
-    if (prm.energy_diagnostics)
-    {
-      // SI per unit depth: energy rho U^2 L^2 [J/m], power rho U^3 L
-      // [W/m], ||div u|| (U/L) L [m/s], mean divergence U/L [1/s].
-      const auto   e = solver.energy_and_divergence();
-      const double U = sc.velocity, L = sc.length, rho = sc.density;
-      v.emplace_back("kinetic_energy", e.kinetic_energy * rho * U * U * L * L);
-      v.emplace_back("dissipation", e.dissipation * rho * U * U * U * L);
-      v.emplace_back("divergence_l2", e.divergence_l2 * U);
-      v.emplace_back("weak_divergence_max", e.weak_divergence_max * U / L);
-    }
-    if (solver.parameters().has_manufactured_solution())
-    {
-      const auto e = solver.manufactured_errors();
-      v.emplace_back("velocity_l2_error", e[0]);
-      v.emplace_back("pressure_l2_error", e[1]);
-      v.emplace_back("velocity_h1_error", e[2]);
+      const std::vector<std::string> n      = p->names();
+      const std::vector<double>      values = p->values(*this);
+      if (values.size() != n.size())
+        throw std::logic_error("internal error: a flow postprocessor returned "
+                               + std::to_string(values.size())
+                               + " values for its " + std::to_string(n.size())
+                               + " names (" + n.front() + ", ...)");
+      for (std::size_t i = 0; i < n.size(); ++i)
+        v.emplace_back(n[i], values[i]);
     }
     return v;
   }

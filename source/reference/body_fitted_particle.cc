@@ -116,20 +116,16 @@ namespace permeate
       return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
     }
 
-    /// Mean pressure [Pa] and flux [m^2/s] over the fluid part of the plane
-    /// x = xp, a < y < b (non-dimensional), by sampling: for a plane that
-    /// is not fragmented into the mesh (geometry/particle_mesh.h,
-    /// plane_is_meshed()). Composite 3-point Gauss rule on 2000
-    /// sub-intervals per plane, graded toward the ends (the corners, where
-    /// the pressure varies most) by y(s) = a + (b - a)(3 s^2 - 2 s^3); the
-    /// chord inside the particle is left out. Collective.
+    /// The points and weights of sampled_plane_mean()'s rule on the plane
+    /// x = xp, a < y < b, without the chord inside the particle.
     template <int dim>
-    std::pair<double, double>
-    sampled_plane_mean(const NavierStokesSolver<dim> &solver,
-                       const Domain<dim>             &domain,
-                       const double                   xp,
-                       const double                   a,
-                       const double                   b)
+    void
+    plane_sample_rule(const Domain<dim>       &domain,
+                      const double             xp,
+                      const double             a,
+                      const double             b,
+                      std::vector<Point<dim>> &points,
+                      std::vector<double>     &weights)
     {
       std::vector<std::pair<double, double>> pieces = {{a, b}};
       const double dx = xp - domain.particle_centre[0];
@@ -140,10 +136,8 @@ namespace permeate
         const double Y = domain.particle_centre[1];
         pieces         = {{a, std::max(a, Y - c)}, {std::min(b, Y + c), b}};
       }
-      std::vector<Point<dim>> points;
-      std::vector<double>     weights;
-      const double            g[3]  = {-std::sqrt(0.6), 0., std::sqrt(0.6)};
-      const double            gw[3] = {5. / 9, 8. / 9, 5. / 9};
+      const double g[3]  = {-std::sqrt(0.6), 0., std::sqrt(0.6)};
+      const double gw[3] = {5. / 9, 8. / 9, 5. / 9};
       for (const auto &[lo, hi] : pieces)
       {
         if (!(hi > lo))
@@ -159,6 +153,26 @@ namespace permeate
             weights.push_back((hi - lo) * 6 * s * (1 - s) * ds);
           }
       }
+    }
+
+    /// Mean pressure [Pa] and flux [m^2/s] over the fluid part of the plane
+    /// x = xp, a < y < b (non-dimensional), by sampling: for a plane that
+    /// is not fragmented into the mesh (geometry/particle_mesh.h,
+    /// plane_is_meshed()). Composite 3-point Gauss rule on 2000
+    /// sub-intervals per plane, graded toward the ends (the corners, where
+    /// the pressure varies most) by y(s) = a + (b - a)(3 s^2 - 2 s^3); the
+    /// chord inside the particle is left out. Collective.
+    template <int dim>
+    std::pair<double, double>
+    sampled_plane_mean(const NavierStokesSolver<dim> &solver,
+                       const Domain<dim>             &domain,
+                       const double                   xp,
+                       const double                   a,
+                       const double                   b)
+    {
+      std::vector<Point<dim>> points;
+      std::vector<double>     weights;
+      plane_sample_rule(domain, xp, a, b, points, weights);
 
       const auto               &dh   = solver.get_dof_handler();
       const auto               &tria = solver.get_triangulation();
@@ -244,6 +258,100 @@ namespace permeate
       sums[1] = Utilities::MPI::sum(sums[1], comm);
       return {sums[0] / sums[2] * domain.scaling().pressure(),
               sums[1] * domain.scaling().flux_per_depth()};
+    }
+
+    /// The free particle in Navier-Stokes flow: quasi-Newton on its
+    /// rigid motion @p W with the Stokes resistance matrix @p R of the same
+    /// mesh as the Jacobian, until the net load (with @p ext) vanishes.
+    /// Returns the hydrodynamic load at the final W.
+    template <int dim>
+    Triple
+    free_navier_stokes(const BodyFittedScene   &prm,
+                       MPI_Comm                 comm,
+                       TimerOutput             &timer,
+                       ConditionalOStream      &pcout,
+                       NavierStokesSolver<dim> &solver,
+                       const Point<dim>        &X,
+                       const Triple            &ext,
+                       Triple                  &W,
+                       FullMatrix<double>      &R,
+                       unsigned int            &outer_iterations)
+    {
+      const BodyFittedParameters &bf = prm.body_fitted;
+      Triple                      F;
+      // Quasi-Newton on W with the Stokes resistance matrix of the
+      // same mesh as the Jacobian: W <- W - R^-1 (F(W) + F_ext).
+      BodyFittedScene ps = prm;
+      ps.convection      = ConvectionTreatment::off;
+      Domain<dim>             stokes_domain(ps,
+                                choose_scaling(ps, ps),
+                                ps.mesh_particles());
+      NavierStokesSolver<dim> stokes_solver(
+        ps, stokes_domain, comm, timer, pcout);
+      stokes_solver.setup(prm.global_refinements);
+      Triple unused;
+      R = stokes_resistance(stokes_solver, X, unused);
+
+      F                  = solve_with_motion(solver, X, W);
+      const double scale = std::max(norm3(F), 1e-300);
+      for (unsigned int it = 1;; ++it)
+      {
+        const Triple net = {{F[0] + ext[0], F[1] + ext[1], F[2] + ext[2]}};
+        if (norm3(net) <= bf.free_tolerance * std::max(scale, 1.))
+          break;
+        if (it > bf.free_max_iterations)
+        {
+          std::ostringstream s;
+          s << "the free body-fitted particle did not converge in "
+            << bf.free_max_iterations
+            << " outer iterations (net non-dimensional load " << norm3(net)
+            << "); raise `Body-fitted particle/Free iterations'";
+          throw std::runtime_error(s.str());
+        }
+        const Triple dW = solve3(R, net);
+        for (unsigned int i = 0; i < 3; ++i)
+          W[i] -= dW[i];
+        F                = solve_with_motion(solver, X, W);
+        outer_iterations = it;
+      }
+
+      return F;
+    }
+
+    /// The pore-plane means of @p values (tmp_plane, flux): sampled, as a
+    /// check of the face integrals where the plane is in the mesh and
+    /// instead of them where it is not (a particle touching the plane;
+    /// geometry/particle_mesh.h); tmp_plane_sampled added.
+    template <int dim>
+    void
+    use_plane_means(const NavierStokesSolver<dim> &solver,
+                    const Domain<dim>             &domain,
+                    const FlowDiagnostics<dim>    &diagnostics,
+                    NamedValues                   &values)
+    {
+      // The plane means sampled, as a check of the face integrals where
+      // the plane is in the mesh, and instead of them where it is not
+      // (a particle touching the plane; geometry/particle_mesh.h).
+      std::array<std::pair<double, double>, 2> plane;
+      double                                   sampled[2];
+      for (unsigned int k = 0; k < 2; ++k)
+      {
+        const double x = k == 0 ? domain.x0 : domain.x1;
+        const auto   s
+          = sampled_plane_mean(solver, domain, x, domain.y0, domain.y1);
+        sampled[k] = s.first;
+        plane[k]   = plane_is_meshed(domain, x)
+                       ? diagnostics.plane_mean_pressure_and_flux(x,
+                                                                domain.y0,
+                                                                domain.y1)
+                       : s;
+      }
+      for (auto &[name, value] : values)
+        if (name == "tmp_plane")
+          value = plane[0].first - plane[1].first;
+        else if (name == "flux")
+          value = plane[0].second;
+      values.emplace_back("tmp_plane_sampled", sampled[0] - sampled[1]);
     }
 
     double
@@ -339,41 +447,8 @@ namespace permeate
         }
         else
         {
-          // Quasi-Newton on W with the Stokes resistance matrix of the
-          // same mesh as the Jacobian: W <- W - R^-1 (F(W) + F_ext).
-          BodyFittedScene ps = prm;
-          ps.convection      = ConvectionTreatment::off;
-          Domain<dim>             stokes_domain(ps,
-                                    choose_scaling(ps, ps),
-                                    ps.mesh_particles());
-          NavierStokesSolver<dim> stokes_solver(
-            ps, stokes_domain, comm, timer, pcout);
-          stokes_solver.setup(prm.global_refinements);
-          Triple unused;
-          R = stokes_resistance(stokes_solver, X, unused);
-
-          F                  = solve_with_motion(solver, X, W);
-          const double scale = std::max(norm3(F), 1e-300);
-          for (unsigned int it = 1;; ++it)
-          {
-            const Triple net = {{F[0] + ext[0], F[1] + ext[1], F[2] + ext[2]}};
-            if (norm3(net) <= bf.free_tolerance * std::max(scale, 1.))
-              break;
-            if (it > bf.free_max_iterations)
-            {
-              std::ostringstream s;
-              s << "the free body-fitted particle did not converge in "
-                << bf.free_max_iterations
-                << " outer iterations (net non-dimensional load " << norm3(net)
-                << "); raise `Body-fitted particle/Free iterations'";
-              throw std::runtime_error(s.str());
-            }
-            const Triple dW = solve3(R, net);
-            for (unsigned int i = 0; i < 3; ++i)
-              W[i] -= dW[i];
-            F                  = solve_with_motion(solver, X, W);
-            r.outer_iterations = it;
-          }
+          F = free_navier_stokes(
+            prm, comm, timer, pcout, solver, X, ext, W, R, r.outer_iterations);
         }
         r.force_residual
           = std::hypot(F[0] + ext[0], F[1] + ext[1]) * sc.force_per_depth();
@@ -407,31 +482,7 @@ namespace permeate
 
     r.diagnostics = diagnostics.evaluate();
     if (prm.has_membrane())
-    {
-      // The plane means sampled, as a check of the face integrals where
-      // the plane is in the mesh, and instead of them where it is not
-      // (a particle touching the plane; geometry/particle_mesh.h).
-      std::array<std::pair<double, double>, 2> plane;
-      double                                   sampled[2];
-      for (unsigned int k = 0; k < 2; ++k)
-      {
-        const double x = k == 0 ? domain.x0 : domain.x1;
-        const auto   s
-          = sampled_plane_mean(solver, domain, x, domain.y0, domain.y1);
-        sampled[k] = s.first;
-        plane[k]   = plane_is_meshed(domain, x)
-                       ? diagnostics.plane_mean_pressure_and_flux(x,
-                                                                domain.y0,
-                                                                domain.y1)
-                       : s;
-      }
-      for (auto &[name, value] : r.diagnostics)
-        if (name == "tmp_plane")
-          value = plane[0].first - plane[1].first;
-        else if (name == "flux")
-          value = plane[0].second;
-      r.diagnostics.emplace_back("tmp_plane_sampled", sampled[0] - sampled[1]);
-    }
+      use_plane_means(solver, domain, diagnostics, r.diagnostics);
     r.cells       = solver.get_triangulation().n_global_active_cells();
     const auto nd = solver.n_dofs();
     r.dofs        = nd[0] + nd[1];

@@ -229,6 +229,47 @@ namespace
            "stop)\n";
     }
   }
+  /// With `Simulation control/Resume': whether there is a whole checkpoint
+  /// of this scene (else the refusal is printed, naming the entry). Checked
+  /// before the run starts, like any other input.
+  bool
+  resumable(const permeate::Parameters &prm,
+            const std::string          &arg,
+            const bool                  root)
+  {
+    const permeate::CheckpointStore store(prm.output_directory, MPI_COMM_WORLD);
+    const auto checkpoint = prm.resume ? store.newest() : std::nullopt;
+    if (prm.resume && !checkpoint)
+    {
+      if (root)
+        std::cerr << "permeate: error in " << arg
+                  << ": invalid value of `Simulation control/Resume': there is "
+                     "no complete checkpoint (checkpoint-<step>/) in `"
+                  << prm.output_directory
+                  << "'; run with Resume = false and a Checkpoint interval "
+                     "first"
+                  << std::endl;
+      return false;
+    }
+    if (checkpoint)
+    {
+      // The checkpoint must be whole and of this scene: checked before the
+      // run starts, like any other input.
+      try
+      {
+        store.read_state(*checkpoint, prm.scene_fingerprint);
+      }
+      catch (const std::exception &e)
+      {
+        if (root)
+          std::cerr << "permeate: error in " << arg
+                    << ": invalid value of `Simulation control/Resume': "
+                    << e.what() << std::endl;
+        return false;
+      }
+    }
+    return true;
+  }
 } // namespace
 
 int
@@ -300,37 +341,8 @@ main(int argc, char *argv[])
                 << std::endl;
     return 2;
   }
-  const permeate::CheckpointStore store(prm.output_directory, MPI_COMM_WORLD);
-  const auto checkpoint = prm.resume ? store.newest() : std::nullopt;
-  if (prm.resume && !checkpoint)
-  {
-    if (root)
-      std::cerr << "permeate: error in " << arg
-                << ": invalid value of `Simulation control/Resume': there is "
-                   "no complete checkpoint (checkpoint-<step>/) in `"
-                << prm.output_directory
-                << "'; run with Resume = false and a Checkpoint interval "
-                   "first"
-                << std::endl;
+  if (!resumable(prm, arg, root))
     return 2;
-  }
-  if (checkpoint)
-  {
-    // The checkpoint must be whole and of this scene: checked before the
-    // run starts, like any other input.
-    try
-    {
-      store.read_state(*checkpoint, prm.scene_fingerprint);
-    }
-    catch (const std::exception &e)
-    {
-      if (root)
-        std::cerr << "permeate: error in " << arg
-                  << ": invalid value of `Simulation control/Resume': "
-                  << e.what() << std::endl;
-      return 2;
-    }
-  }
 
   try
   {

@@ -73,7 +73,11 @@ namespace permeate
   void
   Parameters::declare(ParameterHandler &prm)
   {
-    GeometryParameters::declare(prm);
+    prm.declare_entry("Dimension",
+                      "2",
+                      Integer(2, 3),
+                      "Space dimension of the scene. Allowed: 2 (3 is "
+                      "reserved for the 3D extension and refused for now).");
 
     prm.enter_subsection("Simulation control");
     {
@@ -132,6 +136,7 @@ namespace permeate
     }
     prm.leave_subsection();
 
+    GeometryParameters::declare(prm);
     FluidParameters::declare(prm);
     OutputParameters::declare(prm);
 
@@ -169,6 +174,7 @@ namespace permeate
   void
   Parameters::parse(ParameterHandler &prm)
   {
+    dimension = prm.get_integer("Dimension");
     GeometryParameters::parse(prm);
     FluidParameters::parse(prm);
     OutputParameters::parse(prm);

@@ -164,7 +164,7 @@ def check_energy(out, velocity, height, skip=0):
     `Output/Energy diagnostics') against the power the inflow supplies.
 
     Why: walls do no work, the outlet (do-nothing with backflow
-    stabilisation, source/fluid/navier_stokes.cc) only lets energy out,
+    stabilisation, source/fluid/assembly.cc) only lets energy out,
     viscosity and the DEM dashpots only dissipate (the DLVO potential at
     contact is ~1e-14 J/m per particle, negligible); the inflow supplies
     the pressure work Q dp_total and the kinetic energy flux rho U^2 Q / 2

@@ -271,11 +271,6 @@ namespace permeate
     {
       return time;
     }
-    unsigned int
-    get_step() const
-    {
-      return step_number;
-    }
     double
     viscosity() const
     {
@@ -322,6 +317,23 @@ namespace permeate
     /// Solve J du = -R for newton_update. Returns iterations (0: direct).
     unsigned int
     solve_linear_system(bool rebuild_preconditioner);
+    /// The direct solve of J du = -R (factorised when @p rebuild or stale;
+    /// the rigid unknowns eliminated).
+    void
+    solve_direct(bool rebuild);
+    /// The block preconditioner of the iterative solve: velocity AMG or
+    /// ILU, pressure mass ILU, pressure Laplace AMG (unsteady).
+    void
+    build_block_preconditioner();
+    /// @p v in the direct solver's numbering (that of the DoF handler):
+    /// block 0 is [0, n_u), block 1 is [n_u, n_u + n_p).
+    void
+    to_monolithic(const BlockVector                     &v,
+                  dealii::TrilinosWrappers::MPI::Vector &x) const;
+    /// The inverse of to_monolithic().
+    void
+    from_monolithic(const dealii::TrilinosWrappers::MPI::Vector &x,
+                    BlockVector                                 &v) const;
     /// Newton iterations from the current solution at the current time and
     /// step coefficients. Returns the number of iterations. When Newton
     /// does not converge (or its residual is not finite) it throws, or,
@@ -358,6 +370,12 @@ namespace permeate
       dealii::FullMatrix<double> *local_pressure_laplace,
       dealii::Vector<double>     &local_rhs,
       bool                        ignore_bodies = false) const;
+    /// The solution's values and gradients at the cell's quadrature points
+    /// (and the older levels the convection treatment needs) into @p s.
+    void
+    evaluate_solution(const dealii::FEValues<dim> &fv,
+                      ScratchData                 &s,
+                      ConvectionTreatment          conv) const;
     /// The volume terms of local_assemble() on the quadrature of @p fv
     /// (the cell's, or the fluid part of a cut cell), already reinit'ed.
     void
@@ -519,7 +537,8 @@ namespace permeate
                                                             monolithic_pattern;
     std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> direct_solver;
     std::unique_ptr<dealii::SolverControl>                  direct_control;
-    std::unique_ptr<dealii::TrilinosWrappers::PreconditionBase> velocity_amg;
+    std::unique_ptr<dealii::TrilinosWrappers::PreconditionBase>
+      velocity_block_preconditioner;
     std::unique_ptr<dealii::TrilinosWrappers::PreconditionILU>
       pressure_mass_ilu;
     std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG>

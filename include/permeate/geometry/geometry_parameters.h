@@ -29,6 +29,7 @@ namespace permeate
 
   struct GeometryParameters
   {
+    /// `Dimension' (declared by the scene, simulator/parameters.cc).
     unsigned int dimension = 2;
 
     // Geometry
@@ -61,8 +62,8 @@ namespace permeate
     double       adaptive_coarsen_fraction;
     unsigned int adaptive_max_cells;
 
-    /// Declare `Dimension', `Geometry' and `Mesh', with documentation,
-    /// units and allowed ranges.
+    /// Declare `Geometry' and `Mesh', with documentation, units and
+    /// allowed ranges.
     static void
     declare(dealii::ParameterHandler &prm);
 

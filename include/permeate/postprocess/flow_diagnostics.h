@@ -30,6 +30,7 @@
 #include <permeate/fluid/navier_stokes.h>
 #include <permeate/io/output_parameters.h>
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -37,6 +38,30 @@
 namespace permeate
 {
   using NamedValues = std::vector<std::pair<std::string, double>>;
+
+  template <int dim>
+  class FlowDiagnostics;
+
+  /// One group of flow diagnostics (in the manner of ASPECT's
+  /// postprocessors): the names of its quantities next to the code that
+  /// evaluates them, so that a new diagnostic is one class. FlowDiagnostics
+  /// constructs only the groups the scene needs and refuses, at every
+  /// evaluation, a group whose values do not match its names, so that the
+  /// time-series header cannot drift from its rows.
+  template <int dim>
+  class FlowPostprocessor
+  {
+  public:
+    virtual ~FlowPostprocessor() = default;
+
+    /// The quantities' names, in the order values() returns them.
+    virtual std::vector<std::string>
+    names() const = 0;
+
+    /// Their values (SI) for the current solution. Collective.
+    virtual std::vector<double>
+    values(const FlowDiagnostics<dim> &diagnostics) const = 0;
+  };
 
   template <int dim>
   class FlowDiagnostics
@@ -53,6 +78,24 @@ namespace permeate
     /// Evaluate all quantities for the current solution.
     NamedValues
     evaluate() const;
+
+    const Domain<dim> &
+    get_domain() const
+    {
+      return domain;
+    }
+
+    const NavierStokesSolver<dim> &
+    get_solver() const
+    {
+      return solver;
+    }
+
+    const OutputParameters &
+    parameters() const
+    {
+      return prm;
+    }
 
     /// The pressure at a point (non-dimensional coordinates), in Pa; NaN if
     /// the point is outside the mesh. Collective.
@@ -76,5 +119,8 @@ namespace permeate
     const OutputParameters        &prm;
     const Domain<dim>             &domain;
     const NavierStokesSolver<dim> &solver;
+    /// The groups of this scene (geometry, energy budget, manufactured
+    /// solution errors).
+    std::vector<std::unique_ptr<FlowPostprocessor<dim>>> postprocessors;
   };
 } // namespace permeate
