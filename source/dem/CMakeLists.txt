@@ -20,8 +20,12 @@ add_library(permeate_dem STATIC
   neighbour_search.cc
   parameter_entries.cc
   parameters.cc
-  particle_system.cc
+  particle_feed.cc
+  particle_forces.cc
+  particle_input.cc
+  particle_integration.cc
   particle_state.cc
+  particle_system.cc
   wall_geometry.cc
 )
 target_include_directories(permeate_dem PUBLIC ${PROJECT_SOURCE_DIR}/include)

@@ -27,9 +27,22 @@ namespace permeate
         cell_start.assign(1, 0);
         return;
       }
+      const Grid grid = make_grid(particles, periodicity, range);
+      bin_particles(particles, grid);
+      for (std::size_t p = 0; p < n; ++p)
+        add_pairs_of(p, particles, periodicity, range, grid, pairs);
+      sort_pairs(particles, pairs);
+    }
 
-      double      r_max = 0.0;
-      Vector<dim> lo
+    template <int dim>
+    typename CellList<dim>::Grid
+    CellList<dim>::make_grid(const std::vector<Particle<dim>> &particles,
+                             const Periodicity<dim>           &periodicity,
+                             const double                      range)
+    {
+      const std::size_t n     = particles.size();
+      double            r_max = 0.0;
+      Vector<dim>       lo
         = Vector<dim>::Constant(std::numeric_limits<double>::infinity());
       Vector<dim> hi = -lo;
       for (const auto &p : particles)
@@ -42,10 +55,8 @@ namespace permeate
 
       // Cells per direction; the total is capped near 2 N so that sparse
       // sets do not allocate huge grids.
-      std::array<int, dim>  n_cells;
-      std::array<bool, dim> wraps;
-      Vector<dim>           origin, size;
-      double                cell_size = reach;
+      Grid   g;
+      double cell_size = reach;
       for (int attempt = 0; attempt < 64; ++attempt)
       {
         double total = 1.0;
@@ -54,32 +65,40 @@ namespace permeate
           double extent;
           if (periodicity.periodic[k])
           {
-            origin(k) = 0.0;
-            extent    = periodicity.period(k);
+            g.origin(k) = 0.0;
+            extent      = periodicity.period(k);
           }
           else
           {
-            origin(k) = lo(k);
-            extent    = hi(k) - lo(k);
+            g.origin(k) = lo(k);
+            extent      = hi(k) - lo(k);
           }
-          int c    = std::max(1, static_cast<int>(extent / cell_size));
-          wraps[k] = periodicity.periodic[k] && c >= 3;
+          int c      = std::max(1, static_cast<int>(extent / cell_size));
+          g.wraps[k] = periodicity.periodic[k] && c >= 3;
           if (periodicity.periodic[k] && c < 3)
             c = 1;
-          n_cells[k] = c;
-          size(k)    = std::max(extent / c, cell_size);
+          g.n_cells[k] = c;
+          g.size(k)    = std::max(extent / c, cell_size);
           if (periodicity.periodic[k])
-            size(k) = extent / c;
+            g.size(k) = extent / c;
           total *= c;
         }
         if (total <= 2.0 * n + 8)
           break;
         cell_size *= 1.26;
       }
+      return g;
+    }
 
-      std::size_t total_cells = 1;
+    template <int dim>
+    void
+    CellList<dim>::bin_particles(const std::vector<Particle<dim>> &particles,
+                                 const Grid                       &g)
+    {
+      const std::size_t n           = particles.size();
+      std::size_t       total_cells = 1;
       for (int k = 0; k < dim; ++k)
-        total_cells *= n_cells[k];
+        total_cells *= g.n_cells[k];
 
       cell_of.resize(n);
       cell_start.assign(total_cells + 1, 0);
@@ -89,9 +108,9 @@ namespace permeate
         for (int k = dim - 1; k >= 0; --k)
         {
           int c = static_cast<int>(
-            std::floor((particles[p].position(k) - origin(k)) / size(k)));
-          c     = std::min(std::max(c, 0), n_cells[k] - 1);
-          index = index * n_cells[k] + c;
+            std::floor((particles[p].position(k) - g.origin(k)) / g.size(k)));
+          c     = std::min(std::max(c, 0), g.n_cells[k] - 1);
+          index = index * g.n_cells[k] + c;
         }
         cell_of[p] = static_cast<std::uint32_t>(index);
         ++cell_start[index + 1];
@@ -102,68 +121,74 @@ namespace permeate
       sorted.resize(n);
       for (std::size_t p = 0; p < n; ++p)
         sorted[fill[cell_of[p]]++] = static_cast<std::uint32_t>(p);
+    }
 
+    template <int dim>
+    void
+    CellList<dim>::add_pairs_of(const std::size_t                 p,
+                                const std::vector<Particle<dim>> &particles,
+                                const Periodicity<dim>           &periodicity,
+                                const double                      range,
+                                const Grid                       &g,
+                                std::vector<NeighbourPair>       &pairs) const
+    {
       // Stencil of neighbour cells: offsets in {-1, 0, 1}^dim, restricted
       // to distinct cells.
       std::array<int, dim> coord;
-      for (std::size_t p = 0; p < n; ++p)
+      std::size_t          rest = cell_of[p];
+      for (int k = 0; k < dim; ++k)
       {
-        std::size_t rest = cell_of[p];
+        coord[k] = static_cast<int>(rest % g.n_cells[k]);
+        rest /= g.n_cells[k];
+      }
+      const Vector<dim> &xp        = particles[p].position;
+      const double       rp        = particles[p].radius;
+      int                n_offsets = 1;
+      for (int k = 0; k < dim; ++k)
+        n_offsets *= 3;
+      for (int o = 0; o < n_offsets; ++o)
+      {
+        int         code   = o;
+        bool        valid  = true;
+        std::size_t index  = 0;
+        std::size_t stride = 1;
         for (int k = 0; k < dim; ++k)
         {
-          coord[k] = static_cast<int>(rest % n_cells[k]);
-          rest /= n_cells[k];
-        }
-        const Vector<dim> &xp        = particles[p].position;
-        const double       rp        = particles[p].radius;
-        int                n_offsets = 1;
-        for (int k = 0; k < dim; ++k)
-          n_offsets *= 3;
-        for (int o = 0; o < n_offsets; ++o)
-        {
-          int         code   = o;
-          bool        valid  = true;
-          std::size_t index  = 0;
-          std::size_t stride = 1;
-          for (int k = 0; k < dim; ++k)
+          const int off = code % 3 - 1;
+          code /= 3;
+          int c = coord[k] + off;
+          if (g.n_cells[k] == 1 && off != 0)
           {
-            const int off = code % 3 - 1;
-            code /= 3;
-            int c = coord[k] + off;
-            if (n_cells[k] == 1 && off != 0)
+            valid = false;
+            break;
+          }
+          if (c < 0 || c >= g.n_cells[k])
+          {
+            if (!g.wraps[k])
             {
               valid = false;
               break;
             }
-            if (c < 0 || c >= n_cells[k])
-            {
-              if (!wraps[k])
-              {
-                valid = false;
-                break;
-              }
-              c = (c + n_cells[k]) % n_cells[k];
-            }
-            index += stride * c;
-            stride *= n_cells[k];
+            c = (c + g.n_cells[k]) % g.n_cells[k];
           }
-          if (!valid)
+          index += stride * c;
+          stride *= g.n_cells[k];
+        }
+        if (!valid)
+          continue;
+        for (std::uint32_t s = cell_start[index]; s < cell_start[index + 1];
+             ++s)
+        {
+          const std::uint32_t q = sorted[s];
+          if (q <= p)
             continue;
-          for (std::uint32_t s = cell_start[index]; s < cell_start[index + 1];
-               ++s)
-          {
-            const std::uint32_t q = sorted[s];
-            if (q <= p)
-              continue;
-            const Vector<dim> d
-              = periodicity.difference(xp, particles[q].position);
-            const double reach_pq = rp + particles[q].radius + range;
-            if (d.squaredNorm() <= reach_pq * reach_pq)
-              pairs.push_back({static_cast<std::uint32_t>(p), q});
-          }
+          const Vector<dim> d
+            = periodicity.difference(xp, particles[q].position);
+          const double reach_pq = rp + particles[q].radius + range;
+          if (d.squaredNorm() <= reach_pq * reach_pq)
+            pairs.push_back({static_cast<std::uint32_t>(p), q});
         }
       }
-      sort_pairs(particles, pairs);
     }
 
     template <int dim>

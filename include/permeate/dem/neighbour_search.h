@@ -76,6 +76,36 @@ namespace permeate
       }
 
     private:
+      /// The cells of one search: count, wrapping, origin and size per
+      /// direction.
+      struct Grid
+      {
+        std::array<int, dim>  n_cells;
+        std::array<bool, dim> wraps;
+        Vector<dim>           origin;
+        Vector<dim>           size;
+      };
+
+      // The steps of find_pairs(), apart so that each stays short: choose
+      // the grid, bin the particles into it (counting sort), and list the
+      // pairs of particle @p p with the particles of its neighbour cells.
+      static Grid
+      make_grid(const std::vector<Particle<dim>> &particles,
+                const Periodicity<dim>           &periodicity,
+                double                            range);
+
+      void
+      bin_particles(const std::vector<Particle<dim>> &particles,
+                    const Grid                       &grid);
+
+      void
+      add_pairs_of(std::size_t                       p,
+                   const std::vector<Particle<dim>> &particles,
+                   const Periodicity<dim>           &periodicity,
+                   double                            range,
+                   const Grid                       &grid,
+                   std::vector<NeighbourPair>       &pairs) const;
+
       std::vector<std::uint32_t> cell_of;
       std::vector<std::uint32_t> cell_start;
       std::vector<std::uint32_t> sorted;

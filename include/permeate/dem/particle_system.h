@@ -165,12 +165,6 @@ namespace permeate
       FeedStatistics
       feed_statistics() const;
 
-      const TimingStatistics &
-      timing() const
-      {
-        return timing_stats;
-      }
-
       const MembraneGeometry<dim> &
       geometry() const
       {
@@ -249,6 +243,25 @@ namespace permeate
 
       void
       compute_forces(double h, bool record);
+
+      // The three parts of compute_forces() (source/dem/particle_forces.cc),
+      // apart so that each stays short. Each adds to dem_force, dem_torque
+      // and, with @p record, to model_force; the pair and wall parts share
+      // the interaction record @p I and the result buffer of their caller.
+      void
+      compute_body_forces(bool record);
+
+      void
+      compute_pair_forces(double                 h,
+                          bool                   record,
+                          Interaction<dim>      &I,
+                          InteractionForce<dim> &result);
+
+      void
+      compute_wall_forces(double                 h,
+                          bool                   record,
+                          Interaction<dim>      &I,
+                          InteractionForce<dim> &result);
 
       void
       step(double h, bool record);
