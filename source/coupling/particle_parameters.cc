@@ -16,6 +16,76 @@ namespace permeate
   using dealii::Patterns::List;
   using dealii::Patterns::Selection;
 
+  namespace
+  {
+    /// The deal.II pattern an entry of the DEM table describes.
+    std::unique_ptr<Patterns::PatternBase>
+    pattern_of(const dem::EntryPattern &p)
+    {
+      using Kind = dem::EntryPattern::Kind;
+      switch (p.kind)
+      {
+        case Kind::real:
+          return std::make_unique<Double>(p.lower, p.upper);
+        case Kind::integer:
+          return std::make_unique<Integer>(p.integer_lower);
+        case Kind::boolean:
+          return std::make_unique<Bool>();
+        case Kind::real_list:
+          return std::make_unique<List>(Double(p.lower, p.upper),
+                                        p.min_size,
+                                        p.max_size);
+        case Kind::anything:
+        default:
+          return std::make_unique<Anything>();
+      }
+    }
+
+    /// Declares the entries of the DEM table (include/permeate/dem/
+    /// parameter_entries.h) that are in subsection @p subsection of
+    /// `Particles' (the current subsection of @p prm), in the table's order.
+    void
+    declare_dem_entries(ParameterHandler &prm, const std::string &subsection)
+    {
+      for (const auto &e : dem::parameter_entries())
+        if (e.in_parameter_file && e.subsection == subsection)
+          prm.declare_entry(e.name,
+                            e.default_value,
+                            *pattern_of(e.pattern),
+                            e.documentation);
+    }
+
+    /// Reads the entries declare_dem_entries() declared into @p dem. A value
+    /// the entry's setter refuses is an error naming the entry as
+    /// `Particles/<subsection>/<name>'.
+    void
+    parse_dem_entries(ParameterHandler  &prm,
+                      const std::string &subsection,
+                      dem::Parameters   &dem)
+    {
+      for (const auto &e : dem::parameter_entries())
+        if (e.in_parameter_file && e.subsection == subsection)
+        {
+          try
+          {
+            e.set(dem, prm.get(e.name));
+          }
+          catch (const std::invalid_argument &error)
+          {
+            // The setter names the entry by its short name; the message
+            // names it by its path instead.
+            std::string       what   = error.what();
+            const std::string prefix = "DEM parameter '" + e.name + "': ";
+            if (what.compare(0, prefix.size(), prefix) == 0)
+              what.erase(0, prefix.size());
+            throw InputError("invalid value of `Particles/"
+                             + (subsection.empty() ? "" : subsection + "/")
+                             + e.name + "': " + what);
+          }
+        }
+    }
+  } // namespace
+
   void
   ParticleParameters::declare(ParameterHandler &prm)
   {
@@ -52,18 +122,8 @@ namespace permeate
                         "spurious flow: keep it >= one diameter plus a cell "
                         "(measured: a phi = 0.15 run at dt/2 blew up with "
                         "particles removed only at x = L).");
-      prm.declare_entry("Diameter",
-                        "1e-6",
-                        Double(0),
-                        "Particle diameter d [m], > 0 (from 1e-6 times to "
-                        "once the domain size). Paper: 1 um.");
-      prm.declare_entry("Density",
-                        "1050",
-                        Double(0),
-                        "Particle density [kg/m^3], > 0, within a factor "
-                        "1e6 of the fluid density. Not in the paper; "
-                        "1050 (polystyrene latex, nearly neutrally "
-                        "buoyant in water).");
+      // Diameter and Density: the DEM table.
+      declare_dem_entries(prm, "");
       prm.declare_entry("Motion",
                         "free",
                         Selection("free|fixed|prescribed"),
@@ -116,89 +176,10 @@ namespace permeate
       }
       prm.leave_subsection();
       prm.enter_subsection("DEM");
-      {
-        prm.declare_entry("Forces",
-                          "contact",
-                          Anything(),
-                          "Comma-separated list of the DEM force models "
-                          "the scene uses; only these are built. Known: "
-                          "contact, van der Waals, double layer, gravity. "
-                          "Empty: none.");
-        prm.declare_entry("Young's modulus",
-                          "3.83e9",
-                          Double(0),
-                          "E [Pa], in [1e3, 1e13]. Paper Table 1: 3.83e9.");
-        prm.declare_entry("Poisson ratio",
-                          "0.34",
-                          Double(0, 0.5),
-                          "nu in [0, 0.5). Paper Table 1: 0.34.");
-        prm.declare_entry("Friction coefficient",
-                          "0.1",
-                          Double(0),
-                          "Coulomb friction in [0, 100]. Paper Table 1: 0.1.");
-        prm.declare_entry(
-          "Damping ratio",
-          "1.0",
-          Double(0),
-          "Dashpot zeta in [0, 100] relative to critical damping "
-          "(paper eq 18: eta = 2 sqrt(m K), zeta = 1).");
-        prm.declare_entry("Depth",
-                          "1e-6",
-                          Double(0),
-                          "2D: depth b [m] of the cylinder a disk stands "
-                          "for (contact line length, eq 17; DLVO per unit "
-                          "depth), > 0, within a factor 1e6 of d. Default: d "
-                          "(not in the paper).");
-        prm.declare_entry("Hamaker constant",
-                          "1.4e-20",
-                          Double(0),
-                          "A [J], in [0, 1e-17). Paper: 1.4e-20.");
-        prm.declare_entry("Zeta potential",
-                          "-0.040",
-                          Double(),
-                          "zeta [V], in (-1, 1). Paper: -40 mV.");
-        prm.declare_entry("Electrolyte concentration",
-                          "1e-7",
-                          Double(0),
-                          "1:1 electrolyte [mol/L], in (0, 10]; sets the Debye "
-                          "length (eq 23). Not in the paper; the default "
-                          "puts the van der Waals/double layer crossover at "
-                          "about 20 nm (paper Fig. 3), see doc/dem.md.");
-        prm.declare_entry("Gravity",
-                          "0, -9.81",
-                          List(Double(), 2, 3),
-                          "g [m/s^2], each component in [-1e6, 1e6], used by "
-                          "the `gravity' force model "
-                          "(with buoyancy).");
-        prm.declare_entry("Contact time fraction",
-                          "0.05",
-                          Double(0, 1),
-                          "DEM sub-step as a fraction of the contact "
-                          "duration, in (0, 0.5].");
-      }
+      declare_dem_entries(prm, "DEM");
       prm.leave_subsection();
       prm.enter_subsection("Feed");
-      {
-        prm.declare_entry("Enabled",
-                          "false",
-                          Bool(),
-                          "Feed particles at the feed plane with the inflow "
-                          "velocity, at the rate of the volume fraction.");
-        prm.declare_entry("Volume fraction",
-                          "0.05",
-                          Double(0, 0.5),
-                          "Feed area fraction phi in (0, 0.5). Paper: 0.05, "
-                          "0.10, 0.15.");
-        prm.declare_entry("Feed position",
-                          "1e-6",
-                          Double(0),
-                          "x of the feed plane [m] (particle centres). "
-                          "Paper: 1 um.");
-        prm.declare_entry("Seed",
-                          "20130225",
-                          Integer(0),
-                          "Seed of the lateral positions (reproducible).");
-      }
+      declare_dem_entries(prm, "Feed");
       prm.leave_subsection();
     }
     prm.leave_subsection();
@@ -241,8 +222,7 @@ namespace permeate
       fixed                   = prm.get("Motion") == "fixed";
       prescribed              = prm.get("Motion") == "prescribed";
       outlet_removal_distance = prm.get_double("Outlet removal distance");
-      dem.material.particle_diameter = prm.get_double("Diameter");
-      dem.material.particle_density  = prm.get_double("Density");
+      parse_dem_entries(prm, "", dem);
 
       prm.enter_subsection("Coupling");
       nitsche_penalty        = prm.get_double("Nitsche penalty");
@@ -252,48 +232,12 @@ namespace permeate
       prm.leave_subsection();
 
       prm.enter_subsection("DEM");
-      {
-        dem.forces.clear();
-        const auto known = dem::known_force_model_names();
-        for (const auto &name :
-             Utilities::split_string_list(prm.get("Forces"), ','))
-        {
-          if (std::find(known.begin(), known.end(), name) == known.end())
-          {
-            std::string list;
-            for (const auto &k : known)
-              list += (list.empty() ? "" : ", ") + k;
-            throw InputError("invalid value of `Particles/DEM/Forces': "
-                             "unknown force model `"
-                             + name + "'; known: " + list);
-          }
-          dem.forces.push_back(name);
-        }
-        dem.material.youngs_modulus = prm.get_double("Young's modulus");
-        dem.material.poisson_ratio  = prm.get_double("Poisson ratio");
-        dem.material.depth          = prm.get_double("Depth");
-        dem.contact.friction_coefficient
-          = prm.get_double("Friction coefficient");
-        dem.contact.damping_ratio = prm.get_double("Damping ratio");
-        dem.dlvo.hamaker_constant = prm.get_double("Hamaker constant");
-        dem.dlvo.zeta_potential   = prm.get_double("Zeta potential");
-        dem.dlvo.electrolyte_concentration
-          = prm.get_double("Electrolyte concentration");
-        const auto g = Utilities::string_to_double(
-          Utilities::split_string_list(prm.get("Gravity"), ','));
-        for (unsigned int i = 0; i < g.size() && i < 3; ++i)
-          dem.gravity.gravity[i] = g[i];
-        dem.gravity.fluid_density = fluid_density;
-        dem.integrator.contact_time_fraction
-          = prm.get_double("Contact time fraction");
-      }
+      parse_dem_entries(prm, "DEM", dem);
+      dem.gravity.fluid_density = fluid_density;
       prm.leave_subsection();
 
       prm.enter_subsection("Feed");
-      dem.feed.enabled         = prm.get_bool("Enabled");
-      dem.feed.volume_fraction = prm.get_double("Volume fraction");
-      dem.feed.feed_x          = prm.get_double("Feed position");
-      dem.feed.seed            = prm.get_integer("Seed");
+      parse_dem_entries(prm, "Feed", dem);
       dem.feed.inflow_velocity = inflow_velocity;
       prm.leave_subsection();
     }

@@ -1,11 +1,16 @@
 // The table of DEM parameter entries (see parameter_entries.h). Defaults are
-// those of parameters.h; the documentation strings carry units and sources.
+// those of parameters.h, printed as the shortest text that reads back to the
+// same double; the documentation strings carry units, ranges and sources.
+// The entries are built group by group (one helper per part of the table),
+// so that no builder grows into one long list.
 #include <permeate/dem/force_model.h>
 #include <permeate/dem/parameter_entries.h>
 
+#include <algorithm>
 #include <array>
 #include <cctype>
-#include <cstdio>
+#include <charconv>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -15,6 +20,8 @@ namespace permeate
   {
     namespace
     {
+      using Kind = EntryPattern::Kind;
+
       std::string
       trimmed(const std::string &s)
       {
@@ -24,12 +31,25 @@ namespace permeate
         return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
       }
 
+      /// The shortest text that reads back to @p v (fixed or scientific,
+      /// whichever is shorter), with the exponent written as a user would:
+      /// 3.83e9, 1e-6.
       std::string
       format(const double v)
       {
-        char buffer[64];
-        std::snprintf(buffer, sizeof(buffer), "%.10g", v);
-        return buffer;
+        char        buffer[64];
+        const auto  end = std::to_chars(buffer, buffer + sizeof(buffer), v).ptr;
+        std::string s(buffer, end);
+        const std::size_t e = s.find('e');
+        if (e == std::string::npos)
+          return s;
+        std::string exponent = s.substr(e + 1);
+        const bool  negative = !exponent.empty() && exponent[0] == '-';
+        if (!exponent.empty() && (exponent[0] == '-' || exponent[0] == '+'))
+          exponent.erase(0, 1);
+        while (exponent.size() > 1 && exponent[0] == '0')
+          exponent.erase(0, 1);
+        return s.substr(0, e + 1) + (negative ? "-" : "") + exponent;
       }
 
       double
@@ -63,6 +83,34 @@ namespace permeate
           return false;
         throw std::invalid_argument("DEM parameter '" + name + "': '" + text
                                     + "' is not true or false.");
+      }
+
+      EntryPattern
+      real_pattern(const double lower = std::numeric_limits<double>::lowest(),
+                   const double upper = std::numeric_limits<double>::max())
+      {
+        EntryPattern p;
+        p.kind  = Kind::real;
+        p.lower = lower;
+        p.upper = upper;
+        return p;
+      }
+
+      EntryPattern
+      pattern_of(const Kind kind)
+      {
+        EntryPattern p;
+        p.kind = kind;
+        return p;
+      }
+
+      /// Marks @p e as an entry of the parameter file, checked by @p pattern.
+      ParameterEntry
+      in_file(ParameterEntry e, const EntryPattern &pattern)
+      {
+        e.in_parameter_file = true;
+        e.pattern           = pattern;
+        return e;
       }
 
       template <typename Struct>
@@ -140,23 +188,69 @@ namespace permeate
         e.default_value = e.get(Parameters());
         return e;
       }
-    } // namespace
 
-    std::vector<ParameterEntry>
-    parameter_entries()
-    {
-      using P = Parameters;
-      std::vector<ParameterEntry> e;
+      /// The items of a comma-separated list as deal.II's
+      /// Utilities::split_string_list(text, ',') gives them (blanks around
+      /// each trimmed, no item after a trailing comma), so that the names
+      /// are checked exactly as the parameter file has always read them.
+      std::vector<std::string>
+      list_items(const std::string &text)
+      {
+        std::vector<std::string> items;
+        std::string              rest = text;
+        while (!rest.empty())
+        {
+          std::string       item  = rest;
+          const std::size_t comma = rest.find(',');
+          if (comma != std::string::npos)
+          {
+            item.erase(comma);
+            rest.erase(0, comma + 1);
+          }
+          else
+            rest.clear();
+          while (!item.empty()
+                 && std::isspace(static_cast<unsigned char>(item.front())))
+            item.erase(0, 1);
+          while (!item.empty()
+                 && std::isspace(static_cast<unsigned char>(item.back())))
+            item.pop_back();
+          items.push_back(item);
+        }
+        return items;
+      }
 
+      /// Forces: exact model names (the registry itself also accepts other
+      /// spellings, the parameter file never did).
+      ParameterEntry
+      forces_entry()
       {
         ParameterEntry f;
-        f.subsection    = "";
+        f.subsection    = "DEM";
         f.name          = "Forces";
-        f.documentation = "Force models, comma separated: contact, van der "
-                          "Waals, double layer, gravity. Models not named are "
-                          "never constructed.";
+        f.documentation = "Comma-separated list of the DEM force models the "
+                          "scene uses; only these are built (no unit). "
+                          "Allowed: the known models contact, van der Waals, "
+                          "double layer, gravity, spelled so. Empty: none.";
         f.set           = [](Parameters &p, const std::string &text)
-        { p.forces = split_model_list(text); };
+        {
+          const auto               known = known_force_model_names();
+          std::vector<std::string> names;
+          for (const auto &name : list_items(text))
+          {
+            if (std::find(known.begin(), known.end(), name) == known.end())
+            {
+              std::string list;
+              for (const auto &k : known)
+                list += (list.empty() ? "" : ", ") + k;
+              throw std::invalid_argument(
+                "DEM parameter 'Forces': unknown force model `" + name
+                + "'; known: " + list);
+            }
+            names.push_back(name);
+          }
+          p.forces = names;
+        };
         f.get = [](const Parameters &p)
         {
           std::string s;
@@ -165,45 +259,59 @@ namespace permeate
           return s;
         };
         f.default_value = f.get(Parameters());
-        e.push_back(f);
+        return in_file(f, pattern_of(Kind::anything));
       }
 
-      const std::string M = "Material";
-      e.push_back(real_entry(M,
-                             "particle diameter",
-                             &P::material,
-                             &MaterialParameters::particle_diameter,
-                             "Particle diameter d [m]; paper: 1.0 um."));
-      e.push_back(real_entry(M,
-                             "particle density",
-                             &P::material,
-                             &MaterialParameters::particle_density,
-                             "Particle density [kg/m^3]; not in the paper "
-                             "(polystyrene-like latex)."));
-      e.push_back(real_entry(M,
-                             "Young's modulus",
-                             &P::material,
-                             &MaterialParameters::youngs_modulus,
-                             "Young's modulus E [Pa]; paper Table 1."));
-      e.push_back(real_entry(M,
-                             "Poisson ratio",
-                             &P::material,
-                             &MaterialParameters::poisson_ratio,
-                             "Poisson ratio [-]; paper Table 1."));
-      e.push_back(real_entry(M,
-                             "depth",
-                             &P::material,
-                             &MaterialParameters::depth,
-                             "Depth b [m] of the cylinder a 2D disk stands "
-                             "for (contact line length of eq 17; sphere "
-                             "formulas per unit depth); default d."));
+      /// Gravity: two or three components; a zero third one is not printed
+      /// (the 2D scenes give gx, gy).
+      ParameterEntry
+      gravity_entry()
+      {
+        ParameterEntry g;
+        g.subsection    = "DEM";
+        g.name          = "Gravity";
+        g.documentation = "Gravitational acceleration g = gx, gy[, gz] "
+                          "[m/s^2], each component in [-1e6, 1e6], used by "
+                          "the `gravity' force model (with buoyancy).";
+        g.set           = [](Parameters &p, const std::string &text)
+        {
+          std::istringstream    in(text);
+          std::string           item;
+          int                   k = 0;
+          std::array<double, 3> v{{0, 0, 0}};
+          while (std::getline(in, item, ','))
+          {
+            if (k == 3)
+              throw std::invalid_argument(
+                "DEM parameter 'Gravity': more than three components.");
+            v[k++] = parse_double("Gravity", item);
+          }
+          if (k < 2)
+            throw std::invalid_argument(
+              "DEM parameter 'Gravity': give two or three components.");
+          p.gravity.gravity = v;
+        };
+        g.get = [](const Parameters &p)
+        {
+          const auto &v = p.gravity.gravity;
+          return format(v[0]) + ", " + format(v[1])
+                 + (v[2] == 0.0 ? "" : ", " + format(v[2]));
+        };
+        g.default_value      = g.get(Parameters());
+        EntryPattern pattern = real_pattern();
+        pattern.kind         = Kind::real_list;
+        pattern.min_size     = 2;
+        pattern.max_size     = 3;
+        return in_file(g, pattern);
+      }
 
-      const std::string C = "Contact";
+      ParameterEntry
+      contact_law_entry()
       {
         ParameterEntry law;
-        law.subsection    = C;
+        law.subsection    = "DEM/Contact";
         law.name          = "contact law";
-        law.documentation = "linear (paper eqs 17-20) or Hertz.";
+        law.documentation = "linear (paper eqs 17-20) or Hertz (no unit).";
         law.set           = [](Parameters &p, const std::string &text)
         {
           std::string t;
@@ -224,204 +332,300 @@ namespace permeate
                                                                  : "Hertz");
         };
         law.default_value = law.get(Parameters());
-        e.push_back(law);
+        return law;
       }
-      e.push_back(real_entry(C,
-                             "friction coefficient",
+
+      using P = Parameters;
+
+      /// `Particles/Diameter', `Particles/Density' and the material and
+      /// contact entries of `Particles/DEM', in the parameter file's order.
+      void
+      add_file_material_entries(std::vector<ParameterEntry> &e)
+      {
+        const auto nonnegative = real_pattern(0);
+        e.push_back(
+          in_file(real_entry("",
+                             "Diameter",
+                             &P::material,
+                             &MaterialParameters::particle_diameter,
+                             "Particle diameter d [m], > 0 (from 1e-6 times "
+                             "to once the domain size). Paper: 1 um."),
+                  nonnegative));
+        e.push_back(
+          in_file(real_entry("",
+                             "Density",
+                             &P::material,
+                             &MaterialParameters::particle_density,
+                             "Particle density [kg/m^3], > 0, within a factor "
+                             "1e6 of the fluid density. Not in the paper; "
+                             "1050 (polystyrene latex, nearly neutrally "
+                             "buoyant in water)."),
+                  nonnegative));
+        e.push_back(forces_entry());
+        const std::string D = "DEM";
+        e.push_back(in_file(real_entry(D,
+                                       "Young's modulus",
+                                       &P::material,
+                                       &MaterialParameters::youngs_modulus,
+                                       "Young's modulus E [Pa], in [1e3, "
+                                       "1e13]. Paper Table 1: 3.83e9."),
+                            nonnegative));
+        e.push_back(in_file(real_entry(D,
+                                       "Poisson ratio",
+                                       &P::material,
+                                       &MaterialParameters::poisson_ratio,
+                                       "Poisson ratio nu [-], in [0, 0.5). "
+                                       "Paper Table 1: 0.34."),
+                            real_pattern(0, 0.5)));
+        e.push_back(
+          in_file(real_entry(D,
+                             "Friction coefficient",
                              &P::contact,
                              &ContactParameters::friction_coefficient,
-                             "Coulomb friction coefficient [-]; paper "
-                             "Table 1."));
-      e.push_back(real_entry(C,
-                             "damping ratio",
+                             "Coulomb friction coefficient [-], in [0, 100]. "
+                             "Paper Table 1: 0.1."),
+                  nonnegative));
+        e.push_back(
+          in_file(real_entry(D,
+                             "Damping ratio",
                              &P::contact,
                              &ContactParameters::damping_ratio,
-                             "zeta in eta_n = 2 zeta sqrt(m* K_n); the "
-                             "paper's eq 18 is zeta = 1 at a wall."));
-      e.push_back(bool_entry(C,
-                             "paper pair damping",
-                             &P::contact,
-                             &ContactParameters::paper_pair_damping,
-                             "true: the dashpot of a particle pair uses the "
-                             "particle mass as eq 18 is written (2 m*); "
-                             "false: the effective mass m*."));
-      e.push_back(real_entry(C,
-                             "tangential stiffness ratio",
-                             &P::contact,
-                             &ContactParameters::tangential_ratio,
-                             "c = K_s/K_n = eta_s/eta_n (eqs 19-20); not in "
-                             "the paper."));
-      e.push_back(real_entry(C,
-                             "Hertz reference velocity",
-                             &P::contact,
-                             &ContactParameters::hertz_reference_velocity,
-                             "Smallest impact speed [m/s] for the Hertz "
-                             "contact-duration estimate."));
+                             "Dashpot damping ratio zeta [-] relative to "
+                             "critical damping, eta_n = 2 zeta sqrt(m* K_n), "
+                             "in [0, 100] (paper eq 18: eta = 2 sqrt(m K), "
+                             "zeta = 1 at a wall)."),
+                  nonnegative));
+        e.push_back(in_file(real_entry(D,
+                                       "Depth",
+                                       &P::material,
+                                       &MaterialParameters::depth,
+                                       "2D: depth b [m] of the cylinder a disk "
+                                       "stands for (contact line length, eq "
+                                       "17; DLVO per unit depth), > 0, within "
+                                       "a factor 1e6 of d. Default: d (not in "
+                                       "the paper)."),
+                            nonnegative));
+      }
 
-      const std::string D = "DLVO";
-      e.push_back(real_entry(D,
-                             "Hamaker constant",
-                             &P::dlvo,
-                             &DLVOParameters::hamaker_constant,
-                             "A [J]; paper Table 1."));
-      e.push_back(real_entry(D,
-                             "zeta potential",
-                             &P::dlvo,
-                             &DLVOParameters::zeta_potential,
-                             "Zeta potential [V] of particles and membrane; "
-                             "paper Table 1."));
-      e.push_back(real_entry(D,
-                             "relative permittivity",
-                             &P::dlvo,
-                             &DLVOParameters::relative_permittivity,
-                             "eps_r [-]; paper Table 1."));
-      e.push_back(real_entry(D,
-                             "electrolyte ionic valency",
-                             &P::dlvo,
-                             &DLVOParameters::valency,
-                             "z [-]; paper Table 1."));
-      e.push_back(real_entry(D,
-                             "temperature",
-                             &P::dlvo,
-                             &DLVOParameters::temperature,
-                             "T [K]; paper Table 1."));
-      e.push_back(real_entry(D,
-                             "electrolyte concentration",
+      /// The DLVO, gravity and integrator entries of `Particles/DEM', in
+      /// the parameter file's order.
+      void
+      add_file_interaction_entries(std::vector<ParameterEntry> &e)
+      {
+        const std::string D = "DEM";
+        e.push_back(in_file(real_entry(D,
+                                       "Hamaker constant",
+                                       &P::dlvo,
+                                       &DLVOParameters::hamaker_constant,
+                                       "Hamaker constant A [J], in [0, "
+                                       "1e-17). Paper Table 1: 1.4e-20."),
+                            real_pattern(0)));
+        e.push_back(in_file(real_entry(D,
+                                       "Zeta potential",
+                                       &P::dlvo,
+                                       &DLVOParameters::zeta_potential,
+                                       "Zeta potential [V] of particles and "
+                                       "membrane, in (-1, 1). Paper Table 1: "
+                                       "-40 mV."),
+                            real_pattern()));
+        e.push_back(
+          in_file(real_entry(D,
+                             "Electrolyte concentration",
                              &P::dlvo,
                              &DLVOParameters::electrolyte_concentration,
-                             "[mol/L]; not in the paper: 1e-7 (pure water) "
-                             "reproduces its Fig. 3 (double layer dominant "
-                             "beyond about 20 nm)."));
-      e.push_back(real_entry(D,
-                             "minimum separation",
-                             &P::dlvo,
-                             &DLVOParameters::minimum_separation,
-                             "H_min [m]: forces at max(H, H_min); "
-                             "Israelachvili 2011: 0.165 nm."));
-      e.push_back(real_entry(D,
-                             "DLVO cutoff",
-                             &P::dlvo,
-                             &DLVOParameters::cutoff,
-                             "Surface separation [m] beyond which DLVO "
-                             "forces are zero."));
-      e.push_back(real_entry(D,
-                             "taper fraction",
-                             &P::dlvo,
-                             &DLVOParameters::taper_fraction,
-                             "Fraction of the cutoff over which the force "
-                             "tapers to zero."));
-      e.push_back(bool_entry(D,
-                             "lateral walls",
-                             &P::dlvo,
-                             &DLVOParameters::lateral_walls,
-                             "Whether lateral walls also interact by DLVO."));
-
-      const std::string G = "Gravity";
-      {
-        ParameterEntry g;
-        g.subsection    = G;
-        g.name          = "gravity";
-        g.documentation = "Gravitational acceleration gx, gy, gz [m/s^2].";
-        g.set           = [](Parameters &p, const std::string &text)
-        {
-          std::istringstream    in(text);
-          std::string           item;
-          int                   k = 0;
-          std::array<double, 3> v{{0, 0, 0}};
-          while (std::getline(in, item, ','))
-          {
-            if (k == 3)
-              throw std::invalid_argument(
-                "DEM parameter 'gravity': more than three components.");
-            v[k++] = parse_double("gravity", item);
-          }
-          if (k < 2)
-            throw std::invalid_argument(
-              "DEM parameter 'gravity': give two or three components.");
-          p.gravity.gravity = v;
-        };
-        g.get = [](const Parameters &p)
-        {
-          return format(p.gravity.gravity[0]) + ", "
-                 + format(p.gravity.gravity[1]) + ", "
-                 + format(p.gravity.gravity[2]);
-        };
-        g.default_value = g.get(Parameters());
-        e.push_back(g);
-      }
-      e.push_back(real_entry(G,
-                             "fluid density",
-                             &P::gravity,
-                             &GravityParameters::fluid_density,
-                             "Fluid density for buoyancy [kg/m^3]."));
-
-      const std::string I = "Integrator";
-      e.push_back(real_entry(I,
-                             "contact time fraction",
+                             "1:1 electrolyte [mol/L], in (0, 10]; sets the "
+                             "Debye length (eq 23). Not in the paper; the "
+                             "default (pure water) puts the van der "
+                             "Waals/double layer crossover at about 20 nm "
+                             "(paper Fig. 3), see doc/dem.md."),
+                  real_pattern(0)));
+        e.push_back(gravity_entry());
+        e.push_back(
+          in_file(real_entry(D,
+                             "Contact time fraction",
                              &P::integrator,
                              &IntegratorParameters::contact_time_fraction,
-                             "Sub-step as a fraction of the contact "
-                             "duration."));
-      e.push_back(real_entry(I,
-                             "maximum displacement fraction",
-                             &P::integrator,
-                             &IntegratorParameters::max_displacement_fraction,
-                             "Largest displacement per sub-step as a "
-                             "fraction of the smallest radius."));
-      e.push_back(real_entry(I,
-                             "neighbour skin",
-                             &P::integrator,
-                             &IntegratorParameters::neighbour_skin,
-                             "Verlet-list skin [m]."));
-      e.push_back(integer_entry(I,
-                                "maximum sub-steps",
-                                &P::integrator,
-                                &IntegratorParameters::max_substeps,
-                                "Safety limit of sub-steps per fluid step."));
+                             "DEM sub-step as a fraction [-] of the contact "
+                             "duration, in (0, 0.5]."),
+                  real_pattern(0, 1)));
+      }
 
-      const std::string F = "Feed";
-      e.push_back(bool_entry(F,
-                             "enabled",
-                             &P::feed,
-                             &FeedParameters::enabled,
-                             "Feed particles at the inlet and remove them at "
-                             "the outlet."));
-      e.push_back(real_entry(F,
-                             "feed volume fraction",
-                             &P::feed,
-                             &FeedParameters::volume_fraction,
-                             "phi [-] (area fraction in 2D)."));
-      e.push_back(real_entry(F,
-                             "inflow velocity",
-                             &P::feed,
-                             &FeedParameters::inflow_velocity,
-                             "U [m/s] of fed particles (x direction)."));
-      e.push_back(real_entry(F,
-                             "feed x",
-                             &P::feed,
-                             &FeedParameters::feed_x,
-                             "x of the feed plane [m]; paper: 1.0 um."));
-      e.push_back(real_entry(F,
-                             "outlet x",
-                             &P::feed,
-                             &FeedParameters::outlet_x,
-                             "Removal plane [m]; negative: Lx."));
-      e.push_back(real_entry(F,
-                             "feed minimum gap",
-                             &P::feed,
-                             &FeedParameters::minimum_gap,
-                             "Smallest surface gap [m] of a fed particle."));
-      e.push_back(integer_entry(F,
-                                "feed attempts",
-                                &P::feed,
-                                &FeedParameters::attempts,
-                                "Random positions tried per particle and "
-                                "step."));
-      e.push_back(integer_entry(F,
-                                "seed",
-                                &P::feed,
-                                &FeedParameters::seed,
-                                "Seed of the feed's random numbers."));
+      /// `Particles/Feed', in the parameter file's order.
+      void
+      add_file_feed_entries(std::vector<ParameterEntry> &e)
+      {
+        const std::string F = "Feed";
+        e.push_back(in_file(bool_entry(F,
+                                       "Enabled",
+                                       &P::feed,
+                                       &FeedParameters::enabled,
+                                       "Feed particles at the feed plane with "
+                                       "the inflow velocity, at the rate of "
+                                       "the volume fraction (true or false)."),
+                            pattern_of(Kind::boolean)));
+        e.push_back(in_file(real_entry(F,
+                                       "Volume fraction",
+                                       &P::feed,
+                                       &FeedParameters::volume_fraction,
+                                       "Feed area fraction phi [-] in (0, "
+                                       "0.5). Paper: 0.05, 0.10, 0.15."),
+                            real_pattern(0, 0.5)));
+        e.push_back(in_file(real_entry(F,
+                                       "Feed position",
+                                       &P::feed,
+                                       &FeedParameters::feed_x,
+                                       "x of the feed plane [m] (particle "
+                                       "centres), at least one radius from "
+                                       "the inlet and from the membrane face "
+                                       "(or the outlet). Paper: 1 um."),
+                            real_pattern(0)));
+        EntryPattern seed_pattern  = pattern_of(Kind::integer);
+        seed_pattern.integer_lower = 0;
+        e.push_back(in_file(integer_entry(F,
+                                          "Seed",
+                                          &P::feed,
+                                          &FeedParameters::seed,
+                                          "Seed of the lateral positions "
+                                          "(reproducible), an integer in [0, "
+                                          "2147483647] (no unit)."),
+                            seed_pattern));
+      }
+
+      /// The contact and DLVO entries the parameter file does not declare.
+      void
+      add_internal_interaction_entries(std::vector<ParameterEntry> &e)
+      {
+        const std::string C = "DEM/Contact";
+        e.push_back(contact_law_entry());
+        e.push_back(bool_entry(C,
+                               "paper pair damping",
+                               &P::contact,
+                               &ContactParameters::paper_pair_damping,
+                               "true: the dashpot of a particle pair uses the "
+                               "particle mass as eq 18 is written (2 m*); "
+                               "false: the effective mass m* (no unit)."));
+        e.push_back(real_entry(C,
+                               "tangential stiffness ratio",
+                               &P::contact,
+                               &ContactParameters::tangential_ratio,
+                               "c = K_s/K_n = eta_s/eta_n [-] (eqs 19-20), in "
+                               "(0, 10]; not in the paper."));
+        e.push_back(real_entry(C,
+                               "Hertz reference velocity",
+                               &P::contact,
+                               &ContactParameters::hertz_reference_velocity,
+                               "Smallest impact speed [m/s] for the Hertz "
+                               "contact-duration estimate, > 0."));
+        const std::string D = "DEM/DLVO";
+        e.push_back(real_entry(D,
+                               "relative permittivity",
+                               &P::dlvo,
+                               &DLVOParameters::relative_permittivity,
+                               "eps_r [-], >= 1; paper Table 1."));
+        e.push_back(real_entry(D,
+                               "electrolyte ionic valency",
+                               &P::dlvo,
+                               &DLVOParameters::valency,
+                               "z [-], > 0; paper Table 1."));
+        e.push_back(real_entry(D,
+                               "temperature",
+                               &P::dlvo,
+                               &DLVOParameters::temperature,
+                               "T [K], > 0; paper Table 1."));
+        e.push_back(real_entry(D,
+                               "minimum separation",
+                               &P::dlvo,
+                               &DLVOParameters::minimum_separation,
+                               "H_min [m] in (0, 1e-7): forces at max(H, "
+                               "H_min); Israelachvili 2011: 0.165 nm."));
+        e.push_back(real_entry(D,
+                               "DLVO cutoff",
+                               &P::dlvo,
+                               &DLVOParameters::cutoff,
+                               "Surface separation [m], > minimum "
+                               "separation, beyond which DLVO forces are "
+                               "zero."));
+        e.push_back(real_entry(D,
+                               "taper fraction",
+                               &P::dlvo,
+                               &DLVOParameters::taper_fraction,
+                               "Fraction [-] of the cutoff over which the "
+                               "force tapers to zero, in [0, 1)."));
+        e.push_back(bool_entry(D,
+                               "lateral walls",
+                               &P::dlvo,
+                               &DLVOParameters::lateral_walls,
+                               "Whether lateral walls also interact by DLVO "
+                               "(true or false, no unit)."));
+      }
+
+      /// The gravity, integrator and feed entries the parameter file does
+      /// not declare (the fluid density and the inflow velocity come from
+      /// the scene's fluid, the outlet from `Particles/Outlet removal
+      /// distance').
+      void
+      add_internal_other_entries(std::vector<ParameterEntry> &e)
+      {
+        e.push_back(real_entry("DEM/Gravity",
+                               "fluid density",
+                               &P::gravity,
+                               &GravityParameters::fluid_density,
+                               "Fluid density for buoyancy [kg/m^3], >= 0."));
+        const std::string I = "DEM/Integrator";
+        e.push_back(real_entry(I,
+                               "maximum displacement fraction",
+                               &P::integrator,
+                               &IntegratorParameters::max_displacement_fraction,
+                               "Largest displacement per sub-step as a "
+                               "fraction [-] of the smallest radius, in (0, "
+                               "0.5]."));
+        e.push_back(real_entry(I,
+                               "neighbour skin",
+                               &P::integrator,
+                               &IntegratorParameters::neighbour_skin,
+                               "Verlet-list skin [m], > 0."));
+        e.push_back(integer_entry(I,
+                                  "maximum sub-steps",
+                                  &P::integrator,
+                                  &IntegratorParameters::max_substeps,
+                                  "Safety limit of sub-steps per fluid step, "
+                                  ">= 1 (no unit)."));
+        const std::string F = "DEM/Feed";
+        e.push_back(real_entry(F,
+                               "inflow velocity",
+                               &P::feed,
+                               &FeedParameters::inflow_velocity,
+                               "U [m/s] of fed particles (x direction), "
+                               "finite, > 0 when the feed is enabled."));
+        e.push_back(real_entry(F,
+                               "outlet x",
+                               &P::feed,
+                               &FeedParameters::outlet_x,
+                               "Removal plane [m], any value; negative: Lx."));
+        e.push_back(real_entry(F,
+                               "feed minimum gap",
+                               &P::feed,
+                               &FeedParameters::minimum_gap,
+                               "Smallest surface gap [m] of a fed particle, "
+                               ">= 0."));
+        e.push_back(integer_entry(F,
+                                  "feed attempts",
+                                  &P::feed,
+                                  &FeedParameters::attempts,
+                                  "Random positions tried per particle and "
+                                  "step, >= 1 (no unit)."));
+      }
+    } // namespace
+
+    std::vector<ParameterEntry>
+    parameter_entries()
+    {
+      std::vector<ParameterEntry> e;
+      add_file_material_entries(e);
+      add_file_interaction_entries(e);
+      add_file_feed_entries(e);
+      add_internal_interaction_entries(e);
+      add_internal_other_entries(e);
       return e;
     }
   } // namespace dem

@@ -272,9 +272,9 @@ main()
         e.set(p, "contact, double layer");
       if (e.name == "contact law")
         e.set(p, "Hertz");
-      if (e.name == "seed")
+      if (e.name == "Seed")
         e.set(p, "18446744073709551615");
-      if (e.name == "feed volume fraction")
+      if (e.name == "Volume fraction") // Particles/Feed: the feed's phi
         e.set(p, "1.5");
     }
     check.truth("entries: values set from text",

@@ -4,6 +4,7 @@
 // particle and no feed constructs no particle code at all.
 #pragma once
 
+#include <permeate/dem/parameter_entries.h>
 #include <permeate/dem/parameters.h>
 
 #include <deal.II/base/parameter_handler.h>
