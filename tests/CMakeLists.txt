@@ -82,9 +82,7 @@ set_tests_properties(architecture.include_graph PROPERTIES LABELS quick)
 add_test(NAME architecture.code_measures
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/code_measures.py
           ${PROJECT_SOURCE_DIR})
-# Known failure while navier_stokes.cc, immersed_assembly.cc and
-# particle_system.cc are being split (issue 10).
-set_tests_properties(architecture.code_measures PROPERTIES LABELS quick WILL_FAIL TRUE)
+set_tests_properties(architecture.code_measures PROPERTIES LABELS quick)
 # The hard cases (issue 11; doc/reliability.md, "Hard cases").
 permeate_scene_test(hard.re50 hard/re50.py hard)
 permeate_scene_test(hard.large_time_step hard/large_time_step.py hard)
