@@ -251,7 +251,7 @@ namespace permeate
     {
       if (cell->is_artificial())
         continue;
-      const BoundingBox<dim> box   = cell_bounding_box<dim>(cell);
+      const BoundingBox<dim> box   = cell->bounding_box();
       const unsigned int     index = cell->active_cell_index();
       const CellLocation     where = classify_cell(box, disks, cutting);
       if (where == CellLocation::inactive || where == CellLocation::extension)

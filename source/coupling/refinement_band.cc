@@ -26,7 +26,7 @@ namespace permeate
     for (const auto &cell : flow.get_triangulation().active_cell_iterators())
       if (cell->is_locally_owned())
       {
-        const auto box = cell_bounding_box<dim>(cell);
+        const auto box = cell->bounding_box();
         for (unsigned int d = 0; d < dim; ++d)
           local.push_back(box.lower_bound(d));
         for (unsigned int d = 0; d < dim; ++d)
@@ -165,7 +165,7 @@ namespace permeate
           for (const auto &cell : tria.active_cell_iterators())
             if (cell->is_locally_owned())
             {
-              const auto box  = cell_bounding_box<dim>(cell);
+              const auto box  = cell->bounding_box();
               bool       near = false;
               for (const auto &[c, r] : disks)
                 if (distance_to_box(c, box) < r)

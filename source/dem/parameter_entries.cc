@@ -247,6 +247,12 @@ namespace permeate
                 "DEM parameter 'Forces': unknown force model `" + name
                 + "'; known: " + list);
             }
+            // A model named twice would act twice: refused here, as input,
+            // rather than when the particle system is built.
+            if (std::find(names.begin(), names.end(), name) != names.end())
+              throw std::invalid_argument(
+                "DEM parameter 'Forces': force model `" + name
+                + "' is named twice; name each model once");
             names.push_back(name);
           }
           p.forces = names;

@@ -2,7 +2,6 @@
 // grad-div, BDF time derivative), the outlet terms and the global loop;
 // see include/permeate/fluid/navier_stokes.h.
 #include <permeate/fluid/navier_stokes.h>
-#include <permeate/geometry/cell_box.h>
 
 #include "solver_internals.h"
 

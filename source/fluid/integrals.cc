@@ -2,7 +2,6 @@
 // motion functional, the manufactured-solution errors and the energy
 // budget; see include/permeate/fluid/navier_stokes.h.
 #include <permeate/fluid/navier_stokes.h>
-#include <permeate/geometry/cell_box.h>
 
 #include "solver_internals.h"
 

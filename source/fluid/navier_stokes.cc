@@ -2,7 +2,6 @@
 // described in include/permeate/fluid/navier_stokes.h): set-up, boundary
 // data and constraints, and the mesh changes (adaptive refinement, remesh).
 #include <permeate/fluid/navier_stokes.h>
-#include <permeate/geometry/cell_box.h>
 
 #include "solver_internals.h"
 

@@ -2,7 +2,6 @@
 // continuation, and BDF time stepping; see
 // include/permeate/fluid/navier_stokes.h.
 #include <permeate/fluid/navier_stokes.h>
-#include <permeate/geometry/cell_box.h>
 
 #include "solver_internals.h"
 

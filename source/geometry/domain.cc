@@ -35,7 +35,7 @@ namespace permeate
     double
     distance_to_cell(const Point<dim> &p, const Cell &cell)
     {
-      return distance_to_box(p, cell_bounding_box<dim>(cell));
+      return distance_to_box(p, cell->bounding_box());
     }
 
     /// Refine once every locally owned cell for which @p predicate holds.

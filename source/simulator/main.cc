@@ -330,6 +330,11 @@ main(int argc, char *argv[])
     return 2;
   }
 
+  // A resumed run needs a whole checkpoint of this scene: checked with the
+  // rest of the input, before the output directory is touched.
+  if (!resumable(prm, arg, root))
+    return 2;
+
   // All input is checked (on every rank alike): only now is anything
   // written.
   const std::string dir_error
@@ -341,9 +346,6 @@ main(int argc, char *argv[])
                 << std::endl;
     return 2;
   }
-  if (!resumable(prm, arg, root))
-    return 2;
-
   try
   {
     permeate::run_simulation<2>(prm, arg, MPI_COMM_WORLD);

@@ -4,6 +4,7 @@
 // time scale). They run before any work or output starts, and every refusal
 // names the entry and what is allowed (InputError).
 #include <permeate/dem/particle_system.h>
+#include <permeate/geometry/cell_box.h>
 #include <permeate/simulator/parameters.h>
 
 #include <algorithm>
@@ -42,7 +43,7 @@ namespace permeate
     /// a particle exactly touching a wall or another particle is accepted.
     constexpr double contact_tolerance = 1e-9;
 
-    /// Distance from p to the box [a0, a1] x [b0, b1].
+    /// Distance from p to the box [a0, a1] x [b0, b1] (SI).
     double
     distance_to_box(const std::array<double, 2> &p,
                     double                       a0,
@@ -50,9 +51,10 @@ namespace permeate
                     double                       b0,
                     double                       b1)
     {
-      const double dx = std::max({a0 - p[0], 0., p[0] - a1});
-      const double dy = std::max({b0 - p[1], 0., p[1] - b1});
-      return std::hypot(dx, dy);
+      return permeate::distance_to_box(
+        dealii::Point<2>(p[0], p[1]),
+        dealii::BoundingBox<2>(
+          std::make_pair(dealii::Point<2>(a0, b0), dealii::Point<2>(a1, b1))));
     }
 
     /// The scene's reference length and velocity as the domain chooses them

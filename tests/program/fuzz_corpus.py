@@ -86,8 +86,9 @@ ENTRIES = [
     ("Time stepping/Time step", [1.88e-8, 9.4e-9], [0, -1, 1e300, 1e-300], None),
     ("Time stepping/End time", [3.76e-8], [0, -1, 1e-9, 1e300], None),
     ("Output/Time series interval", [1, 2], [0, -1], None),
-    # The base scene is steady: checkpoints are for unsteady runs.
-    ("Simulation control/Checkpoint interval", [0], [-1, 1], None),
+    # The base scene is unsteady (parameters/default.prm): a checkpoint
+    # every step is valid.
+    ("Simulation control/Checkpoint interval", [0, 1], [-1], None),
     ("Output/Field interval", [0, 1], [-1], None),
     ("Output/Corner probe distance", [7.5e-8, 1e-7], [0, -1, 1e300, 2e-6], None),
     ("Convergence study/First level", [0], [13], None),
