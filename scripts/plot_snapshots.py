@@ -2,8 +2,8 @@
 """Velocity and pressure contour snapshots with the particles drawn, as the
 paper's Figs 6-7 (single particle), 10-11 (volume fraction) and 13-14 (pore
 size), from the PVTU/VTU fields and particles.csv that scripts/run_paper.py
-leaves in output/paper/. Reads deal.II's zlib-compressed binary VTU with
-scripts/vtu_reader.py (standard library only).
+leaves in output/paper/. Reads deal.II's VTU pieces with meshio (Debian
+package python3-meshio).
 
   scripts/plot_snapshots.py            all studies that have output
 """
@@ -18,8 +18,7 @@ import matplotlib.pyplot as plt
 import matplotlib.tri as mtri
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import vtu_reader
+import meshio
 
 root = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 out = os.path.join(root, "output", "paper")
@@ -27,8 +26,16 @@ figures = os.path.join(root, "doc", "figures")
 
 
 def read_step(pvtu):
-    step = vtu_reader.read_step(pvtu)
-    return {k: np.array(v, dtype=float).reshape(-1, n) for k, (v, n) in step.items()}
+    """All pieces of one PVTU record: {"points": ..., field: ...} as 2D
+    arrays (one row per point)."""
+    base = os.path.dirname(pvtu)
+    pieces = [meshio.read(os.path.join(base, n))
+              for n in re.findall(r'Source="([^"]+)"', open(pvtu).read())]
+    step = {"points": np.concatenate([m.points for m in pieces])}
+    for k in pieces[0].point_data:
+        v = np.concatenate([m.point_data[k] for m in pieces])
+        step[k] = v.reshape(len(v), -1).astype(float)
+    return step
 
 
 def pvd_records(d):

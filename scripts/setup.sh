@@ -15,6 +15,7 @@ packages=(
   openmpi-bin                   # mpirun
   numdiff                       # regression comparisons in the tests
   python3 python3-numpy python3-matplotlib   # test drivers and figures
+  python3-meshio                # VTU reader of the tests and scripts
   ccache
   gmsh                          # meshes of the body-fitted particle reference
 )

@@ -6,6 +6,11 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dem/CMakeLists.txt)
   add_subdirectory(dem)
 endif()
 
+# The test drivers read VTU with Debian's python3-meshio (scripts/setup.sh
+# installs it): Debian's interpreter, not another one earlier in PATH.
+if(EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 # A scene test: a Python driver (tests/<area>/<script>.py) that runs permeate

@@ -102,6 +102,27 @@ def check_reference(path, values, rel):
                   abs_tol=1e-12 if stored[k] == 0 else None)
 
 
+def read_vtu(path):
+    """A VTU file (deal.II's fields or particles) read with meshio (the
+    Debian package python3-meshio): .points and .point_data[name]."""
+    import meshio
+    return meshio.read(path)
+
+
+def read_pvtu(path):
+    """All pieces of a PVTU record, concatenated: (points, {name: values})
+    as numpy arrays (meshio reads the pieces; it has no PVTU reader)."""
+    import re
+    import numpy as np
+    base = os.path.dirname(path)
+    pieces = [read_vtu(os.path.join(base, n))
+              for n in re.findall(r'Source="([^"]+)"', open(path).read())]
+    points = np.concatenate([m.points for m in pieces])
+    data = {k: np.concatenate([m.point_data[k] for m in pieces])
+            for k in pieces[0].point_data}
+    return points, data
+
+
 def finish():
     if failures:
         print(f"{len(failures)} check(s) failed: {', '.join(failures)}")

@@ -46,15 +46,12 @@ check_true("progress line shown", "step 3/3" in p.stdout and "ETA" in p.stdout)
 
 # ParaView fields are in SI: coordinates in metres, velocity in m/s, pressure
 # in Pa (the solver's mesh is non-dimensional).
-sys.path.insert(0, os.path.join(sys.argv[2], "scripts"))
-import vtu_reader
 run(scene(base, {"Mesh/Global refinements": 0, "Output/Field format": "vtu",
                  "Time stepping/End time": 5.64e-8}, "vtu"))
-step = vtu_reader.read_step("vtu/solution_0001.pvtu")
-check("field output: largest x [m]", max(vtu_reader.component(step, "points", 0)), 21e-6,
-      rel=1e-6)
-speed = max(abs(v) for v in vtu_reader.component(step, "velocity", 0))
+points, fields = read_pvtu("vtu/solution_0001.pvtu")
+check("field output: largest x [m]", float(points[:, 0].max()), 21e-6, rel=1e-6)
+speed = float(abs(fields["velocity"][:, 0]).max())
 check_true("field output: velocity in m/s", 3 < speed < 6, f"(max |u_x| = {speed:.4g} m/s)")
-check("field output: pressure in Pa", max(vtu_reader.component(step, "pressure", 0)),
+check("field output: pressure in Pa", float(fields["pressure"].max()),
       read_csv("vtu/time_series.csv")[-1]["dp_total"], rel=0.5)
 finish()

@@ -133,19 +133,18 @@ for name, (over, n_steps) in scenes.items():
 
 # The particles for ParaView (particles.pvd + particles_NNNN.vtu, written
 # with the fields: steps 0, 8, 16, 24), continued by the resumed run.
-sys.path.insert(0, sys.argv[2] + "/scripts")
-import vtu_reader  # noqa: E402
 pvd = lambda out: [l for l in open(out + "/particles.pvd") if "DataSet" in l]
 check_true("particles.pvd has the 4 field times", len(pvd("particle_whole")) == 4,
            f"({len(pvd('particle_whole'))})")
 check_true("particles.pvd of the resumed run lists the same files",
            pvd("particle_whole") == pvd("particle_killed"))
 last = read_csv("particle_whole/particles.csv")[-1]
-points = vtu_reader.read_vtu("particle_whole/particles_0003.vtu")
-check("particle VTU at the end: x [m] (float32)", points["points"][0][0], last["x"], rel=1e-6)
-check("particle VTU at the end: y [m] (float32)", points["points"][0][1], last["y"], rel=1e-6)
-check("particle VTU: diameter [m]", points["diameter"][0][0], 1e-6, rel=1e-6)
-check("particle VTU: velocity x [m/s]", points["velocity"][0][0], last["vx"], rel=1e-6)
+particles = read_vtu("particle_whole/particles_0003.vtu")
+check("particle VTU at the end: x [m] (float32)", particles.points[0][0], last["x"], rel=1e-6)
+check("particle VTU at the end: y [m] (float32)", particles.points[0][1], last["y"], rel=1e-6)
+check("particle VTU: diameter [m]", particles.point_data["diameter"][0], 1e-6, rel=1e-6)
+check("particle VTU: velocity x [m/s]", particles.point_data["velocity"][0][0], last["vx"],
+      rel=1e-6)
 
 # Checkpoints do not change the result beyond the solver tolerance.
 over, n_steps = scenes["particle"]
