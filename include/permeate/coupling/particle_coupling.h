@@ -2,7 +2,7 @@
 // flow solver through a sharp (cut-cell) immersed boundary.
 //
 // One coupled time step n -> n+1 of size dt (doc/coupling.md), as
-// Simulator::advance runs it:
+// FlowRun::advance (source/simulator/flow_run.h) runs it:
 //   1. predict_positions: the DEM advances the particles over dt, sub-cycled
 //      for the stiff contacts, with the hydrodynamic force and torque of the
 //      last solve held; this gives X^{n+1} (to O(dt^2) in the change of the

@@ -7,7 +7,8 @@
 // ParameterHandler checks, and a setter that parses a text value into
 // Parameters (throwing std::invalid_argument that names the entry when the
 // text is not a value of the right type). The range checks stay in
-// Parameters::validate() and in the scene's checks (core/parameters.cc).
+// Parameters::validate() and in the scene's checks
+// (source/simulator/parameter_checks.cc).
 //
 // The glue (coupling/particle_parameters.cc) is two loops over the entries
 // with in_parameter_file set:
