@@ -409,12 +409,10 @@ namespace permeate
                        update_values | update_gradients
                          | update_quadrature_points);
       fs.reinit(cell);
-      std::vector<Tensor<1, dim>> u(nq);
-      std::vector<Tensor<2, dim>> grad_u(nq);
-      std::vector<double>         p(nq);
-      fs[velocities].get_function_values(solution, u);
-      fs[velocities].get_function_gradients(solution, grad_u);
-      fs[pressure].get_function_values(solution, p);
+      const fluid_internal::SurfaceSolution<dim> surface(fs, solution);
+      const auto                                &u      = surface.u;
+      const auto                                &grad_u = surface.grad_u;
+      const auto                                &p      = surface.p;
 
       const auto    &body  = bodies[piece.body];
       const int      first = rigid_index[piece.body];

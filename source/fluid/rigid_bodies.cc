@@ -245,13 +245,11 @@ namespace permeate
                            update_values | update_gradients
                              | update_quadrature_points);
           fs.reinit(cell);
-          std::vector<Tensor<1, dim>> u(nq);
-          std::vector<Tensor<2, dim>> grad_u(nq);
-          std::vector<double>         p(nq);
-          fs[velocities].get_function_values(solution, u);
-          fs[velocities].get_function_gradients(solution, grad_u);
-          fs[pressure].get_function_values(solution, p);
-          const auto &B    = bodies[piece.body];
+          const fluid_internal::SurfaceSolution<dim> surface(fs, solution);
+          const auto                                &u      = surface.u;
+          const auto                                &grad_u = surface.grad_u;
+          const auto                                &p      = surface.p;
+          const auto                                &B = bodies[piece.body];
           const int first  = rigid_index.empty() ? -1 : rigid_index[piece.body];
           Tensor<1, dim> V = B.velocity;
           double         spin = B.spin;

@@ -27,6 +27,31 @@ namespace permeate
 {
   namespace fluid_internal
   {
+    /// The solution's velocity, velocity gradient and pressure at the
+    /// points of @p fs (reinit'ed on a cut cell's surface piece): what the
+    /// Nitsche terms and the surface forces read.
+    template <int dim>
+    struct SurfaceSolution
+    {
+      template <typename VectorType>
+      SurfaceSolution(const dealii::FEValues<dim> &fs,
+                      const VectorType            &solution)
+          : u(fs.n_quadrature_points)
+          , grad_u(fs.n_quadrature_points)
+          , p(fs.n_quadrature_points)
+      {
+        const dealii::FEValuesExtractors::Vector velocities(0);
+        const dealii::FEValuesExtractors::Scalar pressure(dim);
+        fs[velocities].get_function_values(solution, u);
+        fs[velocities].get_function_gradients(solution, grad_u);
+        fs[pressure].get_function_values(solution, p);
+      }
+
+      std::vector<dealii::Tensor<1, dim>> u;
+      std::vector<dealii::Tensor<2, dim>> grad_u;
+      std::vector<double>                 p;
+    };
+
     /// zeta_c(x): the rigid motion of unknown c of a body with centre X in
     /// 2D: translation e_0, e_1 and rotation e_z x (x - X).
     template <int dim>
