@@ -394,9 +394,7 @@ namespace permeate
     const unsigned int nd = fe->n_dofs_per_cell();
     const double penalty  = immersed_prm.nitsche_penalty * nu / mesh_size(cell);
     const auto  &bodies   = immersed->bodies();
-    const FEValuesExtractors::Vector velocities(0);
-    const FEValuesExtractors::Scalar pressure(dim);
-    std::vector<unsigned int>        component(nd);
+    std::vector<unsigned int> component(nd);
     for (unsigned int i = 0; i < nd; ++i)
       component[i] = fe->system_to_component_index(i).first;
 

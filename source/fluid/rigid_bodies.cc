@@ -227,9 +227,7 @@ namespace permeate
     const auto        &bodies = immersed->bodies();
     const unsigned int nb     = bodies.size();
     // Per body: F (dim), T.
-    std::vector<double>              sums(nb * (dim + 1), 0.);
-    const FEValuesExtractors::Vector velocities(0);
-    const FEValuesExtractors::Scalar pressure(dim);
+    std::vector<double> sums(nb * (dim + 1), 0.);
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned()
           && immersed->location(cell) == CellLocation::cut)
