@@ -11,7 +11,11 @@ its particle and without it (the same mesh and steps):
 Not a test: the numbers are machine-dependent (a shared 2-core machine is
 noisy by +-20 %); --repeat R keeps the fastest of R runs (default 1).
 
-  scripts/benchmark_passage.py [--np N] [--repeat R]"""
+  scripts/benchmark_passage.py [--np N] [--repeat R] [--steps S]
+                               [--set 'Sub/Entry=value' ...]
+
+--steps S times S steps instead of the whole passage (the first S steps:
+the particle upstream of the pore); --set adds entries to both runs."""
 import os
 import re
 import subprocess
@@ -24,7 +28,12 @@ binary = os.environ.get("PERMEATE_BINARY", os.path.join(root, "build", "permeate
 base = os.path.join(root, "parameters", "single-particle.prm")
 arg = lambda name, default: (int(sys.argv[sys.argv.index(name) + 1])
                              if name in sys.argv else default)
-ranks, repeat = arg("--np", 1), arg("--repeat", 1)
+ranks, repeat, steps = arg("--np", 1), arg("--repeat", 1), arg("--steps", 425)
+extra = {}
+for i, a in enumerate(sys.argv):
+    if a == "--set":
+        key, value = sys.argv[i + 1].split("=", 1)
+        extra[key] = value
 work = tempfile.mkdtemp(prefix="permeate-passage-")
 
 
@@ -46,7 +55,7 @@ def run(name, over):
     for _ in range(repeat):
         d = os.path.join(work, name)
         path = d + ".prm"
-        open(path, "w").write(with_overrides(open(base).read(), dict(over, **{
+        open(path, "w").write(with_overrides(open(base).read(), dict(extra, **over, **{
             "Simulation control/Output directory": d, "Simulation control/Progress": "off",
             "Output/Field format": "none"})))
         cmd = ([binary, path] if ranks == 1 else ["mpirun", "-np", str(ranks), binary, path])
@@ -60,11 +69,11 @@ def run(name, over):
 
 rows = {}
 for label, over in [("coupled", {}), ("particle-free", {"Particles/Initial particles": ""})]:
-    full, summary = run(label + "_425", over)
+    full, summary = run(label + "_full", dict(over, **{"Time stepping/End time": steps * 1.88e-8}))
     short, _ = run(label + "_25", dict(over, **{"Time stepping/End time": 25 * 1.88e-8}))
     dofs = re.search(r"(\d+) DOFs", summary).group(1)
-    rows[label] = (full, (full - short) / 400, dofs, summary)
-print(f"single passage, {ranks} rank(s), 425 steps\n")
+    rows[label] = (full, (full - short) / (steps - 25), dofs, summary)
+print(f"single passage, {ranks} rank(s), {steps} steps\n")
 print("| run | DOFs | wall time [s] | per step [ms] |")
 print("|---|---:|---:|---:|")
 for label, (full, step, dofs, _) in rows.items():

@@ -12,6 +12,10 @@ packages=(
   cmake g++ make                # tool chain
   libdeal.ii-dev                # deal.II 9.4 with MPI, p4est, Trilinos, PETSc, HDF5
   libeigen3-dev                 # DEM core
+  libmumps-dev libsuitesparse-dev  # MUMPS and UMFPACK through their C interfaces
+  libopenblas0-serial           # optimised BLAS for MUMPS/UMFPACK (single-threaded:
+                                # deterministic; factorisations 2x faster than
+                                # the reference BLAS)
   openmpi-bin                   # mpirun
   numdiff                       # regression comparisons in the tests
   python3 python3-numpy python3-matplotlib   # test drivers and figures

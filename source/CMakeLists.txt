@@ -13,6 +13,11 @@ add_library(permeate_lib STATIC
   fluid/immersed_assembly.cc
   fluid/rigid_bodies.cc
   fluid/immersed_solver.cc
+  fluid/patch_preconditioner.cc
+  fluid/capacitance_preconditioner.cc
+  fluid/direct_factorization.cc
+  fluid/replicated_sparse.cc
+  fluid/sparse_lu.cc
   fluid/checkpoint.cc
   postprocess/flow_diagnostics.cc
   io/output_parameters.cc
@@ -30,7 +35,14 @@ add_library(permeate_lib STATIC
   simulator/convergence_study.cc
 )
 target_include_directories(permeate_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(permeate_lib permeate_dem)
+# MUMPS through its C interface (fluid/direct_factorization.cc): Debian's
+# libmumps-dev, which deal.II's Trilinos (Amesos) is built against.
+find_path(MUMPS_INCLUDE_DIR dmumps_c.h REQUIRED)
+find_library(MUMPS_DMUMPS_LIBRARY dmumps REQUIRED)
+find_library(MUMPS_COMMON_LIBRARY mumps_common REQUIRED)
+target_include_directories(permeate_lib PRIVATE ${MUMPS_INCLUDE_DIR})
+target_link_libraries(permeate_lib permeate_dem ${MUMPS_DMUMPS_LIBRARY}
+                      ${MUMPS_COMMON_LIBRARY})
 deal_ii_setup_target(permeate_lib)
 
 add_executable(permeate simulator/main.cc)

@@ -472,7 +472,7 @@ namespace permeate
   void
   NavierStokesSolver<dim>::assemble(const bool with_matrix)
   {
-    if (immersed && prm.particle_operator_update)
+    if (local_update_active())
     {
       assemble_with_local_update(with_matrix);
       return;

@@ -70,6 +70,36 @@ namespace permeate
                         "particles (fluid/immersed_solver.cc). refactorise: "
                         "a new factorisation every step (the reference; "
                         "slower).");
+      prm.declare_entry(
+        "Particle preconditioner",
+        "auto",
+        Selection("auto|capacitance|patch"),
+        "local update: the preconditioner of the FGMRES solve around the "
+        "particle-free factorisation A0 (fluid/immersed_solver.cc). "
+        "capacitance: Woodbury's identity on each connected block of the "
+        "operator change C, with the inverse entries of A0 on the block's "
+        "DoFs from MUMPS (exact for one block: one FGMRES iteration; the "
+        "blocks of several particles couple through A0^-1 and cost "
+        "iterations, and a block of many touching particles a large dense "
+        "matrix). patch: a symmetric two-level Schwarz step, an exact sparse "
+        "solve on a patch of cells around the particles before and after "
+        "A0^-1 (4-6 iterations, each block of the patch factorised on its "
+        "own). auto: capacitance when the change is one block of at most "
+        "2000 DoFs, the patch otherwise. capacitance and auto need "
+        "Amesos_Mumps (otherwise: patch).");
+      prm.declare_entry(
+        "Viscous term",
+        "auto",
+        Selection("auto|stress|gradient"),
+        "The weak form of the viscous term: stress, 2 nu eps(u) : eps(v) "
+        "(the physical traction on a boundary: needed for the torque on "
+        "a particle), or gradient, nu grad u : grad v (a sparser operator: "
+        "the velocity components decouple; measured on the single-particle "
+        "mesh, half the factor size and back-substitution time). Both have "
+        "the do-nothing outlet nu du/dn - p n = 0 and the same solution of "
+        "the flow without particles. auto: stress with particles (immersed "
+        "or body-fitted), gradient otherwise; gradient is refused with "
+        "particles.");
       prm.declare_entry("Particle patch layers",
                         "2",
                         Integer(0, 20),
@@ -89,6 +119,18 @@ namespace permeate
                         Integer(0, 10),
                         "Fill level of the ILU velocity preconditioner, "
                         "0..10.");
+      prm.declare_entry("Direct solver processes",
+                        "all",
+                        Selection("all|first"),
+                        "Amesos_Mumps: which MPI processes take part in the "
+                        "factorisations and solves. all: every process "
+                        "(distributed; MUMPS's parallel solve sums the "
+                        "contributions of other processes in the order the "
+                        "messages arrive, so two identical runs on several "
+                        "processes differ in their last digits). first: "
+                        "the first process only, the matrix and vectors "
+                        "gathered there: bit-identical runs on any number "
+                        "of processes, a serial direct solver.");
       prm.declare_entry("Direct solver package",
                         "Amesos_Mumps",
                         Selection("Amesos_Mumps|Amesos_Klu"),
@@ -293,8 +335,11 @@ namespace permeate
                                    ? LinearSolverType::direct
                                    : LinearSolverType::iterative;
       direct_solver_package    = prm.get("Direct solver package");
+      serial_direct_solver     = prm.get("Direct solver processes") == "first";
       particle_operator_update = prm.get("Particle operator") == "local update";
       particle_patch_layers    = prm.get_integer("Particle patch layers");
+      particle_preconditioner  = prm.get("Particle preconditioner");
+      viscous_form             = prm.get("Viscous term");
       velocity_preconditioner  = prm.get("Velocity preconditioner");
       ilu_fill                 = prm.get_integer("ILU fill");
       linear_tolerance         = prm.get_double("Linear tolerance");

@@ -370,7 +370,14 @@ namespace permeate
   {
     const unsigned int n = rigid_solution.size();
     rigid_residual.assign(n, 0.);
-    if (with_matrix)
+    if (with_matrix && local_update_active())
+    {
+      rigid_block.reinit(n, n);
+      patch->rigid_columns.resize(n);
+      for (auto &c : patch->rigid_columns)
+        c.reinit(dof_handler.n_dofs());
+    }
+    else if (with_matrix)
     {
       rigid_block.reinit(n, n);
       rigid_column_assembly.resize(n);
@@ -484,15 +491,44 @@ namespace permeate
       }
       if (first >= 0 && local_matrix)
         for (unsigned int k = 0; k < rigid_modes; ++k)
-          zero_constraints.distribute_local_to_global(
-            columns[k], indices, rigid_column_assembly[first + k]);
+          add_rigid_column(first + k, columns[k], indices);
+    }
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::add_rigid_column(
+    const unsigned int                          k,
+    const Vector<double>                       &local_column,
+    const std::vector<types::global_dof_index> &indices)
+  {
+    if (!local_update_active())
+    {
+      zero_constraints.distribute_local_to_global(local_column,
+                                                  indices,
+                                                  rigid_column_assembly[k]);
+      return;
+    }
+    // The local update's sparse column, condensed like a vector.
+    auto &column = patch->rigid_columns[k];
+    for (unsigned int i = 0; i < indices.size(); ++i)
+    {
+      if (local_column(i) == 0.)
+        continue;
+      if (!zero_constraints.is_constrained(indices[i]))
+        column.add(indices[i], 0, local_column(i));
+      else
+        for (const auto &e :
+             *zero_constraints.get_constraint_entries(indices[i]))
+          column.add(e.first, 0, local_column(i) * e.second);
     }
   }
 
   template <int dim>
   void
   NavierStokesSolver<dim>::assemble_ghost_penalty(
-    TrilinosWrappers::SparseMatrix *matrix)
+    TrilinosWrappers::SparseMatrix         *matrix,
+    fluid_internal::ReplicatedSparseMatrix *change)
   {
     if (ghost_faces.empty())
       return;
@@ -590,6 +626,8 @@ namespace permeate
       local_rhs *= -1.;
       if (matrix)
         zero_constraints.distribute_local_to_global(A, indices, *matrix);
+      if (change)
+        zero_constraints.distribute_local_to_global(A, indices, *change);
       zero_constraints.distribute_local_to_global(local_rhs,
                                                   indices,
                                                   system_rhs);
@@ -622,6 +660,12 @@ namespace permeate
     FullMatrix<double> *,
     Vector<double> &);
   template void
+  NavierStokesSolver<2>::add_rigid_column(
+    unsigned int,
+    const Vector<double> &,
+    const std::vector<types::global_dof_index> &);
+  template void
   NavierStokesSolver<2>::assemble_ghost_penalty(
-    TrilinosWrappers::SparseMatrix *);
+    TrilinosWrappers::SparseMatrix *,
+    fluid_internal::ReplicatedSparseMatrix *);
 } // namespace permeate

@@ -9,38 +9,35 @@
 // true system, with the rigid unknowns W of the free bodies eliminated
 // exactly through the small block D (x the fluid unknowns):
 //
-//   (A - B D^-1 B^T) x = f - B D^-1 g,     W = D^-1 (g - B^T x),
+//   A_r x = (A - B D^-1 B^T) x = f - B D^-1 g,     W = D^-1 (g - B^T x),
 //
-// preconditioned by the two-level (multiplicative Schwarz) step
+// preconditioned around the factorisation of A0 by one of
+//   capacitance  Woodbury's identity on each block of the change
+//                (fluid/capacitance_preconditioner.cc): exact for one
+//                block, so that FGMRES stops after one iteration;
+//   patch        a symmetric Schwarz step with exact solves on a patch
+//                around the bodies (fluid/patch_preconditioner.cc);
+// `Particle preconditioner = auto' takes the first for one block, the
+// second otherwise.
 //
-//   z = A0^-1 r,   z_P += (A - B D^-1 B^T)_PP^-1 (r - (A - B D^-1 B^T) z)_P,
+// The change dA, the columns B and the patch are small; they are held on
+// every process (fluid_internal::ReplicatedSparseMatrix, merged in a fixed
+// order), and the small factorisations are done on every process, so that
+// the result does not depend on the order of messages (bit-identical runs on
+// the same processes) and agrees between process counts to the solver
+// tolerance.
 //
-// where P is the patch of DoFs of the cells within a few cell sizes of the
-// bodies' surfaces (Fluid solver/Particle patch layers). After the first
-// half the residual lives only on the modified rows, all inside P; the
-// exact patch solve removes it there, leaving a residual on the patch's
-// rim, where the bodies' disturbance has decayed. A few iterations per solve
-// (doc/coupling.md, solver cost) replace a new factorisation of the whole
-// operator per step. The patch system is small (a few thousand DoFs per
-// body) and is gathered and factorised (UMFPACK) on every rank, so that the
-// result is the same on any number of ranks.
+// When FGMRES does not converge (fluid_internal::LocalUpdateFailure), the
+// step falls back to a new factorisation of the whole operator
+// (solve_linear_system); the run summary counts the fallbacks.
 #include <permeate/fluid/navier_stokes.h>
 
 #include "solver_internals.h"
 
 #include <deal.II/base/quadrature_lib.h>
 
-#include <deal.II/dofs/dof_tools.h>
-
-#include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/solver_gmres.h>
-#include <deal.II/lac/trilinos_sparsity_pattern.h>
-
-#include <Amesos.h>
-#include <Amesos_Mumps.h>
-#include <Epetra_CrsMatrix.h>
-#include <Epetra_LinearProblem.h>
 
 #include <algorithm>
 #include <cmath>
@@ -53,97 +50,32 @@ namespace permeate
 
   namespace
   {
-    /// Entries (row, column, value) of the locally owned rows of @p m that
-    /// lie in the sorted index list @p set, with columns in it too.
-    void
-    append_rows(const TrilinosWrappers::SparseMatrix       &m,
-                const std::vector<types::global_dof_index> &set,
-                const IndexSet                             &owned,
-                std::vector<types::global_dof_index>       &rows,
-                std::vector<types::global_dof_index>       &cols,
-                std::vector<double>                        &values)
-    {
-      // Epetra's row view (deal.II's row iterators allocate per row).
-      const Epetra_CrsMatrix &A = m.trilinos_matrix();
-      for (const auto i : set)
-      {
-        if (!owned.is_element(i))
-          continue;
-        const int local_row = A.LRID(static_cast<int>(i));
-        int       n_entries = 0;
-        double   *v         = nullptr;
-        int      *c         = nullptr;
-        A.ExtractMyRowView(local_row, n_entries, v, c);
-        for (int e = 0; e < n_entries; ++e)
-        {
-          const types::global_dof_index col = A.GCID(c[e]);
-          if (v[e] != 0. && std::binary_search(set.begin(), set.end(), col))
-          {
-            rows.push_back(i);
-            cols.push_back(col);
-            values.push_back(v[e]);
-          }
-        }
-      }
-    }
-
     template <typename T>
     std::vector<T>
     gather(const std::vector<T> &local, const MPI_Comm comm)
     {
+      if (Utilities::MPI::n_mpi_processes(comm) == 1)
+        return local;
       const auto     all = dealii::Utilities::MPI::all_gather(comm, local);
       std::vector<T> r;
       for (const auto &v : all)
         r.insert(r.end(), v.begin(), v.end());
       return r;
     }
+
+    unsigned int
+    position_in(const std::vector<types::global_dof_index> &sorted,
+                const types::global_dof_index               i)
+    {
+      const auto it = std::lower_bound(sorted.begin(), sorted.end(), i);
+      Assert(it != sorted.end() && *it == i, ExcInternalError());
+      return it - sorted.begin();
+    }
+
+    /// FGMRES restart length of the local update: with either
+    /// preconditioner it converges in far fewer iterations.
+    constexpr unsigned int local_update_restart = 50;
   } // namespace
-
-  DirectFactorization::DirectFactorization()  = default;
-  DirectFactorization::~DirectFactorization() = default;
-
-  void
-  DirectFactorization::initialize(const TrilinosWrappers::SparseMatrix &A,
-                                  const std::string                    &package)
-  {
-    solver.reset(); // refers to the problem
-    problem = std::make_unique<Epetra_LinearProblem>();
-    problem->SetOperator(const_cast<Epetra_CrsMatrix *>(&A.trilinos_matrix()));
-    if (package == "Amesos_Mumps")
-    {
-      auto mumps = std::make_unique<Amesos_Mumps>(*problem);
-      // METIS nested dissection (ICNTL(7) = 5): measured on the 85k-DOF
-      // single-particle mesh, 10% faster factorisations and 25% faster
-      // back-substitutions than MUMPS's default (AMD).
-      mumps->SetICNTL(7, 5);
-      solver = std::move(mumps);
-    }
-    else
-    {
-      // The other Amesos packages of Fluid solver/Direct solver package.
-      Amesos factory;
-      solver.reset(factory.Create(package.c_str(), *problem));
-      AssertThrow(solver,
-                  ExcMessage("the Amesos package " + package
-                             + " of `Fluid solver/Direct solver package' is "
-                               "not available in this Trilinos"));
-    }
-    AssertThrow(solver->SymbolicFactorization() == 0,
-                ExcMessage(package + ": symbolic factorisation failed"));
-    AssertThrow(solver->NumericFactorization() == 0,
-                ExcMessage(package + ": numeric factorisation failed"));
-  }
-
-  void
-  DirectFactorization::solve(TrilinosWrappers::MPI::Vector       &x,
-                             const TrilinosWrappers::MPI::Vector &b)
-  {
-    problem->SetLHS(&x.trilinos_vector());
-    problem->SetRHS(const_cast<Epetra_MultiVector *>(
-      static_cast<const Epetra_MultiVector *>(&b.trilinos_vector())));
-    AssertThrow(solver->Solve() == 0,
-                ExcMessage("direct solver: the solve failed"));
-  }
 
   template <int dim>
   void
@@ -157,7 +89,8 @@ namespace permeate
         && std::abs(ps.base_time_coeff - a0) <= 1e-14 * std::abs(a0))
       return;
     TimerOutput::Scope t(timer, "particle-free operator");
-    if (ps.base_matrix.m() != monolithic_matrix.m() || ps.base_matrix.m() == 0)
+    if (ps.base_matrix.m() != monolithic_pattern->n_rows()
+        || ps.base_matrix.m() == 0)
       ps.base_matrix.reinit(*monolithic_pattern);
     ps.base_matrix = 0;
     ScratchData                          scratch(*mapping, *fe);
@@ -176,11 +109,18 @@ namespace permeate
                                                     ps.base_matrix);
       }
     ps.base_matrix.compress(VectorOperation::add);
-    ps.base_solver.initialize(ps.base_matrix, prm.direct_solver_package);
+    ps.base_solver.initialize(ps.base_matrix,
+                              prm.direct_solver_package,
+                              prm.serial_direct_solver);
+    ps.caches.clear(); // inverse entries of the old A0
+    if (use_capacitance())
+      ps.base_transpose.initialize_transpose(ps.base_matrix,
+                                             prm.serial_direct_solver);
     ++stats.preconditioner_builds;
     ps.base_valid      = true;
     ps.base_time_coeff = a0;
-    jacobian_stale     = false;
+    ps.base_block_dofs.clear(); // the patch's rows of A0 are out of date
+    jacobian_stale = false;
   }
 
   template <int dim>
@@ -197,41 +137,7 @@ namespace permeate
     system_rhs = 0;
     start_rigid_assembly(with_matrix);
     if (with_matrix)
-    {
-      // The pattern of dA: the modified cells' couplings, the ghost faces,
-      // the diagonals of the inactive DoFs.
-      ps.delta_pattern = std::make_unique<TrilinosWrappers::SparsityPattern>(
-        locally_owned_dofs, locally_owned_dofs, locally_relevant_dofs, comm);
-      std::vector<types::global_dof_index> idx(fe->n_dofs_per_cell());
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned()
-            && immersed->location(cell) != CellLocation::fluid)
-        {
-          cell->get_dof_indices(idx);
-          zero_constraints.add_entries_local_to_global(idx,
-                                                       *ps.delta_pattern,
-                                                       false);
-        }
-      std::vector<types::global_dof_index> a(fe->n_dofs_per_cell()),
-        b(fe->n_dofs_per_cell());
-      for (const auto &g : ghost_faces)
-      {
-        g.cell->get_dof_indices(a);
-        g.neighbor->get_dof_indices(b);
-        a.insert(a.end(), b.begin(), b.end());
-        zero_constraints.add_entries_local_to_global(a,
-                                                     *ps.delta_pattern,
-                                                     false);
-        a.resize(fe->n_dofs_per_cell());
-      }
-      for (const auto i : locally_owned_dofs)
-        if (zero_constraints.is_constrained(i))
-          ps.delta_pattern->add(i, i);
-      for (const auto i : inactive_dofs)
-        ps.delta_pattern->add(i, i);
-      ps.delta_pattern->compress();
-      ps.delta_matrix.reinit(*ps.delta_pattern);
-    }
+      ps.change.reinit(dof_handler.n_dofs(), &zero_constraints);
 
     ScratchData        scratch(*mapping, *fe);
     const unsigned int nd = fe->n_dofs_per_cell();
@@ -272,45 +178,40 @@ namespace permeate
           base_local *= -1.;
           zero_constraints.distribute_local_to_global(local_matrix,
                                                       indices,
-                                                      ps.delta_matrix);
+                                                      ps.change);
           zero_constraints.distribute_local_to_global(base_local,
                                                       indices,
-                                                      ps.delta_matrix);
+                                                      ps.change);
         }
       }
-    assemble_ghost_penalty(with_matrix ? &ps.delta_matrix : nullptr);
+    {
+      TimerOutput::Scope t2(timer, "ghost penalty");
+      assemble_ghost_penalty(nullptr, with_matrix ? &ps.change : nullptr);
+    }
+    // Inactive DoFs: A has the identity row e_i; the cells above removed
+    // A0's row (all cells around an inactive DoF are inactive).
     if (with_matrix)
       for (const auto i : inactive_dofs)
-        ps.delta_matrix.add(i, i, 1.);
+        ps.change.add(i, i, 1.);
     system_rhs.compress(VectorOperation::add);
     finish_rigid_rows(with_matrix);
     if (with_matrix)
     {
-      ps.delta_matrix.compress(VectorOperation::add);
-      // Constrained rows: A0 keeps its (arbitrary, positive) diagonal;
-      // the condensed contributions above added |.| averages of their own.
-      for (const auto i : locally_owned_dofs)
-        if (zero_constraints.is_constrained(i))
-          ps.delta_matrix.set(i, i, 0.);
-      ps.delta_matrix.compress(VectorOperation::insert);
-      // Inactive DoFs: A has the identity row e_i, A0 the fluid one.
+      TimerOutput::Scope t3(timer, "change merge");
+      ps.change.compress(comm);
+      for (auto &c : ps.rigid_columns)
+        c.compress(comm);
       ++stats.matrix_assemblies;
       build_patch();
     }
   }
 
   template <int dim>
-  void
-  NavierStokesSolver<dim>::build_patch()
+  std::vector<types::global_dof_index>
+  NavierStokesSolver<dim>::patch_dofs() const
   {
-    TimerOutput::Scope t(timer, "particle patch");
-    PatchSolver       &ps = *patch;
-    const unsigned int m  = rigid_solution.size();
-    ps.rigid_block_inverse.reinit(m, m);
-    if (m > 0)
-      ps.rigid_block_inverse.invert(rigid_block);
-
-    // The patch cells: within (layers) cell diameters of a body surface.
+    // The cells within (layers + 1/2) cell diameters of a body surface,
+    // and every cell the bodies modify; all processes' DoFs of them.
     const auto                           disks  = immersed->disk_centres();
     const auto                          &bodies = immersed->bodies();
     const double                         layers = prm.particle_patch_layers;
@@ -329,78 +230,161 @@ namespace permeate
         cell->get_dof_indices(indices);
         local_dofs.insert(local_dofs.end(), indices.begin(), indices.end());
       }
-    // (The DoF numbering is the direct solver's: velocity block first.)
-    ps.dofs = gather(local_dofs, comm);
-    std::sort(ps.dofs.begin(), ps.dofs.end());
-    ps.dofs.erase(std::unique(ps.dofs.begin(), ps.dofs.end()), ps.dofs.end());
-    const unsigned int n = ps.dofs.size();
-    ps.matrix.clear();
-    if (n == 0)
+    // Every DoF the change or the coupling columns reach, whatever the
+    // geometry says (the masters of hanging nodes, the ghost faces'
+    // neighbours).
+    const PatchSolver &ps = *patch;
+    local_dofs.insert(local_dofs.end(),
+                      ps.change.rows.begin(),
+                      ps.change.rows.end());
+    auto dofs = gather(local_dofs, comm);
+    dofs.insert(dofs.end(),
+                ps.change.column_set.begin(),
+                ps.change.column_set.end());
+    for (const auto &c : ps.rigid_columns)
+      dofs.insert(dofs.end(), c.rows.begin(), c.rows.end());
+    std::sort(dofs.begin(), dofs.end());
+    dofs.erase(std::unique(dofs.begin(), dofs.end()), dofs.end());
+    return dofs;
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::set_patch_dofs(
+    std::vector<types::global_dof_index> dofs)
+  {
+    PatchSolver       &ps = *patch;
+    const unsigned int m  = rigid_solution.size();
+    ps.dofs               = std::move(dofs);
+    ps.patch_indices.reinit(ps.dofs, locally_owned_dofs, comm);
+    // The change and the coupling columns in patch positions.
+    ps.change_row_in_patch.resize(ps.change.rows.size());
+    for (unsigned int r = 0; r < ps.change.rows.size(); ++r)
+      ps.change_row_in_patch[r] = position_in(ps.dofs, ps.change.rows[r]);
+    ps.change_column_in_patch.resize(ps.change.column_position.size());
+    for (unsigned int e = 0; e < ps.change.column_position.size(); ++e)
+      ps.change_column_in_patch[e]
+        = position_in(ps.dofs,
+                      ps.change.column_set[ps.change.column_position[e]]);
+    ps.rigid_rows_in_patch.resize(m);
+    for (unsigned int k = 0; k < m; ++k)
+    {
+      const auto &c = ps.rigid_columns[k];
+      ps.rigid_rows_in_patch[k].resize(c.rows.size());
+      for (unsigned int r = 0; r < c.rows.size(); ++r)
+        ps.rigid_rows_in_patch[k][r] = position_in(ps.dofs, c.rows[r]);
+    }
+  }
+
+  template <int dim>
+  std::vector<types::global_dof_index>
+  NavierStokesSolver<dim>::change_dofs() const
+  {
+    const PatchSolver                   &ps   = *patch;
+    std::vector<types::global_dof_index> dofs = ps.change.rows;
+    dofs.insert(dofs.end(),
+                ps.change.column_set.begin(),
+                ps.change.column_set.end());
+    for (const auto &c : ps.rigid_columns)
+      dofs.insert(dofs.end(), c.rows.begin(), c.rows.end());
+    std::sort(dofs.begin(), dofs.end());
+    dofs.erase(std::unique(dofs.begin(), dofs.end()), dofs.end());
+    return dofs;
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::build_patch()
+  {
+    TimerOutput::Scope t(timer, "particle patch");
+    PatchSolver       &ps = *patch;
+    const unsigned int m  = rigid_solution.size();
+    ps.rigid_block_inverse.reinit(m, m);
+    if (m > 0)
+      ps.rigid_block_inverse.invert(rigid_block);
+
+    // The capacitance preconditioner works on the DoFs of the change
+    // itself, the patch one on a patch around them.
+    ps.capacitance_now = false;
+    if (use_capacitance())
+    {
+      set_patch_dofs(change_dofs());
+      if (!ps.dofs.empty() && build_capacitance_blocks())
+      {
+        ps.capacitance_now = true;
+        ps.solver.clear();
+        return;
+      }
+    }
+    set_patch_dofs(patch_dofs());
+    if (ps.dofs.empty())
+    {
+      ps.solver.clear();
       return; // no bodies: A = A0, no patch
-    const auto local_index = [&](const types::global_dof_index i)
-    {
-      return static_cast<unsigned int>(
-        std::lower_bound(ps.dofs.begin(), ps.dofs.end(), i) - ps.dofs.begin());
-    };
-
-    // (A0 + dA)_PP from the owned rows of every rank, and B_P.
-    std::vector<types::global_dof_index> rows, cols;
-    std::vector<double>                  values;
-    append_rows(
-      ps.base_matrix, ps.dofs, locally_owned_dofs, rows, cols, values);
-    append_rows(
-      ps.delta_matrix, ps.dofs, locally_owned_dofs, rows, cols, values);
-    rows   = gather(rows, comm);
-    cols   = gather(cols, comm);
-    values = gather(values, comm);
-    std::vector<std::vector<double>> columns(m, std::vector<double>(n, 0.));
-    {
-      std::vector<double> local(m * n, 0.);
-      for (unsigned int k = 0; k < m; ++k)
-        for (unsigned int j = 0; j < n; ++j)
-          if (locally_owned_dofs.is_element(ps.dofs[j]))
-            local[k * n + j] = rigid_columns[k][ps.dofs[j]];
-      dealii::Utilities::MPI::sum(local, comm, local);
-      for (unsigned int k = 0; k < m; ++k)
-        for (unsigned int j = 0; j < n; ++j)
-          columns[k][j] = local[k * n + j];
     }
+    factorize_patch();
+  }
 
-    // The patch system is bordered by the rigid unknowns, [A_PP B_P; B_P^T
-    // D] (sparse: B_k lives on the surface DoFs); eliminating them gives
-    // exactly the reduced operator (A - B D^-1 B^T)_PP of the FGMRES.
-    DynamicSparsityPattern dsp(n + m, n + m);
-    for (unsigned int e = 0; e < rows.size(); ++e)
-      dsp.add(local_index(rows[e]), local_index(cols[e]));
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::apply_change(const std::vector<double> &x_P,
+                                        std::vector<double>       &y_P,
+                                        const double               factor) const
+  {
+    // y_P += factor (dA - B D^-1 B^T) x_P (every row and column of both
+    // lies in the patch).
+    const PatchSolver &ps = *patch;
+    const auto        &C  = ps.change;
+    for (unsigned int r = 0; r < C.rows.size(); ++r)
+    {
+      double s = 0;
+      for (unsigned int e = C.row_start[r]; e < C.row_start[r + 1]; ++e)
+        s += C.values[e] * x_P[ps.change_column_in_patch[e]];
+      y_P[ps.change_row_in_patch[r]] += factor * s;
+    }
+    const unsigned int m = rigid_solution.size();
+    if (m == 0)
+      return;
+    Vector<double> bt(m), dbt(m);
+    for (unsigned int k = 0; k < m; ++k)
+      bt(k) = rigid_column_dot(k, x_P);
+    ps.rigid_block_inverse.vmult(dbt, bt);
     for (unsigned int k = 0; k < m; ++k)
     {
-      for (unsigned int j = 0; j < n; ++j)
-        if (columns[k][j] != 0.)
-        {
-          dsp.add(j, n + k);
-          dsp.add(n + k, j);
-        }
-      for (unsigned int l = 0; l < m; ++l)
-        dsp.add(n + k, n + l);
+      const auto &c = ps.rigid_columns[k];
+      for (unsigned int r = 0; r < c.rows.size(); ++r)
+        y_P[ps.rigid_rows_in_patch[k][r]]
+          -= factor * dbt(k) * c.values[c.row_start[r]];
     }
-    for (unsigned int i = 0; i < n; ++i)
-      dsp.add(i, i);
-    ps.pattern.copy_from(dsp);
-    ps.matrix.reinit(ps.pattern);
-    for (unsigned int e = 0; e < rows.size(); ++e)
-      ps.matrix.add(local_index(rows[e]), local_index(cols[e]), values[e]);
-    for (unsigned int k = 0; k < m; ++k)
-    {
-      for (unsigned int j = 0; j < n; ++j)
-        if (columns[k][j] != 0.)
-        {
-          ps.matrix.add(j, n + k, columns[k][j]);
-          ps.matrix.add(n + k, j, columns[k][j]);
-        }
-      for (unsigned int l = 0; l < m; ++l)
-        ps.matrix.add(n + k, n + l, rigid_block(k, l));
-    }
-    ps.solver.initialize(ps.matrix);
+  }
+
+  template <int dim>
+  double
+  NavierStokesSolver<dim>::rigid_column_dot(
+    const unsigned int         k,
+    const std::vector<double> &x_P) const
+  {
+    const PatchSolver &ps = *patch;
+    const auto        &c  = ps.rigid_columns[k];
+    double             s  = 0;
+    for (unsigned int r = 0; r < c.rows.size(); ++r)
+      s += c.values[c.row_start[r]] * x_P[ps.rigid_rows_in_patch[k][r]];
+    return s;
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::apply_reduced_operator(TrilinosVector       &y,
+                                                  const TrilinosVector &x) const
+  {
+    // y = (A0 + dA - B D^-1 B^T) x.
+    const PatchSolver &ps = *patch;
+    auto              &w  = ps.work;
+    ps.base_matrix.vmult(y, x);
+    ps.patch_indices.gather(x, w.x_P);
+    std::fill(w.y_P.begin(), w.y_P.end(), 0.);
+    apply_change(w.x_P, w.y_P, 1.);
+    ps.patch_indices.add_to(y, w.y_P);
   }
 
   template <int dim>
@@ -410,16 +394,9 @@ namespace permeate
     PatchSolver       &ps = *patch;
     const unsigned int m  = rigid_solution.size();
     const unsigned int n  = ps.dofs.size();
+    auto              &w  = ps.work;
+    w.resize(n, locally_owned_dofs, comm);
 
-    // The reduced operator x -> (A0 + dA) x - B D^-1 B^T x.
-    const auto rigid_part = [&](const TrilinosVector &x)
-    {
-      Vector<double> c(m), d(m);
-      for (unsigned int k = 0; k < m; ++k)
-        c(k) = rigid_columns[k] * x;
-      ps.rigid_block_inverse.vmult(d, c);
-      return d;
-    };
     struct Operator
     {
       std::function<void(TrilinosVector &, const TrilinosVector &)> apply;
@@ -429,42 +406,15 @@ namespace permeate
         apply(y, x);
       }
     };
-    Operator op;
+    Operator op, pre;
     op.apply = [&](TrilinosVector &y, const TrilinosVector &x)
-    {
-      ps.base_matrix.vmult(y, x);
-      ps.delta_matrix.vmult_add(y, x);
-      const Vector<double> d = rigid_part(x);
-      for (unsigned int k = 0; k < m; ++k)
-        y.add(-d(k), rigid_columns[k]);
-    };
-
-    // Preconditioner: z = A0^-1 r, then the exact patch correction of the
-    // residual r - A_r z = -dA z + B D^-1 B^T z (A0 z = r).
-    TrilinosVector work(locally_owned_dofs, comm);
-    Operator       pre;
+    { apply_reduced_operator(y, x); };
     pre.apply = [&](TrilinosVector &z, const TrilinosVector &r)
     {
-      ps.base_solver.solve(z, r);
-      ps.delta_matrix.vmult(work, z);
-      work *= -1.;
-      const Vector<double> d = rigid_part(z);
-      for (unsigned int k = 0; k < m; ++k)
-        work.add(d(k), rigid_columns[k]);
-      if (n == 0)
-        return;
-      std::vector<double> s(n, 0.);
-      for (unsigned int j = 0; j < n; ++j)
-        if (locally_owned_dofs.is_element(ps.dofs[j]))
-          s[j] = work[ps.dofs[j]];
-      dealii::Utilities::MPI::sum(s, comm, s);
-      Vector<double> s_local(n + m); // [s; 0] for the bordered patch
-      std::copy(s.begin(), s.end(), s_local.begin());
-      ps.solver.solve(s_local);
-      for (unsigned int j = 0; j < n; ++j)
-        if (locally_owned_dofs.is_element(ps.dofs[j]))
-          z[ps.dofs[j]] += s_local(j);
-      z.compress(VectorOperation::insert);
+      if (ps.capacitance_now)
+        apply_capacitance_preconditioner(z, r);
+      else
+        apply_patch_preconditioner(z, r);
     };
 
     // Right-hand side f - B D^-1 g, in the direct solver's numbering.
@@ -474,8 +424,18 @@ namespace permeate
     for (unsigned int k = 0; k < m; ++k)
       g(k) = rigid_residual[k];
     ps.rigid_block_inverse.vmult(Dg, g);
-    for (unsigned int k = 0; k < m; ++k)
-      b.add(-Dg(k), rigid_columns[k]);
+    if (m > 0)
+    {
+      std::fill(w.y_P.begin(), w.y_P.end(), 0.);
+      for (unsigned int k = 0; k < m; ++k)
+      {
+        const auto &c = ps.rigid_columns[k];
+        for (unsigned int r = 0; r < c.rows.size(); ++r)
+          w.y_P[ps.rigid_rows_in_patch[k][r]]
+            -= Dg(k) * c.values[c.row_start[r]];
+      }
+      ps.patch_indices.add_to(b, w.y_P);
+    }
 
     const double                 norm = b.l2_norm();
     SolverControl                control(prm.linear_max_iterations,
@@ -483,7 +443,8 @@ namespace permeate
                           false,
                           false);
     SolverFGMRES<TrilinosVector> fgmres(
-      control, SolverFGMRES<TrilinosVector>::AdditionalData(50));
+      control,
+      SolverFGMRES<TrilinosVector>::AdditionalData(local_update_restart));
     x = 0;
     try
     {
@@ -493,21 +454,24 @@ namespace permeate
     catch (const SolverControl::NoConvergence &e)
     {
       std::ostringstream s;
-      s << "the particle solver (FGMRES with the patch preconditioner) did "
-           "not converge in "
-        << e.last_step << " iterations (residual " << e.last_residual
-        << "); use `Fluid solver/Particle operator = refactorise' or raise "
-           "`Fluid solver/Particle patch layers'";
-      throw std::runtime_error(s.str());
+      s << "FGMRES with the " << (ps.capacitance_now ? "capacitance" : "patch")
+        << " preconditioner did not converge in " << e.last_step
+        << " iterations (residual " << e.last_residual << " against "
+        << control.tolerance() << ")";
+      throw fluid_internal::LocalUpdateFailure(s.str());
     }
     ps.iterations = control.last_step();
     stats.linear_iterations += control.last_step();
 
     // W = D^-1 (g - B^T x).
     Vector<double> c(m), dW(m);
-    for (unsigned int k = 0; k < m; ++k)
-      c(k) = g(k) - rigid_columns[k] * x;
-    ps.rigid_block_inverse.vmult(dW, c);
+    if (m > 0)
+    {
+      ps.patch_indices.gather(x, w.x_P);
+      for (unsigned int k = 0; k < m; ++k)
+        c(k) = g(k) - rigid_column_dot(k, w.x_P);
+      ps.rigid_block_inverse.vmult(dW, c);
+    }
     rigid_update.assign(dW.begin(), dW.end());
     project_onto_allowed_motions(rigid_update); // contact constraints
 
@@ -520,8 +484,24 @@ namespace permeate
   NavierStokesSolver<2>::assemble_base_operator();
   template void
   NavierStokesSolver<2>::assemble_with_local_update(bool);
+  template std::vector<types::global_dof_index>
+  NavierStokesSolver<2>::patch_dofs() const;
+  template std::vector<types::global_dof_index>
+  NavierStokesSolver<2>::change_dofs() const;
+  template void
+    NavierStokesSolver<2>::set_patch_dofs(std::vector<types::global_dof_index>);
   template void
   NavierStokesSolver<2>::build_patch();
+  template void
+  NavierStokesSolver<2>::apply_change(const std::vector<double> &,
+                                      std::vector<double> &,
+                                      double) const;
+  template double
+  NavierStokesSolver<2>::rigid_column_dot(unsigned int,
+                                          const std::vector<double> &) const;
+  template void
+  NavierStokesSolver<2>::apply_reduced_operator(TrilinosVector &,
+                                                const TrilinosVector &) const;
   template unsigned int
   NavierStokesSolver<2>::solve_with_local_update();
 } // namespace permeate

@@ -64,7 +64,7 @@ namespace permeate
       }
     }
     add_contact_constraints(with_matrix);
-    if (with_matrix)
+    if (with_matrix && !local_update_active())
     {
       rigid_columns.resize(n);
       for (unsigned int k = 0; k < n; ++k)

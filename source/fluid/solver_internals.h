@@ -18,15 +18,63 @@
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 
 #include <memory>
+#include <stdexcept>
 
-class Amesos_BaseSolver;
-class Epetra_LinearProblem;
+#include <permeate/fluid/direct_factorization.h>
+
+#include "replicated_sparse.h"
+#include "sparse_lu.h"
+
+
+
 #include <vector>
 
 namespace permeate
 {
   namespace fluid_internal
   {
+    /// The local update's FGMRES did not converge: the solve is redone
+    /// with the whole operator factorised (solve_linear_system()).
+    class LocalUpdateFailure : public std::runtime_error
+    {
+    public:
+      using std::runtime_error::runtime_error;
+    };
+
+    /// The entries (A0^-1)(i, j) for i, j in a set of DoFs (sorted global
+    /// indices), column by column: G[c * dofs.size() + r].
+    struct InverseCache
+    {
+      std::vector<unsigned int> dofs;
+      std::vector<double>       G;
+    };
+
+    /// One connected block of the operator change C on the DoFs M_b (patch
+    /// positions): the capacitance matrix I + G_b C_b, LU-factorised, with
+    /// G_b = (A0^-1) on M_b.
+    struct CapacitanceBlock
+    {
+      std::vector<unsigned int> positions; ///< into the patch
+      /// K = I + G_b C_b, LU-factorised in place (LAPACK dgetrf, column
+      /// major), and its pivots.
+      std::vector<double> K;
+      std::vector<int>    pivots;
+      // dA_b in rows of local positions: (column, value).
+      std::vector<std::vector<std::pair<unsigned int, double>>> rows;
+      // The rigid unknowns of the block, their columns (local position,
+      // value) and D^-1 restricted to them (row major).
+      std::vector<unsigned int>                                 bodies;
+      std::vector<std::vector<std::pair<unsigned int, double>>> rigid_columns;
+      std::vector<double>                                       rigid_inverse;
+
+      /// v <- K^-1 v.
+      void
+      solve(double *v) const;
+      /// Factorise K.
+      void
+      factorize();
+    };
+
     /// The solution's velocity, velocity gradient and pressure at the
     /// points of @p fs (reinit'ed on a cut cell's surface piece): what the
     /// Nitsche terms and the surface forces read.
@@ -153,26 +201,6 @@ namespace permeate
     std::vector<unsigned int>           component;
   };
 
-  /// A direct factorisation of a distributed Trilinos matrix with MUMPS
-  /// through Amesos, with the ordering chosen (deal.II's SolverDirect does
-  /// not expose it).
-  class DirectFactorization
-  {
-  public:
-    DirectFactorization();
-    ~DirectFactorization();
-    void
-    initialize(const dealii::TrilinosWrappers::SparseMatrix &A,
-               const std::string                            &package);
-    void
-    solve(dealii::TrilinosWrappers::MPI::Vector       &x,
-          const dealii::TrilinosWrappers::MPI::Vector &b);
-
-  private:
-    std::unique_ptr<Epetra_LinearProblem> problem;
-    std::unique_ptr<Amesos_BaseSolver>    solver;
-  };
-
   template <int dim>
   struct NavierStokesSolver<dim>::PatchSolver
   {
@@ -183,21 +211,59 @@ namespace permeate
     bool                                   base_valid      = false;
     double                                 base_time_coeff = -1;
 
-    // dA = A - A0 on the modified cells and ghost faces.
-    std::unique_ptr<dealii::TrilinosWrappers::SparsityPattern> delta_pattern;
-    dealii::TrilinosWrappers::SparseMatrix                     delta_matrix;
-
-    // D^-1 of the rigid block.
-    dealii::FullMatrix<double> rigid_block_inverse;
+    // C = A - A0 - B D^-1 B^T: the change on the modified cells and ghost
+    // faces, the identity rows of the inactive DoFs, and the free bodies'
+    // rigid unknowns eliminated (every process holds all of it).
+    fluid_internal::ReplicatedSparseMatrix change;
+    // The bodies' coupling columns B_k (sparse one-column matrices, merged
+    // like the change), D^-1.
+    std::vector<fluid_internal::ReplicatedSparseMatrix> rigid_columns;
+    dealii::FullMatrix<double>                          rigid_block_inverse;
 
     // The patch: its DoFs (sorted, global numbering of the direct
-    // solver), the patch matrix and its factorisation (every rank).
+    // solver), the patch matrix (A0 + C)_PP and its factorisation (every
+    // process), and the rows of A0 on the patch, kept while the patch and
+    // A0 are unchanged.
     std::vector<dealii::types::global_dof_index> dofs;
-    dealii::SparsityPattern                      pattern;
-    dealii::SparseMatrix<double>                 matrix;
-    dealii::SparseDirectUMFPACK                  solver;
+    fluid_internal::ReplicatedIndices            patch_indices;
+    std::vector<unsigned int>                    change_row_in_patch;
+    std::vector<unsigned int>                    change_column_in_patch;
+    std::vector<std::vector<unsigned int>>       rigid_rows_in_patch;
+    std::vector<dealii::types::global_dof_index> base_block_dofs;
+    std::vector<unsigned int>     base_block_start, base_block_cols; // rows
+    std::vector<double>           base_block_values;
+    fluid_internal::BlockSparseLU solver;
+
+    // The capacitance preconditioner (Particle preconditioner =
+    // capacitance): A0^T factorised too (its inverse entries are the rows
+    // of A0^-1), the blocks of the change and the inverse entries of A0 on
+    // them, kept from step to step while the bodies stay in the same cells.
+    DirectFactorization base_transpose;
+    bool                capacitance_now = false; ///< this step's preconditioner
+    std::vector<fluid_internal::CapacitanceBlock> blocks;
+    std::vector<fluid_internal::InverseCache>     caches;
 
     unsigned int iterations = 0; ///< of the last solve
-  };
 
+    /// Scratch vectors of the solve (on the patch, and distributed).
+    struct Work
+    {
+      std::vector<double>                   x_P, y_P, z_P, w_P, bordered;
+      dealii::TrilinosWrappers::MPI::Vector residual, delta;
+      void
+      resize(const unsigned int n, const dealii::IndexSet &owned, MPI_Comm comm)
+      {
+        x_P.assign(n, 0.);
+        y_P.assign(n, 0.);
+        z_P.assign(n, 0.);
+        w_P.assign(n, 0.);
+        if (residual.size() != owned.size())
+        {
+          residual.reinit(owned, comm);
+          delta.reinit(owned, comm);
+        }
+      }
+    };
+    mutable Work work;
+  };
 } // namespace permeate

@@ -157,12 +157,11 @@ namespace permeate
     if (rebuild || !direct_solver || !factorization_current)
     {
       factorization_current = true;
-      direct_control        = std::make_unique<SolverControl>(1, 0);
-      direct_solver         = std::make_unique<TrilinosWrappers::SolverDirect>(
-        *direct_control,
-        TrilinosWrappers::SolverDirect::AdditionalData(
-          false, prm.direct_solver_package));
-      direct_solver->initialize(monolithic_matrix);
+      if (!direct_solver)
+        direct_solver = std::make_unique<DirectFactorization>();
+      direct_solver->initialize(monolithic_matrix,
+                                prm.direct_solver_package,
+                                prm.serial_direct_solver);
       ++stats.preconditioner_builds;
       rigid_schur_valid = false;
     }
@@ -239,8 +238,39 @@ namespace permeate
   {
     TimerOutput::Scope t(timer, "linear solve");
     ++stats.linear_solves;
-    if (immersed && prm.particle_operator_update)
-      return solve_with_local_update();
+    if (local_update_active())
+    {
+      try
+      {
+        return solve_with_local_update();
+      }
+      catch (const fluid_internal::LocalUpdateFailure &e)
+      {
+        // The fast path never ends a run: this solve is redone with the
+        // whole operator assembled and factorised (the reference path of
+        // `Particle operator = refactorise'), the same residual.
+        if (stats.local_update_fallbacks++ == 0)
+          pcout << "  note: at t = " << time * domain.scaling().time()
+                << " s the local update failed (" << e.what()
+                << "); this solve and any later failing one are redone "
+                   "with a new factorisation (counted in run_summary.txt)"
+                << std::endl;
+        force_refactorise = true;
+        try
+        {
+          make_monolithic_pattern();
+          assemble(true);
+          solve_direct(true);
+        }
+        catch (...)
+        {
+          force_refactorise = false;
+          throw;
+        }
+        force_refactorise = false;
+        return 0;
+      }
+    }
     if (prm.linear_solver == LinearSolverType::direct)
     {
       solve_direct(rebuild);

@@ -154,7 +154,12 @@ namespace permeate
         << st.nonlinear_iterations << " Newton iterations, " << st.linear_solves
         << " linear solves, " << st.linear_iterations << " Krylov iterations, "
         << st.matrix_assemblies << " matrix assemblies, "
-        << st.preconditioner_builds << " factorisations/preconditioner builds\n"
+        << st.preconditioner_builds << " factorisations/preconditioner builds"
+        << (prm.particles.active() && prm.particle_operator_update
+              ? ", " + std::to_string(st.local_update_fallbacks)
+                  + " local-update fallbacks"
+              : std::string())
+        << "\n"
         << "wall time:        " << wall_time << " s\n"
         << "state checksum:   " << std::hex << checksum << std::dec
         << " (the final solution and particles; equal only "

@@ -53,10 +53,19 @@ namespace permeate
     double              grad_div        = 0;
     LinearSolverType    linear_solver   = LinearSolverType::direct;
     std::string         direct_solver_package;
+    /// Direct solver processes = first: the factorisations and solves on
+    /// the first MPI process only (bit-reproducible on any number).
+    bool serial_direct_solver = false;
     /// Particles: update the particle-free factorisation locally (FGMRES
     /// with a patch preconditioner) rather than refactorise every step.
     bool         particle_operator_update = true;
     unsigned int particle_patch_layers    = 2;
+    /// Local update: auto, capacitance (Woodbury on the change, MUMPS) or
+    /// patch.
+    std::string particle_preconditioner = "auto";
+    /// Viscous term: auto (the stress form with particles, else the
+    /// gradient form), stress or gradient.
+    std::string  viscous_form = "auto";
     double       linear_tolerance;
     unsigned int linear_max_iterations;
     double       nonlinear_tolerance;

@@ -25,6 +25,7 @@
 #pragma once
 
 #include <permeate/core/binary_stream.h>
+#include <permeate/fluid/direct_factorization.h>
 #include <permeate/fluid/fluid_parameters.h>
 #include <permeate/fluid/immersed_boundary.h>
 #include <permeate/fluid/manufactured_solution.h>
@@ -64,6 +65,13 @@ namespace permeate
 {
   using BlockVector = dealii::TrilinosWrappers::MPI::BlockVector;
 
+  namespace fluid_internal
+  {
+    class ReplicatedSparseMatrix;
+    struct InverseCache;
+    struct CapacitanceBlock;
+  } // namespace fluid_internal
+
   /// Counters of the work done, for the run summary and the benchmarks.
   struct SolverStatistics
   {
@@ -73,6 +81,9 @@ namespace permeate
     unsigned int linear_iterations     = 0; // iterative solver only
     unsigned int matrix_assemblies     = 0;
     unsigned int preconditioner_builds = 0; // or factorisations
+    /// Local-update solves that did not converge and were redone with a
+    /// new factorisation of the whole operator.
+    unsigned int local_update_fallbacks = 0;
   };
 
   /// Integrals of the velocity field (non-dimensional, per unit depth).
@@ -298,7 +309,9 @@ namespace permeate
     bool
     stress_form() const
     {
-      return immersed != nullptr || domain.has_particle();
+      return prm.viscous_form == "stress"
+             || (prm.viscous_form == "auto"
+                 && (immersed != nullptr || domain.has_particle()));
     }
 
   private:
@@ -437,10 +450,20 @@ namespace permeate
     /// accumulators.
     void
     start_rigid_assembly(bool with_matrix);
-    /// Ghost penalty on the faces of cut and extension cells, into the
-    /// global matrix (if @p with_matrix) and residual.
+    /// A cut cell's coupling column of rigid unknown @p k into B_k (the
+    /// refactorising path's vector, or the local update's sparse column).
     void
-    assemble_ghost_penalty(dealii::TrilinosWrappers::SparseMatrix *matrix);
+    add_rigid_column(
+      unsigned int                                        k,
+      const dealii::Vector<double>                       &local_column,
+      const std::vector<dealii::types::global_dof_index> &indices);
+    /// Ghost penalty on the faces of cut and extension cells, into the
+    /// residual and the global matrix (if @p matrix) or the local update's
+    /// operator change (if @p change).
+    void
+    assemble_ghost_penalty(dealii::TrilinosWrappers::SparseMatrix *matrix,
+                           fluid_internal::ReplicatedSparseMatrix *change
+                           = nullptr);
     /// On entry x = K^-1 f; on exit the fluid part of the solution of the
     /// bordered system, with the rigid part in rigid_update.
     void
@@ -480,10 +503,92 @@ namespace permeate
     /// factorisation of (A0 + dA - B D^-1 B^T) restricted to them.
     void
     build_patch();
+    /// The patch's DoFs (sorted, the same on every process): the cells near
+    /// the bodies' surfaces and every DoF the operator change reaches.
+    std::vector<dealii::types::global_dof_index>
+    patch_dofs() const;
+    /// The DoFs the operator change and the coupling columns reach.
+    std::vector<dealii::types::global_dof_index>
+    change_dofs() const;
+    /// The capacitance preconditioner's blocks (source/fluid/
+    /// immersed_solver.cc); false when `auto' prefers the patch (then
+    /// nothing is built).
+    bool
+    build_capacitance_blocks();
+    /// The patch's DoFs (sorted) and the change's and coupling columns'
+    /// positions in it.
+    void
+    set_patch_dofs(std::vector<dealii::types::global_dof_index> dofs);
+    /// Extend @p cache so that it holds (A0^-1) on @p dofs.
+    void
+    update_inverse_cache(fluid_internal::InverseCache    &cache,
+                         const std::vector<unsigned int> &dofs);
+    /// Whether the local update uses the capacitance preconditioner
+    /// (`Particle preconditioner = capacitance', MUMPS).
+    bool
+    use_capacitance() const
+    {
+      return prm.particle_preconditioner != "patch"
+             && prm.direct_solver_package == "Amesos_Mumps";
+    }
+    /// Whether this solve uses the local update (immersed bodies, `Particle
+    /// operator = local update', and not falling back).
+    bool
+    local_update_active() const
+    {
+      return immersed && prm.particle_operator_update && !force_refactorise;
+    }
     /// FGMRES on the bordered system with the rigid unknowns eliminated by
-    /// D^-1; preconditioned by A0^-1 followed by the patch solve.
+    /// D^-1, preconditioned by the capacitance or the patch step.
     unsigned int
     solve_with_local_update();
+    /// y = A_r x = (A0 + dA - B D^-1 B^T) x.
+    void
+    apply_reduced_operator(
+      dealii::TrilinosWrappers::MPI::Vector       &y,
+      const dealii::TrilinosWrappers::MPI::Vector &x) const;
+    /// y_P += factor (dA - B D^-1 B^T) x_P on the patch.
+    void
+    apply_change(const std::vector<double> &x_P,
+                 std::vector<double>       &y_P,
+                 double                     factor) const;
+    /// B_k^T x_P.
+    double
+    rigid_column_dot(unsigned int k, const std::vector<double> &x_P) const;
+    // The patch preconditioner (source/fluid/patch_preconditioner.cc).
+    /// The rows of A0 on the patch (kept while patch and A0 are the same).
+    void
+    extract_base_block();
+    /// The bordered patch system (A0 + dA)_PP, B_P, D, factorised by blocks.
+    void
+    factorize_patch();
+    /// r_P <- K^-1 r_P.
+    void
+    patch_solve(std::vector<double> &r_P) const;
+    void
+    apply_patch_preconditioner(
+      dealii::TrilinosWrappers::MPI::Vector       &z,
+      const dealii::TrilinosWrappers::MPI::Vector &r) const;
+    // The capacitance preconditioner (source/fluid/
+    // capacitance_preconditioner.cc).
+    /// The change in rows of patch positions and its connected blocks
+    /// (joined where D^-1 couples two bodies); the block of every body.
+    std::vector<std::vector<unsigned int>>
+    capacitance_block_members(
+      std::vector<std::vector<std::pair<unsigned int, double>>> &rows,
+      std::vector<int> &body_block) const;
+    /// K = I + G C of one block, factorised.
+    void
+    build_capacitance_block(
+      fluid_internal::CapacitanceBlock &block,
+      const std::vector<unsigned int>  &positions,
+      const std::vector<std::vector<std::pair<unsigned int, double>>> &rows,
+      const std::vector<unsigned int>                                 &bodies,
+      const fluid_internal::InverseCache &cache) const;
+    void
+    apply_capacitance_preconditioner(
+      dealii::TrilinosWrappers::MPI::Vector       &z,
+      const dealii::TrilinosWrappers::MPI::Vector &r) const;
     /// Hydrodynamic force, torque (and velocities) of the bodies from the
     /// current solution.
     void
@@ -534,9 +639,8 @@ namespace permeate
     BlockVector newton_update, system_rhs;              // owned
 
     std::unique_ptr<dealii::TrilinosWrappers::SparsityPattern>
-                                                            monolithic_pattern;
-    std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> direct_solver;
-    std::unique_ptr<dealii::SolverControl>                  direct_control;
+                                         monolithic_pattern;
+    std::unique_ptr<DirectFactorization> direct_solver;
     std::unique_ptr<dealii::TrilinosWrappers::PreconditionBase>
       velocity_block_preconditioner;
     std::unique_ptr<dealii::TrilinosWrappers::PreconditionILU>
@@ -593,6 +697,9 @@ namespace permeate
     std::vector<unsigned int> relevant_component; // by relevant index
     /// Newton wants a fresh Jacobian (the local-update solver's A0).
     bool jacobian_stale = false;
+    /// The local update failed on this solve: it is redone with the whole
+    /// operator factorised.
+    bool force_refactorise = false;
     // Local-update solver state.
     struct PatchSolver;
     std::unique_ptr<PatchSolver> patch;

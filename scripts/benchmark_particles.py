@@ -1,0 +1,104 @@
+#!/usr/bin/python3
+"""Cost of a coupled step against the number of particles (issue 21): the
+D = 5 um pore scene of the paper's Fig. 12 (parameters/paper/fig12-volume-
+fraction.prm, d/h = 4, explicit convection, the paper's time step) with the
+feed off and N particles held on a grid upstream of the pore and inside it
+(free particles, released at the start with the inflow velocity), N = 0, 1,
+4, 16, 32 by default.
+
+Per step = (wall(S + 20 steps) - wall(S steps)) / 20 with S = 5, so that
+set-up and the steady start cancel; the ratio to N = 0 is printed with the
+bound 1 + 0.1 N of the issue. Not a test: the figures are machine
+dependent (a shared 2-core machine is noisy by +-20 %); --repeat R keeps
+the fastest of R runs.
+
+  scripts/benchmark_particles.py [--np P] [--repeat R] [--counts 0,1,4,16,32]
+                                 [--set 'Sub/Entry=value' ...]"""
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+root = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+sys.path.insert(0, os.path.join(root, "scripts"))
+from prm_overrides import apply_overrides  # noqa: E402
+
+binary = os.environ.get("PERMEATE_BINARY", os.path.join(root, "build", "permeate"))
+base = os.path.join(root, "parameters", "paper", "fig12-volume-fraction.prm")
+
+
+def arg(name, default):
+    return sys.argv[sys.argv.index(name) + 1] if name in sys.argv else default
+
+
+ranks, repeat = int(arg("--np", 1)), int(arg("--repeat", 1))
+counts = [int(c) for c in arg("--counts", "0,1,4,16,32").split(",")]
+extra = {}
+for i, a in enumerate(sys.argv):
+    if a == "--set":
+        key, value = sys.argv[i + 1].split("=", 1)
+        extra[key] = value
+dt = 1.88e-8
+
+
+def positions():
+    """Particle centres [m]: inside the pore (x 6.25..14.75 um, y 1.5..4.5
+    um, 1.5 d apart) first, then upstream (x 1.5..4.5 um, y 0.9..5.1 um), so
+    that every N has particles in the pore and, from N = 16, upstream."""
+    pore = [(x * 1e-6, y * 1e-6) for x in (6.5, 8, 9.5, 11, 12.5, 14)
+            for y in (1.5, 3, 4.5)]
+    upstream = [(x * 1e-6, y * 1e-6) for x in (1.5, 3, 4.5)
+                for y in (0.9, 2.3, 3.7, 5.1)]
+    order = []
+    for k in range(max(len(pore), len(upstream))):
+        if k < len(pore):
+            order.append(pore[k])
+        if k < len(upstream):
+            order.append(upstream[k])
+    return order
+
+
+work = tempfile.mkdtemp(prefix="permeate-particles-")
+
+
+def run(n, steps):
+    best = None
+    for _ in range(repeat):
+        d = os.path.join(work, f"n{n}_{steps}")
+        over = dict(extra)
+        over.update({
+            "Simulation control/Output directory": d,
+            "Simulation control/Progress": "off",
+            "Output/Field format": "none",
+            "Time stepping/End time": steps * dt,
+            "Particles/Feed/Enabled": "false",
+            "Particles/Initial particles": "; ".join(
+                f"{x:.4e}, {y:.4e}, 1.0, 0" for x, y in positions()[:n])})
+        path = d + ".prm"
+        open(path, "w").write(apply_overrides(open(base).read(), over))
+        cmd = [binary, path] if ranks == 1 else ["mpirun", "-np", str(ranks), binary, path]
+        subprocess.run(cmd, check=True, capture_output=True)
+        summary = open(os.path.join(d, "run_summary.txt")).read()
+        t = float(re.search(r"^wall time:\s+([0-9.]+)", summary, re.M).group(1))
+        if best is None or t < best[0]:
+            best = (t, summary)
+    return best
+
+
+print(f"D = 5 um pore, {ranks} rank(s); per step from 25 - 5 steps\n")
+print("| N | DOFs | per step [ms] | / N = 0 | bound 1 + 0.1 N | Krylov its / step | fallbacks |")
+print("|---:|---:|---:|---:|---:|---:|---:|")
+base_step = None
+for n in counts:
+    long_t, summary = run(n, 25)
+    short_t, short_summary = run(n, 5)
+    step = (long_t - short_t) / 20
+    if base_step is None:
+        base_step = step if n == 0 else None
+    dofs = re.search(r"(\d+) DOFs", summary).group(1)
+    its = lambda s: int(re.search(r"(\d+) Krylov iterations", s).group(1))
+    fb = re.search(r"(\d+) local-update fallbacks", summary)
+    ratio = f"{step / base_step:.2f}" if base_step else "-"
+    print(f"| {n} | {dofs} | {step * 1e3:.1f} | {ratio} | {1 + 0.1 * n:.1f} | "
+          f"{(its(summary) - its(short_summary)) / 20:.1f} | {fb.group(1) if fb else '-'} |")

@@ -1,0 +1,459 @@
+// The capacitance preconditioner of the local-update solver (Fluid
+// solver/Particle preconditioner = capacitance, or auto with one block):
+// Woodbury's identity on the operator change (Woodbury 1950; Hager 1989,
+// SIAM Rev. 31:221, "Updating the inverse of a matrix").
+//
+// With A0 the factorised particle-free operator and the change C = dA -
+// B D^-1 B^T supported on the DoFs M (source/fluid/immersed_solver.cc),
+// A_r = A0 + E_M C E_M^T and, with G = E_M^T A0^-1 E_M (the entries of
+// A0^-1 on M),
+//
+//   A_r^-1 r = g - A0^-1 E_M C x,   g = A0^-1 r,   (I + G C) x = g_M:
+//
+// two solves with A0 (the second with a right-hand side on M only, which
+// MUMPS prunes) and a dense solve of the size of M (a few hundred DoFs for a
+// particle at d/h = 4). G comes from MUMPS's inverse entries (ICNTL(30)) and
+// is kept from step to step: a body moving into new cells adds only their
+// DoFs, whose columns of A0^-1 come from A0 and whose rows from A0^T.
+// Each connected block of C is treated on its own; blocks (particles apart)
+// couple through A0^-1, which the outer FGMRES resolves.
+#include <permeate/fluid/navier_stokes.h>
+
+#include "solver_internals.h"
+
+#include <algorithm>
+#include <iterator>
+#include <map>
+#include <numeric>
+
+namespace permeate
+{
+  using namespace dealii;
+  using TrilinosVector = TrilinosWrappers::MPI::Vector;
+
+  namespace
+  {
+    extern "C"
+    {
+      void
+      dgetrf_(const int *, const int *, double *, const int *, int *, int *);
+      void
+      dgetrs_(const char *,
+              const int *,
+              const int *,
+              const double *,
+              const int *,
+              const int *,
+              double *,
+              const int *,
+              int *);
+    }
+
+    /// |a cap b| for sorted lists.
+    std::size_t
+    overlap(const std::vector<unsigned int> &a,
+            const std::vector<unsigned int> &b)
+    {
+      std::size_t i = 0, j = 0, k = 0;
+      while (i < a.size() && j < b.size())
+        if (a[i] < b[j])
+          ++i;
+        else if (b[j] < a[i])
+          ++j;
+        else
+        {
+          ++k;
+          ++i;
+          ++j;
+        }
+      return k;
+    }
+
+    /// auto: the capacitance preconditioner for one block of at most this
+    /// many DoFs. Several blocks interact through A0^-1 (measured on the D =
+    /// 5 um pore with four particles 1.5 d apart: 5.6 FGMRES iterations of
+    /// two solves each, against 6 of one for the patch), and a big block
+    /// makes a big dense capacitance matrix (cubic cost).
+    constexpr unsigned int largest_capacitance_block = 2000;
+  } // namespace
+
+  namespace fluid_internal
+  {
+    void
+    CapacitanceBlock::factorize()
+    {
+      const int n    = positions.size();
+      int       info = 0;
+      pivots.resize(n);
+      dgetrf_(&n, &n, K.data(), &n, pivots.data(), &info);
+      AssertThrow(info == 0,
+                  ExcMessage("the capacitance matrix of the local update is "
+                             "singular (LAPACK dgetrf: "
+                             + std::to_string(info) + ")"));
+    }
+
+    void
+    CapacitanceBlock::solve(double *v) const
+    {
+      const int  n = positions.size(), one = 1;
+      int        info  = 0;
+      const char trans = 'N';
+      dgetrs_(&trans, &n, &one, K.data(), &n, pivots.data(), v, &n, &info);
+    }
+  } // namespace fluid_internal
+
+  template <int dim>
+  std::vector<std::vector<unsigned int>>
+  NavierStokesSolver<dim>::capacitance_block_members(
+    std::vector<std::vector<std::pair<unsigned int, double>>> &rows,
+    std::vector<int>                                          &body_block) const
+  {
+    // The change on its own DoFs M in rows of patch positions (= positions
+    // in M): C = dA - B D^-1 B^T, the cell and face part dA as a sparse
+    // matrix, the rigid part as a low-rank term.
+    const PatchSolver &ps = *patch;
+    const unsigned int n  = ps.dofs.size();
+    const unsigned int m  = rigid_solution.size();
+    const auto        &C  = ps.change;
+    rows.assign(n, {});
+    for (unsigned int r = 0; r < C.rows.size(); ++r)
+      for (unsigned int e = C.row_start[r]; e < C.row_start[r + 1]; ++e)
+        rows[ps.change_row_in_patch[r]].emplace_back(
+          ps.change_column_in_patch[e], C.values[e]);
+
+    // Its connected blocks: of the pattern of dA (structurally symmetric:
+    // cell and face couplings), joined where D^-1 couples two bodies (a
+    // contact between them).
+    std::vector<int> block_of(n, -1);
+    int              n_blocks = 0;
+    for (unsigned int seed = 0; seed < n; ++seed)
+    {
+      if (block_of[seed] >= 0)
+        continue;
+      std::vector<unsigned int> queue(1, seed);
+      block_of[seed] = n_blocks;
+      for (std::size_t q = 0; q < queue.size(); ++q)
+        for (const auto &[c, v] : rows[queue[q]])
+          if (block_of[c] < 0)
+          {
+            block_of[c] = n_blocks;
+            queue.push_back(c);
+          }
+      ++n_blocks;
+    }
+    std::vector<int> root(n_blocks);
+    std::iota(root.begin(), root.end(), 0);
+    const auto find = [&](int b)
+    {
+      while (root[b] != b)
+        b = root[b] = root[root[b]];
+      return b;
+    };
+    body_block.assign(m, -1);
+    for (unsigned int k = 0; k < m; ++k)
+      if (!ps.rigid_rows_in_patch[k].empty())
+        body_block[k] = block_of[ps.rigid_rows_in_patch[k][0]];
+    for (unsigned int k = 0; k < m; ++k)
+    {
+      for (const unsigned int p : ps.rigid_rows_in_patch[k])
+        root[find(block_of[p])] = find(body_block[k]);
+      for (unsigned int l = 0; l < m; ++l)
+        if (ps.rigid_block_inverse(k, l) != 0. && body_block[k] >= 0
+            && body_block[l] >= 0)
+          root[find(body_block[k])] = find(body_block[l]);
+    }
+    std::map<int, unsigned int>            block_index;
+    std::vector<std::vector<unsigned int>> members;
+    for (unsigned int p = 0; p < n; ++p)
+    {
+      const int r            = find(block_of[p]);
+      const auto [it, fresh] = block_index.emplace(r, members.size());
+      if (fresh)
+        members.emplace_back();
+      members[it->second].push_back(p);
+    }
+    // The blocks of the bodies (their root block).
+    for (unsigned int k = 0; k < m; ++k)
+      if (body_block[k] >= 0)
+        body_block[k] = block_index[find(body_block[k])];
+    return members;
+  }
+
+  template <int dim>
+  bool
+  NavierStokesSolver<dim>::build_capacitance_blocks()
+  {
+    PatchSolver                                              &ps = *patch;
+    std::vector<std::vector<std::pair<unsigned int, double>>> rows;
+    std::vector<int>                                          body_block;
+    const auto members = capacitance_block_members(rows, body_block);
+    if (prm.particle_preconditioner == "auto"
+        && (members.size() != 1
+            || members[0].size() > largest_capacitance_block))
+      return false;
+
+    // For each block: G = (A0^-1) on its DoFs from the cache of the last
+    // steps (the one it overlaps most), extended by the DoFs the bodies
+    // have newly reached; then K = I + G C.
+    std::vector<fluid_internal::InverseCache> old_caches;
+    std::swap(old_caches, ps.caches);
+    std::vector<bool> used(old_caches.size(), false);
+    ps.blocks.clear();
+    for (unsigned int b = 0; b < members.size(); ++b)
+    {
+      std::vector<unsigned int> dofs(members[b].size());
+      for (unsigned int k = 0; k < members[b].size(); ++k)
+        dofs[k] = ps.dofs[members[b][k]];
+      int         best         = -1;
+      std::size_t best_overlap = 0;
+      for (unsigned int c = 0; c < old_caches.size(); ++c)
+        if (!used[c])
+        {
+          const std::size_t o = overlap(dofs, old_caches[c].dofs);
+          if (o > best_overlap)
+          {
+            best         = c;
+            best_overlap = o;
+          }
+        }
+      fluid_internal::InverseCache cache;
+      if (best >= 0)
+      {
+        used[best] = true;
+        cache      = std::move(old_caches[best]);
+      }
+      update_inverse_cache(cache, dofs);
+      // (In place: the block's LU factors live in it.)
+      ps.blocks.emplace_back();
+      std::vector<unsigned int> bodies;
+      for (unsigned int k = 0; k < body_block.size(); ++k)
+        if (body_block[k] == int(b))
+          bodies.push_back(k);
+      build_capacitance_block(
+        ps.blocks.back(), members[b], rows, bodies, cache);
+      ps.caches.push_back(std::move(cache));
+    }
+    return true;
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::build_capacitance_block(
+    fluid_internal::CapacitanceBlock                                &block,
+    const std::vector<unsigned int>                                 &positions,
+    const std::vector<std::vector<std::pair<unsigned int, double>>> &rows,
+    const std::vector<unsigned int>                                 &bodies,
+    const fluid_internal::InverseCache &cache) const
+  {
+    // K = I + G_b dA_b - (G_b B_b) D_b^-1 B_b^T, with G_b from the cache
+    // (column major).
+    const PatchSolver        &ps = *patch;
+    const unsigned int        nb = positions.size(), nc = cache.dofs.size();
+    std::vector<unsigned int> at(nb);
+    for (unsigned int k = 0, c = 0; k < nb; ++k)
+    {
+      while (cache.dofs[c] != ps.dofs[positions[k]])
+        ++c;
+      at[k] = c;
+    }
+    block.positions = positions;
+    block.rows.assign(nb, {});
+    std::vector<int> local(ps.dofs.size(), -1);
+    for (unsigned int k = 0; k < nb; ++k)
+      local[positions[k]] = k;
+    for (unsigned int k = 0; k < nb; ++k)
+      for (const auto &[c, v] : rows[positions[k]])
+        block.rows[k].emplace_back(local[c], v);
+    std::vector<double> Gb(std::size_t(nb) * nb);
+    for (unsigned int k = 0; k < nb; ++k)
+    {
+      const double *g = &cache.G[std::size_t(at[k]) * nc];
+      for (unsigned int i = 0; i < nb; ++i)
+        Gb[std::size_t(k) * nb + i] = g[at[i]];
+    }
+    block.K.assign(std::size_t(nb) * nb, 0.);
+    for (unsigned int i = 0; i < nb; ++i)
+      block.K[std::size_t(i) * nb + i] = 1.;
+    // K(:, j) += G_b(:, k) dA(k, j).
+    for (unsigned int k = 0; k < nb; ++k)
+    {
+      const double *g = &Gb[std::size_t(k) * nb];
+      for (const auto &[j, c] : block.rows[k])
+      {
+        double *kj = &block.K[std::size_t(j) * nb];
+        for (unsigned int i = 0; i < nb; ++i)
+          kj[i] += g[i] * c;
+      }
+    }
+    // The rigid part: the block's bodies, their columns B_b (local
+    // positions) and D^-1 restricted to them.
+    block.bodies          = bodies;
+    const unsigned int nr = bodies.size();
+    block.rigid_columns.assign(nr, {});
+    for (unsigned int a = 0; a < nr; ++a)
+    {
+      const auto &col = ps.rigid_columns[bodies[a]];
+      for (unsigned int r = 0; r < col.rows.size(); ++r)
+        block.rigid_columns[a].emplace_back(
+          local[ps.rigid_rows_in_patch[bodies[a]][r]],
+          col.values[col.row_start[r]]);
+    }
+    block.rigid_inverse.assign(nr * nr, 0.);
+    for (unsigned int a = 0; a < nr; ++a)
+      for (unsigned int c = 0; c < nr; ++c)
+        block.rigid_inverse[a * nr + c]
+          = ps.rigid_block_inverse(bodies[a], bodies[c]);
+    // GB = G_b B_b (nb x nr); K(:, j) -= sum_a GB(:, a) D^-1(a, c) B_c(j).
+    std::vector<double> GB(std::size_t(nb) * nr, 0.), w(nb);
+    for (unsigned int a = 0; a < nr; ++a)
+      for (const auto &[k, v] : block.rigid_columns[a])
+        for (unsigned int i = 0; i < nb; ++i)
+          GB[std::size_t(a) * nb + i] += Gb[std::size_t(k) * nb + i] * v;
+    for (unsigned int c = 0; c < nr; ++c)
+    {
+      std::fill(w.begin(), w.end(), 0.);
+      for (unsigned int a = 0; a < nr; ++a)
+        for (unsigned int i = 0; i < nb; ++i)
+          w[i] += GB[std::size_t(a) * nb + i] * block.rigid_inverse[a * nr + c];
+      for (const auto &[j, v] : block.rigid_columns[c])
+      {
+        double *kj = &block.K[std::size_t(j) * nb];
+        for (unsigned int i = 0; i < nb; ++i)
+          kj[i] -= w[i] * v;
+      }
+    }
+    block.factorize();
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::update_inverse_cache(
+    fluid_internal::InverseCache    &cache,
+    const std::vector<unsigned int> &dofs)
+  {
+    PatchSolver              &ps = *patch;
+    std::vector<unsigned int> missing;
+    std::set_difference(dofs.begin(),
+                        dofs.end(),
+                        cache.dofs.begin(),
+                        cache.dofs.end(),
+                        std::back_inserter(missing));
+    if (missing.empty())
+      return;
+    TimerOutput::Scope t(timer, "inverse entries");
+    if (cache.dofs.empty()
+        || cache.dofs.size() + missing.size() > 2 * dofs.size())
+    {
+      cache.dofs = dofs;
+      cache.G    = ps.base_solver.inverse_entries(dofs, dofs);
+      return;
+    }
+    std::vector<unsigned int> all;
+    std::merge(cache.dofs.begin(),
+               cache.dofs.end(),
+               missing.begin(),
+               missing.end(),
+               std::back_inserter(all));
+    // G(all, missing) from A0, and G(missing, old) = (A0^-T)(old, missing)^T.
+    const auto new_columns = ps.base_solver.inverse_entries(all, missing);
+    const auto new_rows
+      = ps.base_transpose.inverse_entries(cache.dofs, missing);
+    const std::size_t   na = all.size(), no = cache.dofs.size();
+    std::vector<double> G(na * na);
+    std::vector<int>    old_index(na, -1), missing_index(na, -1);
+    for (std::size_t i = 0, o = 0, q = 0; i < na; ++i)
+      if (o < no && cache.dofs[o] == all[i])
+        old_index[i] = o++;
+      else
+        missing_index[i] = q++;
+    for (std::size_t j = 0; j < na; ++j)
+      for (std::size_t i = 0; i < na; ++i)
+      {
+        double g;
+        if (missing_index[j] >= 0)
+          g = new_columns[missing_index[j] * na + i];
+        else if (missing_index[i] >= 0)
+          g = new_rows[missing_index[i] * no + old_index[j]];
+        else
+          g = cache.G[old_index[j] * no + old_index[i]];
+        G[j * na + i] = g;
+      }
+    cache.dofs = std::move(all);
+    cache.G    = std::move(G);
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::apply_capacitance_preconditioner(
+    TrilinosVector       &z,
+    const TrilinosVector &r) const
+  {
+    // g = A0^-1 r; x_b = K_b^-1 g_b; z = g - A0^-1 E C x.
+    const PatchSolver &ps = *patch;
+    auto              &w  = ps.work;
+    ps.base_solver.solve(z, r);
+    ps.patch_indices.gather(z, w.z_P);
+    std::fill(w.w_P.begin(), w.w_P.end(), 0.);
+    std::vector<double> v, btv, dbtv;
+    for (const auto &block : ps.blocks)
+    {
+      const unsigned int nb = block.positions.size();
+      v.resize(nb);
+      for (unsigned int k = 0; k < nb; ++k)
+        v[k] = w.z_P[block.positions[k]];
+      block.solve(v.data());
+      for (unsigned int k = 0; k < nb; ++k)
+      {
+        double s = 0;
+        for (const auto &[j, c] : block.rows[k])
+          s += c * v[j];
+        w.w_P[block.positions[k]] = s;
+      }
+      // - B_b D_b^-1 B_b^T x_b.
+      const unsigned int nr = block.bodies.size();
+      btv.assign(nr, 0.);
+      dbtv.assign(nr, 0.);
+      for (unsigned int a = 0; a < nr; ++a)
+        for (const auto &[k, c] : block.rigid_columns[a])
+          btv[a] += c * v[k];
+      for (unsigned int a = 0; a < nr; ++a)
+        for (unsigned int c = 0; c < nr; ++c)
+          dbtv[a] += block.rigid_inverse[a * nr + c] * btv[c];
+      for (unsigned int a = 0; a < nr; ++a)
+        for (const auto &[k, c] : block.rigid_columns[a])
+          w.w_P[block.positions[k]] -= c * dbtv[a];
+    }
+    std::vector<unsigned int> indices;
+    std::vector<double>       values;
+    for (unsigned int k = 0; k < ps.dofs.size(); ++k)
+      if (w.w_P[k] != 0.)
+      {
+        indices.push_back(ps.dofs[k]);
+        values.push_back(w.w_P[k]);
+      }
+    ps.base_solver.solve_sparse(w.delta, indices, values);
+    z -= w.delta;
+  }
+
+  template std::vector<std::vector<unsigned int>>
+  NavierStokesSolver<2>::capacitance_block_members(
+    std::vector<std::vector<std::pair<unsigned int, double>>> &,
+    std::vector<int> &) const;
+  template bool
+  NavierStokesSolver<2>::build_capacitance_blocks();
+  template void
+  NavierStokesSolver<2>::build_capacitance_block(
+    fluid_internal::CapacitanceBlock &,
+    const std::vector<unsigned int> &,
+    const std::vector<std::vector<std::pair<unsigned int, double>>> &,
+    const std::vector<unsigned int> &,
+    const fluid_internal::InverseCache &) const;
+  template void
+  NavierStokesSolver<2>::update_inverse_cache(
+    fluid_internal::InverseCache &,
+    const std::vector<unsigned int> &);
+  template void
+  NavierStokesSolver<2>::apply_capacitance_preconditioner(
+    TrilinosVector &,
+    const TrilinosVector &) const;
+} // namespace permeate

@@ -1,0 +1,269 @@
+// Small replicated sparse objects; see source/fluid/replicated_sparse.h.
+#include "replicated_sparse.h"
+
+#include <deal.II/base/exceptions.h>
+
+#include <Epetra_MultiVector.h>
+
+#include <algorithm>
+#include <numeric>
+#include <unordered_map>
+
+namespace permeate
+{
+  namespace fluid_internal
+  {
+    using namespace dealii;
+
+    void
+    ReplicatedSparseMatrix::reinit(const size_type                  n,
+                                   const AffineConstraints<double> *c)
+    {
+      size        = n;
+      constrained = c;
+      t_row.clear();
+      t_col.clear();
+      t_value.clear();
+      rows.clear();
+      row_start.assign(1, 0);
+      column_position.clear();
+      values.clear();
+      column_set.clear();
+    }
+
+    void
+    ReplicatedSparseMatrix::add(const size_type row,
+                                const size_type col,
+                                const double    value)
+    {
+      if (value == 0. || (constrained && constrained->is_constrained(row)))
+        return;
+      t_row.push_back(row);
+      t_col.push_back(col);
+      t_value.push_back(value);
+    }
+
+    void
+    ReplicatedSparseMatrix::add(const size_type  row,
+                                const size_type  n_cols,
+                                const size_type *cols,
+                                const double    *vals,
+                                const bool,
+                                const bool)
+    {
+      if (constrained && constrained->is_constrained(row))
+        return;
+      for (size_type k = 0; k < n_cols; ++k)
+        if (vals[k] != 0.)
+        {
+          t_row.push_back(row);
+          t_col.push_back(cols[k]);
+          t_value.push_back(vals[k]);
+        }
+    }
+
+    namespace
+    {
+      /// Merge triplets into CSR rows: entries grouped by row (rows sorted),
+      /// within a row by column (sorted); equal (row, column) summed in the
+      /// order of the input, which makes the result depend only on that
+      /// order.
+      void
+      merge(const std::vector<size_type> &tr,
+            const std::vector<size_type> &tc,
+            const std::vector<double>    &tv,
+            std::vector<size_type>       &rows,
+            std::vector<unsigned int>    &start,
+            std::vector<size_type>       &cols,
+            std::vector<double>          &vals)
+      {
+        // Distinct rows, sorted, and each triplet's row slot.
+        rows = tr;
+        std::sort(rows.begin(), rows.end());
+        rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+        std::vector<unsigned int> slot(tr.size());
+        std::vector<unsigned int> count(rows.size() + 1, 0);
+        for (std::size_t e = 0; e < tr.size(); ++e)
+        {
+          slot[e]
+            = std::lower_bound(rows.begin(), rows.end(), tr[e]) - rows.begin();
+          ++count[slot[e] + 1];
+        }
+        std::partial_sum(count.begin(), count.end(), count.begin());
+        // A stable counting sort by row.
+        std::vector<unsigned int> order(tr.size());
+        {
+          std::vector<unsigned int> next(count.begin(), count.end() - 1);
+          for (std::size_t e = 0; e < tr.size(); ++e)
+            order[next[slot[e]]++] = e;
+        }
+        start.assign(1, 0);
+        cols.clear();
+        vals.clear();
+        std::unordered_map<size_type, unsigned int> position;
+        std::vector<std::pair<size_type, double>>   row_entries;
+        for (std::size_t r = 0; r < rows.size(); ++r)
+        {
+          position.clear();
+          row_entries.clear();
+          for (unsigned int k = count[r]; k < count[r + 1]; ++k)
+          {
+            const unsigned int e = order[k];
+            const auto [it, fresh]
+              = position.emplace(tc[e], row_entries.size());
+            if (fresh)
+              row_entries.emplace_back(tc[e], tv[e]);
+            else
+              row_entries[it->second].second += tv[e];
+          }
+          std::sort(row_entries.begin(),
+                    row_entries.end(),
+                    [](const auto &a, const auto &b)
+                    { return a.first < b.first; });
+          for (const auto &[c, v] : row_entries)
+          {
+            cols.push_back(c);
+            vals.push_back(v);
+          }
+          start.push_back(cols.size());
+        }
+      }
+    } // namespace
+
+    void
+    ReplicatedSparseMatrix::compress(const MPI_Comm comm)
+    {
+      // This process's contributions merged (fewer to send), then all
+      // processes' in process order.
+      std::vector<size_type>    r, c;
+      std::vector<unsigned int> start;
+      std::vector<double>       v;
+      merge(t_row, t_col, t_value, r, start, c, v);
+      std::vector<size_type> expanded_rows(c.size());
+      for (std::size_t i = 0; i < r.size(); ++i)
+        for (unsigned int e = start[i]; e < start[i + 1]; ++e)
+          expanded_rows[e] = r[i];
+      t_row.clear();
+      t_col.clear();
+      t_value.clear();
+      if (Utilities::MPI::n_mpi_processes(comm) > 1)
+      {
+        const auto all_r = Utilities::MPI::all_gather(comm, expanded_rows);
+        const auto all_c = Utilities::MPI::all_gather(comm, c);
+        const auto all_v = Utilities::MPI::all_gather(comm, v);
+        expanded_rows.clear();
+        c.clear();
+        v.clear();
+        for (unsigned int p = 0; p < all_r.size(); ++p)
+        {
+          expanded_rows.insert(expanded_rows.end(),
+                               all_r[p].begin(),
+                               all_r[p].end());
+          c.insert(c.end(), all_c[p].begin(), all_c[p].end());
+          v.insert(v.end(), all_v[p].begin(), all_v[p].end());
+        }
+        std::vector<size_type> cc;
+        merge(expanded_rows, c, v, rows, row_start, cc, values);
+        c = std::move(cc);
+      }
+      else
+      {
+        rows      = std::move(r);
+        row_start = std::move(start);
+        values    = std::move(v);
+      }
+      column_set = c;
+      std::sort(column_set.begin(), column_set.end());
+      column_set.erase(std::unique(column_set.begin(), column_set.end()),
+                       column_set.end());
+      column_position.resize(c.size());
+      for (std::size_t e = 0; e < c.size(); ++e)
+        column_position[e]
+          = std::lower_bound(column_set.begin(), column_set.end(), c[e])
+            - column_set.begin();
+    }
+
+    void
+    ReplicatedSparseMatrix::vmult_add(std::vector<double>       &y,
+                                      const std::vector<double> &x,
+                                      const double               factor) const
+    {
+      AssertDimension(y.size(), rows.size());
+      AssertDimension(x.size(), column_set.size());
+      for (std::size_t r = 0; r < rows.size(); ++r)
+      {
+        double s = 0;
+        for (unsigned int e = row_start[r]; e < row_start[r + 1]; ++e)
+          s += values[e] * x[column_position[e]];
+        y[r] += factor * s;
+      }
+    }
+
+    void
+    ReplicatedIndices::reinit(const std::vector<size_type> &indices,
+                              const IndexSet               &owned,
+                              const MPI_Comm                c)
+    {
+      global = indices;
+      comm   = c;
+      owned_position.clear();
+      local_index.clear();
+      for (unsigned int k = 0; k < global.size(); ++k)
+        if (owned.is_element(global[k]))
+        {
+          owned_position.push_back(k);
+          local_index.push_back(-1); // set on first use (needs the map)
+        }
+    }
+
+    void
+    ReplicatedIndices::gather(const TrilinosWrappers::MPI::Vector &x,
+                              std::vector<double>                 &values) const
+    {
+      const Epetra_MultiVector &v    = x.trilinos_vector();
+      auto                     &self = const_cast<ReplicatedIndices &>(*this);
+      values.assign(global.size(), 0.);
+      for (unsigned int k = 0; k < owned_position.size(); ++k)
+      {
+        if (local_index[k] < 0)
+          self.local_index[k]
+            = v.Map().LID(static_cast<int>(global[owned_position[k]]));
+        values[owned_position[k]] = v[0][local_index[k]];
+      }
+      if (Utilities::MPI::n_mpi_processes(comm) > 1)
+        Utilities::MPI::sum(values, comm, values);
+    }
+
+    void
+    ReplicatedIndices::add_to(TrilinosWrappers::MPI::Vector &x,
+                              const std::vector<double>     &values,
+                              const double                   factor) const
+    {
+      AssertDimension(values.size(), global.size());
+      Epetra_MultiVector &v    = x.trilinos_vector();
+      auto               &self = const_cast<ReplicatedIndices &>(*this);
+      for (unsigned int k = 0; k < owned_position.size(); ++k)
+      {
+        if (local_index[k] < 0)
+          self.local_index[k]
+            = v.Map().LID(static_cast<int>(global[owned_position[k]]));
+        v[0][local_index[k]] += factor * values[owned_position[k]];
+      }
+    }
+  } // namespace fluid_internal
+} // namespace permeate
+
+// AffineConstraints::distribute_local_to_global into the collector: the
+// library instantiates it only for its own matrix types.
+#include <deal.II/lac/affine_constraints.templates.h>
+
+template void
+dealii::AffineConstraints<double>::distribute_local_to_global<
+  permeate::fluid_internal::ReplicatedSparseMatrix,
+  dealii::Vector<double>>(const dealii::FullMatrix<double> &,
+                          const dealii::Vector<double> &,
+                          const std::vector<dealii::types::global_dof_index> &,
+                          permeate::fluid_internal::ReplicatedSparseMatrix &,
+                          dealii::Vector<double> &,
+                          bool,
+                          std::integral_constant<bool, false>) const;

@@ -1,0 +1,91 @@
+// A sparse LU factorisation of a small matrix held by one process
+// (UMFPACK, Davis 2004, ACM TOMS 30:196), for the local update's patch
+// systems (source/fluid/immersed_solver.cc). Unlike deal.II's
+// SparseDirectUMFPACK it keeps the symbolic analysis while the pattern is
+// unchanged, and solves without UMFPACK's iterative refinement (the patch
+// solve is a preconditioner inside FGMRES: the refinement's two extra
+// products and solves per call bought nothing; measured 3.8e3-DoF patch:
+// 11 ms a solve with refinement).
+#pragma once
+
+#include <vector>
+
+namespace permeate
+{
+  namespace fluid_internal
+  {
+    class SparseLU
+    {
+    public:
+      SparseLU() = default;
+      ~SparseLU();
+      SparseLU(const SparseLU &) = delete;
+      SparseLU &
+      operator=(const SparseLU &)
+        = delete;
+
+      /// Factorise the n x n matrix given by rows: row r has the entries
+      /// (col[e], value[e]) for e in [start[r], start[r+1]), columns sorted
+      /// within each row.
+      void
+      factorize(const std::vector<long>   &start,
+                const std::vector<long>   &col,
+                const std::vector<double> &value);
+
+      /// x <- A^-1 x.
+      void
+      solve(double *x) const;
+
+      void
+      clear();
+
+      unsigned int
+      n_symbolic() const
+      {
+        return symbolic_count;
+      }
+
+    private:
+      std::vector<long>   ap, ai; // the pattern, as UMFPACK's columns of A^T
+      std::vector<double> ax;
+      void               *symbolic = nullptr, *numeric = nullptr;
+      mutable std::vector<double> rhs, work;
+      mutable std::vector<long>   iwork;
+      unsigned int                symbolic_count = 0;
+    };
+
+    /// The same for a matrix made of independent blocks (the patches of
+    /// particles far apart): the connected components of its pattern are
+    /// found and factorised one by one, so that the cost grows with the
+    /// number of particles, not with the square of it (one UMFPACK
+    /// factorisation of all patches together was measured at 27 ms per
+    /// particle for 32 particles on the D = 5 um pore).
+    class BlockSparseLU
+    {
+    public:
+      /// As SparseLU::factorize(); the pattern must be structurally
+      /// symmetric.
+      void
+      factorize(const std::vector<long>   &start,
+                const std::vector<long>   &col,
+                const std::vector<double> &value);
+      void
+      solve(double *x) const;
+      void
+      clear();
+      /// Number of blocks and size of the largest.
+      unsigned int
+      n_blocks() const
+      {
+        return members.size();
+      }
+      std::size_t
+      largest_block() const;
+
+    private:
+      std::vector<std::vector<long>> members; ///< global rows of each block
+      std::vector<SparseLU>          blocks;
+      mutable std::vector<double>    local;
+    };
+  } // namespace fluid_internal
+} // namespace permeate
