@@ -1,6 +1,7 @@
 # The deal.II-based library of permeate and the thin `permeate` program.
 add_library(permeate_lib STATIC
   core/input_error.cc
+  core/clock.cc
   geometry/geometry_parameters.cc
   geometry/domain.cc
   geometry/particle_mesh.cc

@@ -10,9 +10,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace permeate
 {
+  namespace
+  {
+    /// The shortest side of a cell's bounding box.
+    template <int dim>
+    double
+    smallest_side(const dealii::BoundingBox<dim> &box)
+    {
+      double h = std::numeric_limits<double>::infinity();
+      for (unsigned int d = 0; d < dim; ++d)
+        h = std::min(h, box.upper_bound(d) - box.lower_bound(d));
+      return h;
+    }
+  } // namespace
+
   using namespace dealii;
 
   namespace
@@ -228,6 +243,7 @@ namespace permeate
     locations.assign(tria.n_active_cells(), CellLocation::fluid);
     cut_index.assign(tria.n_active_cells(), -1);
     cuts.clear();
+    smallest_cut = std::numeric_limits<double>::infinity();
     if (disks.empty())
       return;
 
@@ -262,6 +278,7 @@ namespace permeate
       if (where == CellLocation::fluid)
         continue;
 
+      smallest_cut = std::min(smallest_cut, smallest_side(box));
       CutCell<dim>            cut;
       std::vector<Point<dim>> fluid_points;
       std::vector<double>     fluid_weights;

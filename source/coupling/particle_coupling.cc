@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -120,10 +121,12 @@ namespace permeate
 
   template <int dim>
   void
-  ParticleCoupling<dim>::predict_positions(const double dt)
+  ParticleCoupling<dim>::predict_positions(const Clock &clock)
   {
     TimerOutput::Scope t(timer, "DEM");
-    dt_si = dt;
+    const double       dt = clock.step_size();
+    dt_si                 = dt;
+    history_weights       = clock.history();
     try
     {
       system->advance(dt);
@@ -133,7 +136,7 @@ namespace permeate
       // Name the step: the DEM does not know it.
       const double       t_si = flow.get_time() * domain.scaling().time();
       std::ostringstream s;
-      s << std::setprecision(10) << "time step " << std::llround(t_si / dt) + 1
+      s << std::setprecision(10) << "time step " << clock.step_number() + 1
         << " (from t = " << t_si << " s, dt = " << dt << " s): " << e.what();
       throw std::runtime_error(s.str());
     }
@@ -195,8 +198,10 @@ namespace permeate
       out.put(id);
       out.put_doubles(h.velocity_old.data(), h.velocity_old.size());
       out.put_doubles(h.velocity_older.data(), h.velocity_older.size());
+      out.put_doubles(h.velocity_oldest.data(), h.velocity_oldest.size());
       out.put_doubles(h.spin_old.data(), h.spin_old.size());
       out.put_doubles(h.spin_older.data(), h.spin_older.size());
+      out.put_doubles(h.spin_oldest.data(), h.spin_oldest.size());
     }
     out.put<std::uint64_t>(budget.size());
     for (const auto &[name, value] : budget)
@@ -221,8 +226,10 @@ namespace permeate
       History    h;
       in.get_doubles(h.velocity_old.data(), h.velocity_old.size());
       in.get_doubles(h.velocity_older.data(), h.velocity_older.size());
+      in.get_doubles(h.velocity_oldest.data(), h.velocity_oldest.size());
       in.get_doubles(h.spin_old.data(), h.spin_old.size());
       in.get_doubles(h.spin_older.data(), h.spin_older.size());
+      in.get_doubles(h.spin_oldest.data(), h.spin_oldest.size());
       history[id] = h;
     }
     budget.resize(in.get<std::uint64_t>());
@@ -277,11 +284,24 @@ namespace permeate
         // A new particle (fed, or the first step) has a constant history.
         const dem::Vector<dim> v1
           = h != history.end() ? h->second.velocity_old : p.velocity;
-        const dem::Vector<dim> v2
-          = h != history.end() ? h->second.velocity_older : v1;
-        const double w1
-          = h != history.end() ? h->second.spin_old(0) : p.angular_velocity(0);
-        const double w2 = h != history.end() ? h->second.spin_older(0) : w1;
+        // The BDF2 history level at t^n - dt (the clock's interpolation
+        // after a change of the step; V^{n-1} for constant steps).
+        const auto      &l        = history_weights;
+        const bool       constant = l[0] == 0 && l[1] == 1 && l[2] == 0;
+        dem::Vector<dim> v2       = v1;
+        double           w1 = p.angular_velocity(0), w2 = w1;
+        if (h != history.end())
+        {
+          const auto &H = h->second;
+          w1            = H.spin_old(0);
+          v2            = constant ? H.velocity_older
+                                   : dem::Vector<dim>(l[0] * H.velocity_old
+                                           + l[1] * H.velocity_older
+                                           + l[2] * H.velocity_oldest);
+          w2            = constant ? H.spin_older(0)
+                                   : l[0] * H.spin_old(0) + l[1] * H.spin_older(0)
+                            + l[2] * H.spin_oldest(0);
+        }
         for (unsigned int i = 0; i < dim; ++i)
         {
           b.velocity_old[i]   = v1(i) / sc.velocity;
@@ -410,6 +430,10 @@ namespace permeate
         = old != history.end() ? old->second.velocity_old : p.velocity;
       h.spin_older
         = old != history.end() ? old->second.spin_old : p.angular_velocity;
+      h.velocity_oldest
+        = old != history.end() ? old->second.velocity_older : h.velocity_older;
+      h.spin_oldest
+        = old != history.end() ? old->second.spin_older : h.spin_older;
       dem::Vector<dim>        force;
       dem::AngularVector<dim> torque;
       for (unsigned int i = 0; i < dim; ++i)
@@ -452,6 +476,84 @@ namespace permeate
         present = present || p.id == it->first;
       it = present ? std::next(it) : history.erase(it);
     }
+  }
+
+  template <int dim>
+  double
+  ParticleCoupling<dim>::step_error(const Clock &clock) const
+  {
+    if (!clock.has_error_estimate() || !released)
+      return 0;
+    const auto    &states = flow.immersed_body_states();
+    const Scaling &sc     = domain.scaling();
+    const auto    &ps     = system->particles();
+    const auto    &q      = clock.predictor();
+    double         error  = 0;
+    for (unsigned int k = 0; k < ps.size() && k < states.size(); ++k)
+    {
+      const auto &p = ps[k];
+      const auto  h = history.find(p.id);
+      if (p.motion != dem::MotionType::free || h == history.end())
+        continue;
+      const History   &H = h->second;
+      dem::Vector<dim> V;
+      for (unsigned int i = 0; i < dim; ++i)
+        V(i) = states[k].velocity[i] * sc.velocity;
+      const dem::Vector<dim> e = V - q[0] * H.velocity_old
+                                 - q[1] * H.velocity_older
+                                 - q[2] * H.velocity_oldest;
+      const double spin   = states[k].spin / sc.time();
+      const double e_spin = (spin - q[0] * H.spin_old(0)
+                             - q[1] * H.spin_older(0) - q[2] * H.spin_oldest(0))
+                            * p.radius;
+      const double scale = std::max(V.norm(), sc.velocity);
+      error              = std::max(error,
+                       std::abs(clock.error_factor())
+                         * std::hypot(e.norm(), e_spin) / scale);
+    }
+    return error;
+  }
+
+  template <int dim>
+  double
+  ParticleCoupling<dim>::step_limit(const double courant) const
+  {
+    double      limit = std::numeric_limits<double>::infinity();
+    const auto &ps    = system->particles();
+    if (!released || ps.empty())
+      return limit;
+    // The cut cells' size.
+    const double h
+      = Utilities::MPI::min(cut_cells.smallest_cut_cell_size(),
+                            flow.get_triangulation().get_communicator())
+        * domain.scaling().length;
+    const double t_contact = system->substep_info().contact_duration;
+    for (unsigned int i = 0; i < ps.size(); ++i)
+    {
+      const auto &a = ps[i];
+      if (a.motion != dem::MotionType::free)
+        continue;
+      const double speed = a.velocity.norm();
+      if (courant > 0 && speed > 0 && h > 0)
+        limit = std::min(limit, courant * h / speed);
+      // Approach to the walls and to the other particles.
+      const double wall_gap
+        = system->walls().min_distance(a.position) - a.radius;
+      if (wall_gap > 0 && speed > 0)
+        limit = std::min(limit, std::max(0.5 * wall_gap / speed, t_contact));
+      for (unsigned int j = 0; j < ps.size(); ++j)
+      {
+        if (j == i)
+          continue;
+        const auto            &b   = ps[j];
+        const dem::Vector<dim> d   = b.position - a.position;
+        const double           gap = d.norm() - a.radius - b.radius;
+        const double closing = (a.velocity - b.velocity).dot(d) / d.norm();
+        if (gap > 0 && closing > 0)
+          limit = std::min(limit, std::max(0.5 * gap / closing, t_contact));
+      }
+    }
+    return limit;
   }
 
   template <int dim>

@@ -185,11 +185,11 @@ namespace permeate
     if (!steady)
     {
       fv[velocities].get_function_values(old_solution, s.u_old);
-      fv[velocities].get_function_values(older_solution, s.u_older);
+      fv[velocities].get_function_values(history_level(), s.u_older);
       if (conv == ConvectionTreatment::explicit_)
       {
         fv[velocities].get_function_gradients(old_solution, s.grad_u_old);
-        fv[velocities].get_function_gradients(older_solution, s.grad_u_older);
+        fv[velocities].get_function_gradients(history_level(), s.grad_u_older);
       }
     }
   }
@@ -214,9 +214,10 @@ namespace permeate
     evaluate_solution(fv, s, conv);
 
     // Extrapolation of the convecting velocity u* to the new time level:
-    // second order (2 u^n - u^{n-1}) for BDF2, first order (u^n) for BDF1.
-    const double e0 = current_order == 2 ? 2. : 1.;
-    const double e1 = current_order == 2 ? -1. : 0.;
+    // second order ((1 + w) u^n - w u^{n-1}, w the step ratio) for BDF2,
+    // first order (u^n) for BDF1 (include/permeate/core/clock.h).
+    const double e0 = extrapolation[0];
+    const double e1 = extrapolation[1];
     const double a0 = steady ? 0. : bdf_a[0] / dt;
 
     // The Taylor-Hood element is primitive: every shape function has one
@@ -345,8 +346,8 @@ namespace permeate
     const FEValuesExtractors::Vector velocities(0);
     const unsigned int               nd   = s.fe_values.dofs_per_cell;
     const double                     beta = 0.5;
-    const double                     e0   = current_order == 2 ? 2. : 1.;
-    const double                     e1   = current_order == 2 ? -1. : 0.;
+    const double                     e0   = extrapolation[0];
+    const double                     e1   = extrapolation[1];
     const bool extrapolate = !steady && conv != ConvectionTreatment::implicit;
     for (const unsigned int f : cell->face_indices())
       if (cell->face(f)->at_boundary()
@@ -360,7 +361,7 @@ namespace permeate
         if (extrapolate)
         {
           ff[velocities].get_function_values(old_solution, u_old);
-          ff[velocities].get_function_values(older_solution, u_older);
+          ff[velocities].get_function_values(history_level(), u_older);
         }
         for (unsigned int q = 0; q < nq; ++q)
         {

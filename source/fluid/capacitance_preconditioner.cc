@@ -196,7 +196,7 @@ namespace permeate
     // steps (the one it overlaps most), extended by the DoFs the bodies
     // have newly reached; then K = I + G C.
     std::vector<fluid_internal::InverseCache> old_caches;
-    std::swap(old_caches, ps.caches);
+    std::swap(old_caches, ps.base->caches);
     std::vector<bool> used(old_caches.size(), false);
     ps.blocks.clear();
     for (unsigned int b = 0; b < members.size(); ++b)
@@ -231,7 +231,7 @@ namespace permeate
           bodies.push_back(k);
       build_capacitance_block(
         ps.blocks.back(), members[b], rows, bodies, cache);
-      ps.caches.push_back(std::move(cache));
+      ps.base->caches.push_back(std::move(cache));
     }
     return true;
   }
@@ -345,7 +345,7 @@ namespace permeate
         || cache.dofs.size() + missing.size() > 2 * dofs.size())
     {
       cache.dofs = dofs;
-      cache.G    = ps.base_solver.inverse_entries(dofs, dofs);
+      cache.G    = ps.base->solver.inverse_entries(dofs, dofs);
       return;
     }
     std::vector<unsigned int> all;
@@ -355,9 +355,9 @@ namespace permeate
                missing.end(),
                std::back_inserter(all));
     // G(all, missing) from A0, and G(missing, old) = (A0^-T)(old, missing)^T.
-    const auto new_columns = ps.base_solver.inverse_entries(all, missing);
+    const auto new_columns = ps.base->solver.inverse_entries(all, missing);
     const auto new_rows
-      = ps.base_transpose.inverse_entries(cache.dofs, missing);
+      = ps.base->transpose.inverse_entries(cache.dofs, missing);
     const std::size_t   na = all.size(), no = cache.dofs.size();
     std::vector<double> G(na * na);
     std::vector<int>    old_index(na, -1), missing_index(na, -1);
@@ -391,7 +391,7 @@ namespace permeate
     // g = A0^-1 r; x_b = K_b^-1 g_b; z = g - A0^-1 E C x.
     const PatchSolver &ps = *patch;
     auto              &w  = ps.work;
-    ps.base_solver.solve(z, r);
+    ps.base->solver.solve(z, r);
     ps.patch_indices.gather(z, w.z_P);
     std::fill(w.w_P.begin(), w.w_P.end(), 0.);
     std::vector<double> v, btv, dbtv;
@@ -431,7 +431,7 @@ namespace permeate
         indices.push_back(ps.dofs[k]);
         values.push_back(w.w_P[k]);
       }
-    ps.base_solver.solve_sparse(w.delta, indices, values);
+    ps.base->solver.solve_sparse(w.delta, indices, values);
     z -= w.delta;
   }
 

@@ -23,13 +23,14 @@ namespace permeate
     parallel::distributed::SolutionTransfer<dim, BlockVector> transfer(
       dof_handler);
     transfer.prepare_for_serialization(std::vector<const BlockVector *>{
-      &solution, &old_solution, &older_solution});
+      &solution, &old_solution, &older_solution, &oldest_solution});
     triangulation.save(mesh_file);
 
     state.put(steady);
     state.put(time);
     state.put(dt);
     state.put(step_number);
+    state.put(extrapolation);
     state.put(stats);
     state.put(velocity_limit);
   }
@@ -44,6 +45,7 @@ namespace permeate
     state.get(time);
     state.get(dt);
     state.get(step_number);
+    state.get(extrapolation);
     state.get(stats);
     state.get(velocity_limit);
 
@@ -51,15 +53,16 @@ namespace permeate
     domain.create_coarse_mesh(triangulation);
     triangulation.load(mesh_file);
     setup_dofs();
-    std::vector<BlockVector>   v(3, BlockVector(owned_partitioning, comm));
-    std::vector<BlockVector *> pointers = {&v[0], &v[1], &v[2]};
+    std::vector<BlockVector>   v(4, BlockVector(owned_partitioning, comm));
+    std::vector<BlockVector *> pointers = {&v[0], &v[1], &v[2], &v[3]};
     parallel::distributed::SolutionTransfer<dim, BlockVector> transfer(
       dof_handler);
     transfer.deserialize(pointers);
-    solution       = v[0];
-    old_solution   = v[1];
-    older_solution = v[2];
-    matrix_valid   = false;
+    solution        = v[0];
+    old_solution    = v[1];
+    older_solution  = v[2];
+    oldest_solution = v[3];
+    matrix_valid    = false;
   }
 
   template void

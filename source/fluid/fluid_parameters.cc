@@ -191,6 +191,75 @@ namespace permeate
   } // namespace
 
   void
+  FluidParameters::declare_time_stepping(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Time stepping");
+    {
+      prm.declare_entry("Scheme",
+                        "BDF2",
+                        Selection("BDF1|BDF2"),
+                        "Backward differentiation formula of order 1 "
+                        "(implicit Euler) or 2 (started with one BDF1 "
+                        "step).");
+      prm.declare_entry("Time step",
+                        "1.88e-8",
+                        Double(0),
+                        "Time step [s], > 0 and within 1e-12..1e6 reference "
+                        "times L / U. Paper: 1.88e-8 s.");
+      prm.declare_entry("End time",
+                        "1e-6",
+                        Double(0),
+                        "End of the simulated interval [s], > 0.");
+      prm.declare_entry("Initial condition",
+                        "steady",
+                        Selection("steady|rest"),
+                        "steady: the steady flow at t = 0 (the paper's "
+                        "initial condition); rest: u = 0.");
+      prm.declare_entry(
+        "Tolerance",
+        "0",
+        Double(0, 1),
+        "Adaptive time steps: the relative local error per step, in [0, 1] "
+        "(e.g. 1e-4); 0: fixed steps of `Time step' (round(End time / Time "
+        "step) of them). The error of a BDF2 step is estimated from the "
+        "difference to the quadratic extrapolation of the last three "
+        "levels (Milne's device, include/permeate/core/clock.h), on the "
+        "velocity field (root mean square relative to the velocity scale) "
+        "and on the particles' velocities; a step above the tolerance is "
+        "redone smaller. Steps are taken from the ladder Time step x "
+        "2^(k/4), so that the factorised operators change rarely.");
+      prm.declare_entry("Minimum time step",
+                        "0",
+                        Double(0),
+                        "Adaptive steps: the smallest step [s], >= 0; 0: Time "
+                        "step / 1024.");
+      prm.declare_entry("Maximum time step",
+                        "0",
+                        Double(0),
+                        "Adaptive steps: the largest step [s], >= 0; 0: 64 x "
+                        "Time step.");
+      prm.declare_entry(
+        "Particle Courant number",
+        "0.5",
+        Double(0, 10),
+        "Adaptive steps: a free particle moves at most this many cut-cell "
+        "sizes per step, in [0, 10] (0: no bound); and two particles, or a "
+        "particle and a wall, approaching each other close at most half "
+        "their gap per step (not below the DEM's contact duration).");
+      prm.declare_entry(
+        "Random step ratios",
+        "false",
+        Bool(),
+        "Verification of the variable-step BDF2 (tests/fluid/"
+        "bdf_variable.py): with Tolerance = 0, each step is Time step x "
+        "2^(k/4) with k in {-2, ..., 2} drawn from the step number "
+        "(deterministic), so that consecutive steps differ by ratios up to "
+        "2; the run ends on End time.");
+    }
+    prm.leave_subsection();
+  }
+
+  void
   FluidParameters::declare(ParameterHandler &prm)
   {
     prm.enter_subsection("Physical properties");
@@ -257,30 +326,7 @@ namespace permeate
     }
     prm.leave_subsection();
 
-    prm.enter_subsection("Time stepping");
-    {
-      prm.declare_entry("Scheme",
-                        "BDF2",
-                        Selection("BDF1|BDF2"),
-                        "Backward differentiation formula of order 1 "
-                        "(implicit Euler) or 2 (started with one BDF1 "
-                        "step).");
-      prm.declare_entry("Time step",
-                        "1.88e-8",
-                        Double(0),
-                        "Time step [s], > 0 and within 1e-12..1e6 reference "
-                        "times L / U. Paper: 1.88e-8 s.");
-      prm.declare_entry("End time",
-                        "1e-6",
-                        Double(0),
-                        "End of the simulated interval [s], > 0.");
-      prm.declare_entry("Initial condition",
-                        "steady",
-                        Selection("steady|rest"),
-                        "steady: the steady flow at t = 0 (the paper's "
-                        "initial condition); rest: u = 0.");
-    }
-    prm.leave_subsection();
+    declare_time_stepping(prm);
 
     prm.enter_subsection("Manufactured solution");
     {
@@ -359,6 +405,15 @@ namespace permeate
     time_step               = prm.get_double("Time step");
     end_time                = prm.get_double("End time");
     start_from_steady_state = prm.get("Initial condition") == "steady";
+    time_tolerance          = prm.get_double("Tolerance");
+    minimum_time_step       = prm.get_double("Minimum time step");
+    maximum_time_step       = prm.get_double("Maximum time step");
+    particle_courant_number = prm.get_double("Particle Courant number");
+    random_step_ratios      = prm.get_bool("Random step ratios");
+    if (minimum_time_step == 0)
+      minimum_time_step = time_step / 1024;
+    if (maximum_time_step == 0)
+      maximum_time_step = 64 * time_step;
     prm.leave_subsection();
 
     prm.enter_subsection("Manufactured solution");

@@ -613,7 +613,7 @@ namespace permeate
         if (!steady)
           local_dudt(i) = (bdf_a[0] * solution(indices[i])
                            + bdf_a[1] * old_solution(indices[i])
-                           + bdf_a[2] * older_solution(indices[i]))
+                           + bdf_a[2] * history_level()(indices[i]))
                           / dt;
       }
       A.vmult(local_rhs, local_u);

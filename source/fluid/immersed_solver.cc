@@ -83,16 +83,43 @@ namespace permeate
   {
     if (!patch)
       patch = std::make_unique<PatchSolver>();
-    PatchSolver &ps = *patch;
-    const double a0 = steady ? 0. : bdf_a[0] / dt;
-    if (ps.base_valid && !jacobian_stale
-        && std::abs(ps.base_time_coeff - a0) <= 1e-14 * std::abs(a0))
+    PatchSolver &ps    = *patch;
+    const double a0    = steady ? 0. : bdf_a[0] / dt;
+    const auto   match = [a0](const typename PatchSolver::BaseOperator &b)
+    { return std::abs(b.time_coeff - a0) <= 1e-14 * std::abs(a0); };
+    if (jacobian_stale
+        || (ps.base && ps.base->matrix.m() != monolithic_pattern->n_rows()))
+      ps.base_stash.clear(); // a new linearisation or mesh: all are stale
+    else if (ps.base && match(*ps.base))
       return;
+    else
+    {
+      // Another time coefficient: keep the current A0, take a stashed one
+      // if it matches.
+      if (ps.base)
+        ps.base_stash.push_front(std::move(ps.base));
+      for (auto it = ps.base_stash.begin(); it != ps.base_stash.end(); ++it)
+        if (match(**it))
+        {
+          ps.base = std::move(*it);
+          ps.base_stash.erase(it);
+          break;
+        }
+      while (ps.base_stash.size() > PatchSolver::max_stashed_bases)
+        ps.base_stash.pop_back();
+      if (ps.base)
+      {
+        ps.base_block_dofs.clear(); // the patch's rows of A0
+        return;
+      }
+    }
     TimerOutput::Scope t(timer, "particle-free operator");
-    if (ps.base_matrix.m() != monolithic_pattern->n_rows()
-        || ps.base_matrix.m() == 0)
-      ps.base_matrix.reinit(*monolithic_pattern);
-    ps.base_matrix = 0;
+    if (!ps.base)
+      ps.base = std::make_unique<typename PatchSolver::BaseOperator>();
+    typename PatchSolver::BaseOperator &base = *ps.base;
+    if (base.matrix.m() != monolithic_pattern->n_rows() || base.matrix.m() == 0)
+      base.matrix.reinit(*monolithic_pattern);
+    base.matrix = 0;
     ScratchData                          scratch(*mapping, *fe);
     const unsigned int                   nd = fe->n_dofs_per_cell();
     FullMatrix<double>                   local_matrix(nd, nd);
@@ -106,19 +133,18 @@ namespace permeate
         cell->get_dof_indices(indices);
         zero_constraints.distribute_local_to_global(local_matrix,
                                                     indices,
-                                                    ps.base_matrix);
+                                                    base.matrix);
       }
-    ps.base_matrix.compress(VectorOperation::add);
-    ps.base_solver.initialize(ps.base_matrix,
-                              prm.direct_solver_package,
-                              prm.serial_direct_solver);
-    ps.caches.clear(); // inverse entries of the old A0
+    base.matrix.compress(VectorOperation::add);
+    base.solver.initialize(base.matrix,
+                           prm.direct_solver_package,
+                           prm.serial_direct_solver);
+    base.caches.clear(); // inverse entries of the old A0
     if (use_capacitance())
-      ps.base_transpose.initialize_transpose(ps.base_matrix,
-                                             prm.serial_direct_solver);
+      base.transpose.initialize_transpose(base.matrix,
+                                          prm.serial_direct_solver);
     ++stats.preconditioner_builds;
-    ps.base_valid      = true;
-    ps.base_time_coeff = a0;
+    base.time_coeff = a0;
     ps.base_block_dofs.clear(); // the patch's rows of A0 are out of date
     jacobian_stale = false;
   }
@@ -380,7 +406,7 @@ namespace permeate
     // y = (A0 + dA - B D^-1 B^T) x.
     const PatchSolver &ps = *patch;
     auto              &w  = ps.work;
-    ps.base_matrix.vmult(y, x);
+    ps.base->matrix.vmult(y, x);
     ps.patch_indices.gather(x, w.x_P);
     std::fill(w.y_P.begin(), w.y_P.end(), 0.);
     apply_change(w.x_P, w.y_P, 1.);

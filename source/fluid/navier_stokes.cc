@@ -239,6 +239,9 @@ namespace permeate
     solution.reinit(owned_partitioning, relevant_partitioning, comm);
     old_solution.reinit(owned_partitioning, relevant_partitioning, comm);
     older_solution.reinit(owned_partitioning, relevant_partitioning, comm);
+    oldest_solution.reinit(owned_partitioning, relevant_partitioning, comm);
+    history_solution.reinit(owned_partitioning, relevant_partitioning, comm);
+    interpolated_history = false;
     newton_update.reinit(owned_partitioning, comm);
     system_rhs.reinit(owned_partitioning, comm);
 
@@ -376,12 +379,13 @@ namespace permeate
     parallel::distributed::SolutionTransfer<dim, BlockVector> transfer(
       dof_handler);
     const std::vector<const BlockVector *> in
-      = {&solution, &old_solution, &older_solution};
+      = {&solution, &old_solution, &older_solution, &oldest_solution};
     transfer.prepare_for_coarsening_and_refinement(in);
     triangulation.execute_coarsening_and_refinement();
     setup_dofs();
-    std::vector<BlockVector>   out(3, BlockVector(owned_partitioning, comm));
-    std::vector<BlockVector *> out_pointers = {&out[0], &out[1], &out[2]};
+    std::vector<BlockVector>   out(4, BlockVector(owned_partitioning, comm));
+    std::vector<BlockVector *> out_pointers
+      = {&out[0], &out[1], &out[2], &out[3]};
     transfer.interpolate(out_pointers);
     // The current solution takes this time's boundary values; the old ones
     // only consistent hanging-node (and periodic) values, so that their
@@ -392,9 +396,11 @@ namespace permeate
     nonzero_constraints.distribute(out[0]);
     hanging.distribute(out[1]);
     hanging.distribute(out[2]);
-    solution       = out[0];
-    old_solution   = out[1];
-    older_solution = out[2];
+    hanging.distribute(out[3]);
+    solution        = out[0];
+    old_solution    = out[1];
+    older_solution  = out[2];
+    oldest_solution = out[3];
     return true;
   }
 

@@ -56,7 +56,7 @@ namespace permeate
     const unsigned int n  = ps.dofs.size();
     if (ps.base_block_dofs != ps.dofs)
     {
-      const Epetra_CrsMatrix   &A = ps.base_matrix.trilinos_matrix();
+      const Epetra_CrsMatrix   &A = ps.base->matrix.trilinos_matrix();
       std::vector<unsigned int> rows, cols;
       std::vector<double>       values;
       for (unsigned int p = 0; p < n; ++p)
@@ -246,13 +246,13 @@ namespace permeate
     z = 0;
     ps.patch_indices.add_to(z, w.z_P);
     // w = r - A_r z1.
-    ps.base_matrix.vmult(w.residual, z);
+    ps.base->matrix.vmult(w.residual, z);
     w.residual.sadd(-1., 1., r);
     std::fill(w.w_P.begin(), w.w_P.end(), 0.);
     apply_change(w.z_P, w.w_P, -1.);
     ps.patch_indices.add_to(w.residual, w.w_P);
     // z2 = z1 + A0^-1 w.
-    ps.base_solver.solve(w.delta, w.residual);
+    ps.base->solver.solve(w.delta, w.residual);
     z += w.delta;
     // z3 = z2 + E_P K^-1 (-(dA - B D^-1 B^T) delta)_P.
     ps.patch_indices.gather(w.delta, w.x_P);

@@ -27,6 +27,7 @@
 
 
 
+#include <list>
 #include <vector>
 
 namespace permeate
@@ -204,12 +205,26 @@ namespace permeate
   template <int dim>
   struct NavierStokesSolver<dim>::PatchSolver
   {
-    // The particle-free operator A0 and its factorisation, with the key
-    // they were built for.
-    dealii::TrilinosWrappers::SparseMatrix base_matrix;
-    DirectFactorization                    base_solver;
-    bool                                   base_valid      = false;
-    double                                 base_time_coeff = -1;
+    // The particle-free operator A0 = a0/dt M + K (+ the linearised
+    // convection) and its factorisations, for one time coefficient a0/dt:
+    // A0, A0^T (capacitance only: its inverse entries are the rows of
+    // A0^-1), and the inverse entries of A0 computed so far.
+    struct BaseOperator
+    {
+      dealii::TrilinosWrappers::SparseMatrix    matrix;
+      DirectFactorization                       solver;
+      DirectFactorization                       transpose;
+      std::vector<fluid_internal::InverseCache> caches;
+      double                                    time_coeff = -1;
+    };
+    // The current A0 and the last few with other time coefficients: an
+    // adaptive time step moves along a ladder of steps (and the variable-
+    // step BDF2 coefficient a0 takes one more value at each change), so
+    // a step it returns to finds its factorisation here instead of paying
+    // a new one (about 10 solves' worth each).
+    std::unique_ptr<BaseOperator>            base;
+    std::list<std::unique_ptr<BaseOperator>> base_stash;
+    static constexpr unsigned int            max_stashed_bases = 8;
 
     // C = A - A0 - B D^-1 B^T: the change on the modified cells and ghost
     // faces, the identity rows of the inactive DoFs, and the free bodies'
@@ -238,10 +253,8 @@ namespace permeate
     // capacitance): A0^T factorised too (its inverse entries are the rows
     // of A0^-1), the blocks of the change and the inverse entries of A0 on
     // them, kept from step to step while the bodies stay in the same cells.
-    DirectFactorization base_transpose;
-    bool                capacitance_now = false; ///< this step's preconditioner
+    bool capacitance_now = false; ///< this step's preconditioner
     std::vector<fluid_internal::CapacitanceBlock> blocks;
-    std::vector<fluid_internal::InverseCache>     caches;
 
     unsigned int iterations = 0; ///< of the last solve
 

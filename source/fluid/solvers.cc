@@ -553,16 +553,15 @@ namespace permeate
 
   template <int dim>
   void
-  NavierStokesSolver<dim>::start_time_stepping(const double t0,
-                                               const double time_step)
+  NavierStokesSolver<dim>::start_time_stepping(const double t0)
   {
-    steady         = false;
-    time           = t0;
-    dt             = time_step;
-    step_number    = 0;
-    matrix_valid   = false;
-    old_solution   = solution;
-    older_solution = solution;
+    steady          = false;
+    time            = t0;
+    step_number     = 0;
+    matrix_valid    = false;
+    old_solution    = solution;
+    older_solution  = solution;
+    oldest_solution = solution;
     // The reference of check_velocity_bounded(): U = 1, the initial flow
     // and boundary data, and the immersed bodies' initial velocities.
     BlockVector owned(owned_partitioning, comm);
@@ -576,30 +575,125 @@ namespace permeate
 
   template <int dim>
   void
-  NavierStokesSolver<dim>::advance()
+  NavierStokesSolver<dim>::advance(const Clock &clock)
   {
+    // The step's size and coefficients from the clock (BDF2 with variable
+    // steps, starting with one BDF1 step; include/permeate/core/clock.h).
     ++step_number;
-    // BDF2 starts with one BDF1 step.
-    current_order = (prm.bdf_order == 2 && step_number >= 2) ? 2 : 1;
-    if (current_order == 1)
+    dt            = clock.step_size() / domain.scaling().time();
+    current_order = clock.order();
+    for (unsigned int i = 0; i < 3; ++i)
+      bdf_a[i] = clock.bdf()[i];
+    extrapolation[0]     = clock.extrapolation()[0];
+    extrapolation[1]     = clock.extrapolation()[1];
+    oldest_solution      = older_solution;
+    older_solution       = old_solution;
+    old_solution         = solution;
+    interpolated_history = !clock.constant_history();
+    if (interpolated_history)
     {
-      bdf_a[0] = 1;
-      bdf_a[1] = -1;
-      bdf_a[2] = 0;
+      const auto &l = clock.history();
+      BlockVector owned(owned_partitioning, comm),
+        level(owned_partitioning, comm);
+      owned = old_solution;
+      owned *= l[0];
+      level = older_solution;
+      owned.add(l[1], level);
+      level = oldest_solution;
+      owned.add(l[2], level);
+      history_solution = owned;
     }
-    else
-    {
-      bdf_a[0] = 1.5;
-      bdf_a[1] = -2;
-      bdf_a[2] = 0.5;
-    }
-    older_solution = old_solution;
-    old_solution   = solution;
     time += dt;
     if (exact || prm.inflow_time_dependence != "constant")
       make_constraints(nonzero_constraints, false);
     newton();
     check_velocity_bounded();
+  }
+
+  template <int dim>
+  double
+  NavierStokesSolver<dim>::step_error(const Clock &clock) const
+  {
+    if (!clock.has_error_estimate())
+      return 0;
+    // c (u^{n+1} - q0 u^n - q1 u^{n-1} - q2 u^{n-2}) on the velocity DoFs
+    // of the fluid cells: the DoFs of cells an immersed body cuts, covers
+    // or extends change their role from step to step (their values jump
+    // when a cell becomes inactive or active again), which is no error of
+    // the time discretisation; the bodies' own motion is estimated by the
+    // coupling.
+    const auto       &q = clock.predictor();
+    std::vector<bool> use(locally_owned_dofs.n_elements(), immersed == nullptr);
+    std::vector<types::global_dof_index> indices(fe->n_dofs_per_cell());
+    if (immersed)
+    {
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned()
+            && immersed->location(cell) == CellLocation::fluid)
+        {
+          cell->get_dof_indices(indices);
+          for (const auto i : indices)
+            if (locally_owned_dofs.is_element(i))
+              use[locally_owned_dofs.index_within_set(i)] = true;
+        }
+      // ... and not touching a modified cell.
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned()
+            && immersed->location(cell) != CellLocation::fluid)
+        {
+          cell->get_dof_indices(indices);
+          for (const auto i : indices)
+            if (locally_owned_dofs.is_element(i))
+              use[locally_owned_dofs.index_within_set(i)] = false;
+        }
+    }
+    std::vector<double> sums(3, 0.); // |e|^2, |u|^2, count
+    for (const auto i : owned_partitioning[0])
+    {
+      if (!use[locally_owned_dofs.index_within_set(i)])
+        continue;
+      const double u = solution.block(0)[i];
+      const double p = q[0] * old_solution.block(0)[i]
+                       + q[1] * older_solution.block(0)[i]
+                       + q[2] * oldest_solution.block(0)[i];
+      sums[0] += (u - p) * (u - p);
+      sums[1] += u * u;
+      sums[2] += 1;
+    }
+    for (double &s : sums)
+      s = Utilities::MPI::sum(s, comm);
+    if (sums[2] == 0)
+      return 0;
+    const double rms_e
+      = std::abs(clock.error_factor()) * std::sqrt(sums[0] / sums[2]);
+    const double rms_u = std::sqrt(sums[1] / sums[2]);
+    return rms_e / std::max(rms_u, 1.);
+  }
+
+  template <int dim>
+  typename NavierStokesSolver<dim>::StepState
+  NavierStokesSolver<dim>::save_step() const
+  {
+    return {solution,
+            old_solution,
+            older_solution,
+            oldest_solution,
+            time,
+            step_number};
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::restore_step(const StepState &state)
+  {
+    solution        = state.solution;
+    old_solution    = state.old_solution;
+    older_solution  = state.older_solution;
+    oldest_solution = state.oldest_solution;
+    time            = state.time;
+    step_number     = state.step_number;
+    if (exact || prm.inflow_time_dependence != "constant")
+      make_constraints(nonzero_constraints, false);
   }
 
   template <int dim>
@@ -665,10 +759,15 @@ namespace permeate
   template unsigned int
   NavierStokesSolver<2>::solve_steady_by_continuation();
   template void
-  NavierStokesSolver<2>::start_time_stepping(const double t0,
-                                             const double time_step);
+  NavierStokesSolver<2>::start_time_stepping(const double t0);
   template void
-  NavierStokesSolver<2>::advance();
+  NavierStokesSolver<2>::advance(const Clock &);
+  template double
+  NavierStokesSolver<2>::step_error(const Clock &) const;
+  template NavierStokesSolver<2>::StepState
+  NavierStokesSolver<2>::save_step() const;
+  template void
+  NavierStokesSolver<2>::restore_step(const StepState &);
   template void
   NavierStokesSolver<2>::check_velocity_bounded() const;
 } // namespace permeate

@@ -47,7 +47,8 @@ namespace permeate
             p.pressure_degree = l;
             break;
           case ConvergenceParameter::time_step:
-            dt_si = prm.time_step / std::pow(2., l);
+            dt_si       = prm.time_step / std::pow(2., l);
+            p.time_step = dt_si; // the clock's (fixed) step
             break;
         }
         Timer wall;
@@ -66,7 +67,7 @@ namespace permeate
         {
           FlowRun<dim> run(p, comm, timer, pcout);
           if (prm.convergence_parameter == ConvergenceParameter::time_step)
-            run.run_unsteady(dt_si);
+            run.run_unsteady();
           else
             run.solve_steady();
           lv.values = run.diagnostics.evaluate();

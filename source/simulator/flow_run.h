@@ -16,6 +16,7 @@
 #include <deal.II/base/utilities.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -79,6 +80,7 @@ namespace permeate
           : prm(prm)
           , comm(comm)
           , pcout(pcout)
+          , clock(prm.clock_settings())
           , domain(prm, choose_scaling(prm, prm), mesh_particles(prm))
           , solver(prm, domain, comm, timer, pcout)
           , diagnostics(prm, domain, solver)
@@ -99,6 +101,7 @@ namespace permeate
         if (checkpoint)
         {
           TimerOutput::Scope t(timer, "checkpoint (read)");
+          clock.load(*checkpoint);
           solver.load_checkpoint(
             CheckpointStore::mesh_file(checkpoint_directory), *checkpoint);
           if (coupling)
@@ -116,6 +119,7 @@ namespace permeate
       void
       save(const std::string &directory, BinaryOut &state) const
       {
+        clock.save(state);
         solver.save_checkpoint(CheckpointStore::mesh_file(directory), state);
         if (coupling)
           coupling->save_state(state);
@@ -180,7 +184,7 @@ namespace permeate
       /// with the particles (if any) moving at their initial velocities;
       /// then they are free.
       void
-      start_unsteady(const double dt_si)
+      start_unsteady()
       {
         if (prm.start_from_steady_state)
           solve_steady();
@@ -190,42 +194,85 @@ namespace permeate
             coupling->correct();
           coupling->release();
         }
-        solver.start_time_stepping(0, dt_si / domain.scaling().time());
+        solver.start_time_stepping(clock.time() / domain.scaling().time());
       }
 
       /// Time stepping to the end time (the convergence study in Δt).
       void
-      run_unsteady(const double dt_si)
+      run_unsteady()
       {
-        start_unsteady(dt_si);
-        const unsigned int n_steps
-          = static_cast<unsigned int>(std::llround(prm.end_time / dt_si));
-        for (unsigned int step = 1; step <= n_steps; ++step)
-          advance(dt_si);
+        start_unsteady();
+        while (!clock.finished())
+          advance();
       }
 
       /// One step of the coupled problem (include/permeate/coupling/
-      /// particle_coupling.h): the particles move (DEM, with the last
-      /// hydrodynamic forces), the mesh follows them, the flow is solved on
-      /// the fluid domain with the particles' rigid motion and momentum
-      /// balance in the same system, and the particles take their new
-      /// velocities and forces from it.
+      /// particle_coupling.h), of the size the clock chooses: the particles
+      /// move (DEM, with the last hydrodynamic forces), the mesh follows
+      /// them, the flow is solved on the fluid domain with the particles'
+      /// rigid motion and momentum balance in the same system, and the
+      /// particles take their new velocities and forces from it. With
+      /// adaptive steps, a step whose estimated error exceeds the tolerance
+      /// is redone smaller from the state at its start (on the mesh it
+      /// ended on).
       void
-      advance(const double dt_si)
+      advance()
       {
-        if (coupling)
-          coupling->predict_positions(dt_si);
-        const bool remeshed = band && band->update(coupling->particles());
-        if (coupling)
-          coupling->update_geometry(remeshed);
-        solver.advance();
-        if (coupling)
-          coupling->correct();
+        for (;;)
+        {
+          clock.begin_step(step_limit());
+          const bool may_reject
+            = clock.adaptive() && clock.has_error_estimate();
+          BinaryOut particle_state;
+          if (may_reject && coupling)
+            coupling->save_state(particle_state);
+          if (coupling)
+            coupling->predict_positions(clock);
+          const bool remeshed = band && band->update(coupling->particles());
+          if (coupling)
+            coupling->update_geometry(remeshed);
+          typename NavierStokesSolver<dim>::StepState flow_state;
+          if (may_reject)
+            flow_state = solver.save_step();
+          solver.advance(clock);
+          double error = 0;
+          if (may_reject)
+          {
+            error = solver.step_error(clock);
+            if (coupling)
+              error = std::max(error, coupling->step_error(clock));
+            error /= prm.time_tolerance;
+          }
+          if (clock.finish_step(error))
+          {
+            if (coupling)
+              coupling->correct();
+            return;
+          }
+          solver.restore_step(flow_state);
+          if (coupling)
+          {
+            BinaryIn in(particle_state.bytes(),
+                        "the state at the start of a rejected step");
+            coupling->load_state(in);
+          }
+        }
       }
 
-      const Parameters                            &prm;
-      MPI_Comm                                     comm;
-      ConditionalOStream                          &pcout;
+      /// The largest step the particles allow (adaptive steps) [s].
+      double
+      step_limit() const
+      {
+        if (!clock.adaptive() || !coupling)
+          return std::numeric_limits<double>::infinity();
+        return coupling->step_limit(prm.particle_courant_number);
+      }
+
+      const Parameters   &prm;
+      MPI_Comm            comm;
+      ConditionalOStream &pcout;
+      /// The one owner of time (include/permeate/core/clock.h).
+      Clock                                        clock;
       Domain<dim>                                  domain;
       NavierStokesSolver<dim>                      solver;
       FlowDiagnostics<dim>                         diagnostics;

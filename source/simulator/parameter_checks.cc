@@ -601,6 +601,13 @@ namespace permeate
       if (end_time / time_step > 1e8)
         fail("Time stepping/End time",
              "more than 1e8 time steps; raise the time step");
+      if (random_step_ratios && time_tolerance > 0)
+        fail("Time stepping/Random step ratios",
+             "the verification mode takes its steps from the step number; "
+             "use it with Tolerance = 0 (fixed mode), or set false");
+      if (time_tolerance > 0 && !(maximum_time_step >= minimum_time_step))
+        fail("Time stepping/Maximum time step",
+             "must be >= Minimum time step (adaptive steps)");
     }
 
     if (resume && run_mode != RunMode::unsteady)
@@ -634,6 +641,11 @@ namespace permeate
   void
   Parameters::validate_particle_scene() const
   {
+    if (particles.active() && viscous_form == "gradient")
+      fail("Fluid solver/Viscous term",
+           "the gradient (Laplace) form of the viscous term gives a rigid "
+           "particle the wrong traction (the pseudo-traction nu grad u n on "
+           "its surface); use auto or stress in a scene with particles");
     if (manufactured_solution != "none")
     {
       if (geometry_type != GeometryType::channel)

@@ -70,11 +70,70 @@ namespace permeate
           std::cout << std::endl;
       }
 
+      /// Adaptive steps: the ETA from the simulated time.
+      void
+      update_by_time(const unsigned int step,
+                     const double       time_si,
+                     const double       end_time)
+      {
+        if (!enabled)
+          return;
+        const auto now  = std::chrono::steady_clock::now();
+        const bool done = time_si >= end_time * (1 - 1e-12);
+        if (!done && std::chrono::duration<double>(now - last).count() < 0.5)
+          return;
+        last = now;
+        if (!started)
+        {
+          started    = true;
+          start_time = time_si;
+          start      = now;
+        }
+        const double elapsed
+          = std::chrono::duration<double>(now - start).count();
+        const double done_fraction
+          = (time_si - start_time) / std::max(end_time - start_time, 1e-300);
+        const double eta = done_fraction > 0
+                             ? elapsed * (1 - done_fraction) / done_fraction
+                             : 0;
+        std::cout << "\r  step " << step << "  t = " << std::setprecision(4)
+                  << std::scientific << time_si << " / " << end_time
+                  << " s  ETA " << std::fixed << std::setprecision(0) << eta
+                  << " s   " << std::defaultfloat << std::flush;
+        if (done)
+          std::cout << std::endl;
+      }
+
     private:
       bool                                  enabled;
       unsigned int                          first_step;
       std::chrono::steady_clock::time_point start, last;
+      bool                                  started    = false;
+      double                                start_time = 0;
     };
+
+    template <int dim>
+    std::string
+    time_summary(const simulator::FlowRun<dim> &run)
+    {
+      if (run.prm.run_mode != RunMode::unsteady)
+        return "";
+      const Clock       &c = run.clock;
+      std::ostringstream s;
+      s << std::setprecision(6) << "time steps:       " << c.step_number()
+        << " steps";
+      if (c.adaptive())
+        s << " (adaptive, tolerance " << run.prm.time_tolerance << "), "
+          << c.n_rejected() << " rejected, step " << c.smallest_step() << " .. "
+          << c.largest_step() << " s";
+      else if (c.random_step_ratios())
+        s << " (random step ratios), step " << c.smallest_step() << " .. "
+          << c.largest_step() << " s";
+      else
+        s << " of " << run.prm.time_step << " s (fixed)";
+      s << "\n";
+      return s.str();
+    }
 
     template <int dim>
     std::string
@@ -150,9 +209,10 @@ namespace permeate
         << "  manufactured solution: " << prm.manufactured_solution << "\n"
         << particle_summary(run)
         << "mesh and solver:  " << run.solver.description() << "\n"
-        << "work:             " << st.nonlinear_solves << " nonlinear solves, "
-        << st.nonlinear_iterations << " Newton iterations, " << st.linear_solves
-        << " linear solves, " << st.linear_iterations << " Krylov iterations, "
+        << time_summary(run) << "work:             " << st.nonlinear_solves
+        << " nonlinear solves, " << st.nonlinear_iterations
+        << " Newton iterations, " << st.linear_solves << " linear solves, "
+        << st.linear_iterations << " Krylov iterations, "
         << st.matrix_assemblies << " matrix assemblies, "
         << st.preconditioner_builds << " factorisations/preconditioner builds"
         << (prm.particles.active() && prm.particle_operator_update
@@ -407,37 +467,42 @@ namespace permeate
         write_fields(0);
       }
 
-      /// The time loop: each step the coupled step, the time series and
-      /// fields at their intervals, a checkpoint at its interval. Constant
-      /// Δt = `Time stepping/Time step' (the BDF coefficients assume it),
-      /// round(End time / Δt) steps.
+      /// The time loop: each step the coupled step (of the size the clock
+      /// chooses: `Time step', or adaptive with `Time stepping/Tolerance'),
+      /// the time series and fields at their intervals (in steps), a
+      /// checkpoint at its interval, until the end time.
       void
       run_unsteady(const unsigned int first_step)
       {
-        const double dt_si = prm.time_step;
         if (!resumed)
         {
-          flow->start_unsteady(dt_si);
+          flow->start_unsteady();
           record(0);
           write_fields(0);
         }
-        const unsigned int n_steps
-          = static_cast<unsigned int>(std::llround(prm.end_time / dt_si));
-        const double time_scale = flow->domain.scaling().time();
+        // flow->clock, not a reference to it: a checkpoint replaces the
+        // flow run (write_checkpoint() restores from what it wrote).
+        const bool   fixed = !flow->clock.variable();
         ProgressLine progress(prm.progress, root, first_step);
-        for (unsigned int step = first_step; step <= n_steps; ++step)
+        while (!flow->clock.finished())
         {
-          flow->advance(dt_si);
-          const double t_si = flow->solver.get_time() * time_scale;
-          if (step % prm.time_series_interval == 0 || step == n_steps)
+          flow->advance();
+          const Clock       &clock     = flow->clock;
+          const unsigned int step      = clock.step_number();
+          const double       t_si      = clock.time();
+          const bool         last_step = clock.finished();
+          if (step % prm.time_series_interval == 0 || last_step)
             record(t_si);
           if ((prm.field_interval > 0 && step % prm.field_interval == 0)
-              || step == n_steps)
+              || last_step)
             write_fields(t_si);
           if (prm.checkpoint_interval > 0
               && step % prm.checkpoint_interval == 0)
-            write_checkpoint(step, step < n_steps);
-          progress.update(step, n_steps, t_si);
+            write_checkpoint(step, !last_step);
+          if (fixed)
+            progress.update(step, flow->clock.n_fixed_steps(), t_si);
+          else
+            progress.update_by_time(step, t_si, prm.end_time);
         }
         // A run resumed from its last step has nothing left to do: its
         // final values are those of the checkpoint's state.

@@ -43,6 +43,19 @@ cases = [
                                         "Particles/Initial particles": "2e-6, 3e-6",
                                         "Particles/Outlet removal distance": 20e-6},
      "Outlet removal distance"),
+    ("gradient viscous form with particles", {"Simulation control/Run mode": "unsteady",
+                                              "Particles/Initial particles": "2e-6, 3e-6",
+                                              "Fluid solver/Viscous term": "gradient"},
+     "Viscous term"),
+    ("random step ratios with a tolerance", {"Simulation control/Run mode": "unsteady",
+                                             "Time stepping/Tolerance": 1e-3,
+                                             "Time stepping/Random step ratios": "true"},
+     "Random step ratios"),
+    ("adaptive step bounds crossed", {"Simulation control/Run mode": "unsteady",
+                                      "Time stepping/Tolerance": 1e-3,
+                                      "Time stepping/Minimum time step": 1e-6,
+                                      "Time stepping/Maximum time step": 1e-7},
+     "Maximum time step"),
 ]
 for i, (what, over, entry) in enumerate(cases):
     out = f"bad_{i}"

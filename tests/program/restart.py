@@ -4,7 +4,8 @@ doc/reliability.md).
 Two short unsteady scenes on the coarse single-particle mesh: one particle
 (DEM with contact and DLVO, the coupled solve), and a moving refinement band
 with the feed on (the mesh changes with the particles, the feed draws random
-positions). Each is run uninterrupted with checkpoints, and again killed
+positions), and the first with adaptive time steps. Each is run
+uninterrupted with checkpoints, and again killed
 with SIGKILL at a step drawn from a seeded generator (so the test is the
 same every time) and resumed with `Resume = true`.
 
@@ -49,6 +50,13 @@ scenes = {
                    "Mesh/Particle refinement margin": 0.3e-6,
                    "Particles/Feed/Enabled": "true",
                    "Particles/Feed/Volume fraction": 0.45}, 40),
+    # Adaptive steps (Time stepping/Tolerance): the clock's step history,
+    # the controller's state and the BDF2 history interpolated after each
+    # change of the step are in the checkpoint. Its number of steps is read
+    # from the uninterrupted run.
+    "adaptive": ({"Time stepping/End time": 36 * dt, "Output/Field interval": 8,
+                  "Time stepping/Tolerance": 1e-3,
+                  "Simulation control/Checkpoint interval": interval}, None),
 }
 rng = random.Random(20261217)
 
@@ -107,9 +115,21 @@ def close_series(name, a, b, rel):
                f"(largest difference {worst:.3g}, in {where})")
 
 
+def n_steps_of(out):
+    line = open(out + "/run_summary.txt").read().split("time steps:")[1]
+    return int(line.split()[0])
+
+
 for name, (over, n_steps) in scenes.items():
     a = scene(base, over, name + "_whole")
     run(a)
+    if n_steps is None:
+        n_steps = n_steps_of(name + "_whole")
+        summary = open(name + "_whole/run_summary.txt").read()
+        print(f"{name}:", summary.split("time steps:")[1].split("\n")[0].strip())
+        check_true(f"{name}: the steps vary", "adaptive" in summary
+                   and summary.split("step ")[1].split(" ..")[0]
+                   != summary.split(".. ")[1].split(" s")[0])
     kill_step = rng.randint(interval + 2, n_steps - 2)
     b_out = name + "_killed"
     b = scene(base, over, b_out)

@@ -101,8 +101,17 @@ namespace permeate
                     double       a,
                     double       b) const override;
 
+    /// The shortest edge of the cut cells (non-dimensional; +inf without
+    /// any), on this process.
+    double
+    smallest_cut_cell_size() const
+    {
+      return smallest_cut;
+    }
+
   private:
     unsigned int                   n_points;
+    double                         smallest_cut = 0;
     std::vector<ImmersedBody<dim>> body_list;
     std::vector<Disk<dim>>         disk_list;
     std::vector<CellLocation>      locations; ///< by active cell index

@@ -27,6 +27,7 @@
 // partition.
 #pragma once
 
+#include <permeate/core/clock.h>
 #include <permeate/coupling/cut_cells.h>
 #include <permeate/coupling/particle_parameters.h>
 #include <permeate/dem/particle_system.h>
@@ -48,9 +49,10 @@ namespace permeate
                      NavierStokesSolver<dim>  &flow,
                      dealii::TimerOutput      &timer);
 
-    /// Step 1: the DEM over dt [s] with the last hydrodynamic forces.
+    /// Step 1: the DEM over the step the clock has begun, with the last
+    /// hydrodynamic forces.
     void
-    predict_positions(double dt_si);
+    predict_positions(const Clock &clock);
 
     /// Step 2: the cut-cell geometry at the particles' current positions
     /// (also after every re-meshing). Collective.
@@ -97,6 +99,22 @@ namespace permeate
     std::vector<std::pair<std::string, double>>
     force_budget() const;
 
+    /// The estimated local error of the particles' velocities in the step
+    /// just solved (before correct()): the largest over the free particles
+    /// of |c (V^{n+1} - p)| (the surface velocity of the spin included),
+    /// with the clock's predictor p and factor c, relative to max(|V^{n+1}|,
+    /// U). Zero when the clock has no estimate.
+    double
+    step_error(const Clock &clock) const;
+
+    /// The largest step the particles allow [s]: a free particle moves at
+    /// most @p courant cut-cell sizes per step, and two particles (or a
+    /// particle and a wall) approaching each other close at most half
+    /// their gap (not below the DEM's contact duration). Infinite without
+    /// free particles.
+    double
+    step_limit(double courant) const;
+
     /// Checkpoint: the DEM state (dem::ParticleSystem::save_state) and the
     /// coupling's own: whether the particles are released, the last fluid
     /// step, the particles' velocity history of the BDF momentum balance,
@@ -134,13 +152,16 @@ namespace permeate
     CutCellGeometry<dim>                      cut_cells;
     bool                                      released = false;
     double                                    dt_si    = 0;
+    /// The clock's BDF2 history weights of the step (Clock::history()).
+    std::array<double, 3> history_weights{{0, 1, 0}};
 
-    /// Velocity and spin of each particle at the two previous time levels
-    /// (SI), by id: the BDF history of its momentum balance.
+    /// Velocity and spin of each particle at the three previous time levels
+    /// (SI), by id: the BDF history of its momentum balance and the error
+    /// estimate's.
     struct History
     {
-      dem::Vector<dim>        velocity_old, velocity_older;
-      dem::AngularVector<dim> spin_old, spin_older;
+      dem::Vector<dim>        velocity_old, velocity_older, velocity_oldest;
+      dem::AngularVector<dim> spin_old, spin_older, spin_oldest;
     };
     std::map<dem::ParticleId, History>          history;
     std::vector<std::pair<std::string, double>> budget;

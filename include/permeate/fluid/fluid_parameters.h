@@ -3,6 +3,8 @@
 // solution'. Declared and parsed in source/fluid/fluid_parameters.cc.
 #pragma once
 
+#include <permeate/core/clock.h>
+
 #include <permeate/core/scaling.h>
 #include <permeate/geometry/geometry_parameters.h>
 
@@ -81,6 +83,27 @@ namespace permeate
     double       time_step;
     double       end_time;
     bool         start_from_steady_state = true;
+    /// Adaptive steps (0: fixed), their bounds [s] and the particles' bound.
+    double time_tolerance          = 0;
+    double minimum_time_step       = 0;
+    double maximum_time_step       = 0;
+    double particle_courant_number = 0.5;
+    bool   random_step_ratios      = false;
+
+    /// The clock of an unsteady run (include/permeate/core/clock.h).
+    ClockSettings
+    clock_settings() const
+    {
+      ClockSettings c;
+      c.time_step          = time_step;
+      c.end_time           = end_time;
+      c.bdf_order          = bdf_order;
+      c.tolerance          = time_tolerance;
+      c.minimum_step       = minimum_time_step;
+      c.maximum_step       = maximum_time_step;
+      c.random_step_ratios = random_step_ratios;
+      return c;
+    }
 
     // Manufactured solution (replaces boundary data and body force)
     std::string manufactured_solution; // none | ...
@@ -89,6 +112,9 @@ namespace permeate
     /// allowed ranges.
     static void
     declare(dealii::ParameterHandler &prm);
+    /// The subsection Time stepping (fixed and adaptive steps).
+    static void
+    declare_time_stepping(dealii::ParameterHandler &prm);
 
     /// Read them (after parsing).
     void

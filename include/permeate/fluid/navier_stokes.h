@@ -25,6 +25,7 @@
 #pragma once
 
 #include <permeate/core/binary_stream.h>
+#include <permeate/core/clock.h>
 #include <permeate/fluid/direct_factorization.h>
 #include <permeate/fluid/fluid_parameters.h>
 #include <permeate/fluid/immersed_boundary.h>
@@ -158,13 +159,35 @@ namespace permeate
     unsigned int
     solve_steady();
 
-    /// Start the time stepping from the current solution at time t0.
+    /// Start the time stepping from the current solution at the
+    /// (non-dimensional) time t0.
     void
-    start_time_stepping(double t0, double dt);
+    start_time_stepping(double t0);
 
-    /// Advance the solution by one time step.
+    /// Advance the solution by the step @p clock has begun (its size in SI,
+    /// its BDF coefficients and extrapolation).
     void
-    advance();
+    advance(const Clock &clock);
+
+    /// The estimated local error of the step just taken (Clock: Milne's
+    /// device on the velocity DoFs), relative to the velocity scale: the
+    /// root mean square of c (u^{n+1} - p) over the velocity DoFs divided by
+    /// max(rms(u^{n+1}), 1). Zero when the clock has no estimate.
+    double
+    step_error(const Clock &clock) const;
+
+    /// The solution and its time levels, to redo a rejected step (on the
+    /// same mesh).
+    struct StepState
+    {
+      BlockVector  solution, old_solution, older_solution, oldest_solution;
+      double       time        = 0;
+      unsigned int step_number = 0;
+    };
+    StepState
+    save_step() const;
+    void
+    restore_step(const StepState &state);
 
     /// Immersed rigid bodies (nullptr: none). From now on every solve
     /// is on the fluid part of the mesh the geometry describes, with the
@@ -635,8 +658,19 @@ namespace permeate
     dealii::TrilinosWrappers::BlockSparseMatrix pressure_mass_matrix;
     dealii::TrilinosWrappers::BlockSparseMatrix pressure_laplace_matrix;
 
-    BlockVector solution, old_solution, older_solution; // ghosted
-    BlockVector newton_update, system_rhs;              // owned
+    // u^{n}, u^{n-1}, u^{n-2} (the last for the error estimate), ghosted.
+    BlockVector solution, old_solution, older_solution, oldest_solution;
+    // The BDF2 history level u~ at t^n - dt after a change of the step
+    // (include/permeate/core/clock.h), ghosted; history_level() is
+    // older_solution itself for constant steps.
+    BlockVector history_solution;
+    bool        interpolated_history = false;
+    const BlockVector &
+    history_level() const
+    {
+      return interpolated_history ? history_solution : older_solution;
+    }
+    BlockVector newton_update, system_rhs; // owned
 
     std::unique_ptr<dealii::TrilinosWrappers::SparsityPattern>
                                          monolithic_pattern;
@@ -655,6 +689,8 @@ namespace permeate
     double       bdf_a[3]      = {0, 0, 0};
     unsigned int current_order = 1; ///< BDF order of the current step
     unsigned int step_number   = 0;
+    /// u* = extrapolation[0] u^n + extrapolation[1] u^{n-1}.
+    double extrapolation[2] = {1, 0};
 
     // Key of the assembled Jacobian, to reuse it when it cannot change.
     bool matrix_valid = false;

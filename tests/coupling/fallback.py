@@ -1,0 +1,46 @@
+"""The fast path never ends a run (Fluid solver/Particle operator = local
+update; source/fluid/solvers.cc, solve_linear_system): when FGMRES of the
+local update does not converge, the solve is redone with the whole operator
+assembled and factorised, and the run goes on. Forced here: the patch
+preconditioner (4-5 FGMRES iterations per step on this mesh) with `Linear
+max iterations = 2', so that every solve of the local update fails.
+
+Scene: the single-particle passage's first 12 steps (one free particle with
+DEM contact and DLVO, d/h = 4). Checked: the run completes; run_summary.txt
+counts the fallbacks (at least one per step: 12 or more); the first failure
+is reported on the terminal; and the time series and particle track agree
+with the reference path (`Particle operator = refactorise', a new
+factorisation every step) to 1e-9 of each column's scale -- the fallback
+solves the same system with the same direct solver."""
+import sys
+sys.path.insert(0, sys.argv[1])
+from permeate_test import *
+
+base = sys.argv[2] + "/parameters/single-particle.prm"
+dt = 1.88e-8
+common = {"Time stepping/End time": 12 * dt, "Output/Field format": "none"}
+forced = scene(base, {**common, "Fluid solver/Particle preconditioner": "patch",
+                      "Fluid solver/Linear max iterations": 2}, "forced")
+p = run(forced)
+summary = open("forced/run_summary.txt").read()
+work = summary.split("work:")[1].split("\n")[0]
+fallbacks = int(work.split("local-update fallbacks")[0].split(",")[-1])
+print("forced:", work.strip())
+check_true("the forced run reports the first failure", "the local update failed" in p.stdout)
+check_true("every step fell back (12 steps, >= 12 fallbacks)", fallbacks >= 12, f"({fallbacks})")
+
+reference = scene(base, {**common, "Fluid solver/Particle operator": "refactorise"}, "reference")
+run(reference)
+for f in ["time_series.csv", "particles.csv"]:
+    a, b = read_csv("forced/" + f), read_csv("reference/" + f)
+    check_true(f"{f}: same rows", len(a) == len(b), f"({len(a)} vs {len(b)})")
+    worst, where = 0.0, ""
+    for col in a[0]:
+        scale = max(abs(r[col]) for r in a) or 1.0
+        for x, y in zip(a, b):
+            d = abs(x[col] - y[col]) / scale
+            if d > worst:
+                worst, where = d, col
+    check_true(f"{f}: fallback against refactorise within 1e-9 of each column's scale",
+               worst <= 1e-9, f"(largest {worst:.3g}, in {where})")
+finish()

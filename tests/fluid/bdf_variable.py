@@ -1,0 +1,38 @@
+"""The variable-step BDF2 (include/permeate/core/clock.h: the fixed-leading-
+coefficient form, the history level interpolated at t^n - dt) is second
+order with random step ratios: u = cos(t) (y^2, x^2), p = cos(t) (x + y),
+which the Q2/Q1 space represents exactly, so only the time error remains
+(as tests/fluid/bdf_order.py for constant steps). `Time stepping/Random step
+ratios' makes every step dt 2^(k/4), k in {-2, ..., 2} drawn from the step
+number: consecutive steps differ by ratios from 1/2 to 2. Error in L2 at
+t = 1 for dt = 0.1 / 2^l, l = 0..3 (Navier-Stokes with implicit and with
+explicit convection, and Stokes). Exact reference: the manufactured
+solution. The order from the last two levels must be 2 +- 0.25 (the random
+sequence of ratios differs between levels, so the error constant does too,
+by a few per cent)."""
+import sys
+sys.path.insert(0, sys.argv[1])
+from permeate_test import *
+
+for convection in ["implicit", "explicit", "off"]:
+    out = f"bdf2_random_{convection}"
+    prm = scene(None, {
+        "Simulation control/Run mode": "convergence study",
+        "Geometry/Type": "channel", "Geometry/Length": 1, "Geometry/Height": 1,
+        "Physical properties/Kinematic viscosity": 0.1,
+        "Mesh/Coarse cell size": 0.5, "Mesh/Global refinements": 1,
+        "Fluid solver/Convection": convection,
+        "Manufactured solution/Name": "unsteady quadratic",
+        "Time stepping/Scheme": "BDF2", "Time stepping/Time step": 0.1,
+        "Time stepping/Random step ratios": "true",
+        "Time stepping/End time": 1.0, "Time stepping/Initial condition": "steady",
+        "Convergence study/Parameter": "time step",
+        "Convergence study/First level": 0, "Convergence study/Last level": 3}, out)
+    run(prm)
+    rows = read_csv(out + "/convergence.csv")
+    print(f"{convection}: velocity errors", [f"{r['velocity_l2_error']:.3e}" for r in rows])
+    check(f"BDF2 random ratios ({convection}) velocity order",
+          rows[-1]["velocity_l2_error_order"], 2, abs_tol=0.25)
+    check(f"BDF2 random ratios ({convection}) pressure order",
+          rows[-1]["pressure_l2_error_order"], 2, abs_tol=0.35)
+finish()
