@@ -240,10 +240,12 @@ namespace permeate
                         "Time step.");
       prm.declare_entry(
         "Particle Courant number",
-        "0.5",
+        "1",
         Double(0, 10),
         "Adaptive steps: a free particle moves at most this many cut-cell "
-        "sizes per step, in [0, 10] (0: no bound); and two particles, or a "
+        "sizes per step, in [0, 10] (0: no bound; the paper's fixed step "
+        "reaches about 1 at the pore corners of the single passage, where "
+        "the cells are d/16); and two particles, or a "
         "particle and a wall, approaching each other close at most half "
         "their gap per step (not below the DEM's contact duration).");
       prm.declare_entry(

@@ -11,7 +11,9 @@ counts the fallbacks (at least one per step: 12 or more); the first failure
 is reported on the terminal; and the time series and particle track agree
 with the reference path (`Particle operator = refactorise', a new
 factorisation every step) to 1e-9 of each column's scale -- the fallback
-solves the same system with the same direct solver."""
+solves the same system with the same direct solver. So do the local update's
+own solves with either preconditioner (capacitance, patch), which must not
+fall back here."""
 import sys
 sys.path.insert(0, sys.argv[1])
 from permeate_test import *
@@ -31,9 +33,15 @@ check_true("every step fell back (12 steps, >= 12 fallbacks)", fallbacks >= 12, 
 
 reference = scene(base, {**common, "Fluid solver/Particle operator": "refactorise"}, "reference")
 run(reference)
-for f in ["time_series.csv", "particles.csv"]:
-    a, b = read_csv("forced/" + f), read_csv("reference/" + f)
-    check_true(f"{f}: same rows", len(a) == len(b), f"({len(a)} vs {len(b)})")
+# The local update itself, with either preconditioner (no fallback).
+for name in ["capacitance", "patch"]:
+    run(scene(base, {**common, "Fluid solver/Particle preconditioner": name}, name))
+    work = open(name + "/run_summary.txt").read().split("work:")[1].split("\n")[0]
+    check_true(f"{name}: no fallback", " 0 local-update fallbacks" in work, f"({work.strip()})")
+for run_name, f in [(r, f) for r in ["forced", "capacitance", "patch"]
+                    for f in ["time_series.csv", "particles.csv"]]:
+    a, b = read_csv(run_name + "/" + f), read_csv("reference/" + f)
+    check_true(f"{run_name} {f}: same rows", len(a) == len(b), f"({len(a)} vs {len(b)})")
     worst, where = 0.0, ""
     for col in a[0]:
         scale = max(abs(r[col]) for r in a) or 1.0
@@ -41,6 +49,6 @@ for f in ["time_series.csv", "particles.csv"]:
             d = abs(x[col] - y[col]) / scale
             if d > worst:
                 worst, where = d, col
-    check_true(f"{f}: fallback against refactorise within 1e-9 of each column's scale",
+    check_true(f"{run_name} {f}: against refactorise within 1e-9 of each column's scale",
                worst <= 1e-9, f"(largest {worst:.3g}, in {where})")
 finish()

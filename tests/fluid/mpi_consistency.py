@@ -4,7 +4,7 @@ import sys
 sys.path.insert(0, sys.argv[1])
 from permeate_test import *
 
-base = sys.argv[2] + "/parameters/default.prm"
+base = sys.argv[2] + "/parameters/pore-flow.prm"
 over = {"Mesh/Global refinements": 0, "Time stepping/End time": 1.88e-7,
         "Output/Field format": "none"}
 results = {}

@@ -17,7 +17,7 @@ mu, U, H, D, Lm = 1e-3, 1.0, 6e-6, 2e-6, 10e-6
 Q = U * H
 estimate = mu * Q * (32 / (math.pi * D**2) + 12 * Lm / D**3)
 out = "pore_convergence"
-run(scene(sys.argv[2] + "/parameters/default.prm", {
+run(scene(sys.argv[2] + "/parameters/pore-flow.prm", {
     "Simulation control/Run mode": "convergence study",
     "Convergence study/First level": 0, "Convergence study/Last level": 2}, out))
 rows = read_csv(out + "/convergence.csv")

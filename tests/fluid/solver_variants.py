@@ -7,7 +7,7 @@ import sys
 sys.path.insert(0, sys.argv[1])
 from permeate_test import *
 
-base = sys.argv[2] + "/parameters/default.prm"
+base = sys.argv[2] + "/parameters/pore-flow.prm"
 run(scene(base, {"Mesh/Global refinements": 0, "Simulation control/Run mode": "steady",
                  "Fluid solver/Convection": "implicit",
                  "Output/Field format": "none"}, "steady"))

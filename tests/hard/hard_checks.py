@@ -11,7 +11,7 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from permeate_test import check_true, read_csv  # noqa: E402
 
-# The paper's particle material (Table 1; parameters/default.prm's DEM
+# The paper's particle material (Table 1; the DEM's
 # defaults): E = 3.83 GPa, nu = 0.34. The linear contact's normal stiffness
 # per unit depth (doc/dem.md, eq 17): K_n = 2 E / (3 (1 - nu^2)).
 YOUNG = 3.83e9

@@ -1,4 +1,4 @@
-"""Hard case: the pore scene (parameters/default.prm, D = 2 um) at Re = 50
+"""Hard case: the pore scene (parameters/pore-flow.prm, D = 2 um) at Re = 50
 (`Inflow/Mean velocity = 50`; Re = U d / nu with d = 1 um).
 
 Before: the steady start's Newton iteration diverged (residual 4e9 after
@@ -47,7 +47,7 @@ sys.path.insert(0, os.path.join(sys.argv[1], "hard"))
 from hard_checks import check_energy, check_finite  # noqa: E402
 
 project = sys.argv[2]
-default = os.path.join(project, "parameters", "default.prm")
+default = os.path.join(project, "parameters", "pore-flow.prm")
 U = 50.0
 base = {"Inflow/Mean velocity": U, "Output/Field format": "none"}
 QUANTITIES = ("tmp_corner", "tmp_plane", "dp_total")

@@ -27,7 +27,7 @@ import fuzz_corpus  # noqa: E402
 
 TIMEOUT = 60
 project = sys.argv[2]
-base_text = open(os.path.join(project, "parameters", "default.prm")).read()
+base_text = open(os.path.join(project, "parameters", "pore-flow.prm")).read()
 corpus = fuzz_corpus.cases()
 if "--quick" in sys.argv:
     corpus = fuzz_corpus.quick(corpus)

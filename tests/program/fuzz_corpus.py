@@ -18,7 +18,7 @@ import random
 
 SEED = 20261217
 
-# The base scene: parameters/default.prm with these overrides.
+# The base scene: parameters/pore-flow.prm with these overrides.
 BASE = {
     "Mesh/Global refinements": 0,
     "Mesh/Corner refinements": 1,
@@ -29,7 +29,7 @@ BASE = {
 PARTICLE = {"Particles/Initial particles": "2e-6, 3e-6"}
 FEED = {"Particles/Feed/Enabled": "true"}
 
-# Scene geometry (default.prm): L = 21 um, H = 6 um, membrane [5.5, 15.5] um,
+# Scene geometry (pore-flow.prm): L = 21 um, H = 6 um, membrane [5.5, 15.5] um,
 # pore y in [2, 4] um, d = 1 um.
 
 NON_NUMBERS = ["abc", "nan", "inf", "-inf", "", "1e400", "1,0", "0x"]
@@ -86,7 +86,7 @@ ENTRIES = [
     ("Time stepping/Time step", [1.88e-8, 9.4e-9], [0, -1, 1e300, 1e-300], None),
     ("Time stepping/End time", [3.76e-8], [0, -1, 1e-9, 1e300], None),
     ("Output/Time series interval", [1, 2], [0, -1], None),
-    # The base scene is unsteady (parameters/default.prm): a checkpoint
+    # The base scene is unsteady (parameters/pore-flow.prm): a checkpoint
     # every step is valid.
     ("Simulation control/Checkpoint interval", [0, 1], [-1], None),
     ("Output/Field interval", [0, 1], [-1], None),

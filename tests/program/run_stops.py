@@ -14,7 +14,7 @@ sys.path.insert(0, sys.argv[1])
 from permeate_test import *
 
 project = sys.argv[2]
-default = os.path.join(project, "parameters", "default.prm")
+default = os.path.join(project, "parameters", "pore-flow.prm")
 cheap = {"Mesh/Global refinements": 0, "Mesh/Corner refinements": 1,
          "Mesh/Pore refinements": 0, "Time stepping/End time": 3.76e-8,
          "Output/Field format": "none"}

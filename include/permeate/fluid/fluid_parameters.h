@@ -87,7 +87,7 @@ namespace permeate
     double time_tolerance          = 0;
     double minimum_time_step       = 0;
     double maximum_time_step       = 0;
-    double particle_courant_number = 0.5;
+    double particle_courant_number = 1;
     bool   random_step_ratios      = false;
 
     /// The clock of an unsteady run (include/permeate/core/clock.h).
