@@ -20,6 +20,11 @@ import subprocess
 import sys
 import tempfile
 
+# Open MPI refuses to run as root unless told that it is intended (the CI
+# machines run as root).
+os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
+os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+
 root = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 sys.path.insert(0, os.path.join(root, "scripts"))
 from prm_overrides import apply_overrides  # noqa: E402
