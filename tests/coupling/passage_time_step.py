@@ -4,10 +4,12 @@ paper.single_particle, d/h = 4) at the paper's dt = 1.88e-8 s, dt/2 and dt/4.
 The TMP signature's numbers (the inlet and outlet peak of tmp_plane / TMP0 - 1,
 its value in the middle of the pore, the time the particle reaches x = 15 um)
 are extrapolated to dt -> 0 from dt/2 and dt/4 with the order observed from
-the three runs (BDF2 and the second-order coupling: about 2). Checked (the TMP rises relative to the rise, not to TMP0), against the
+the three runs, each recorded at every one of its steps (sampled at the
+paper's dt only, the finer runs' peaks were cut and the outlet peak seemed
+converged at dt: 2e-5, where it is 0.9 % off) (BDF2 and the second-order coupling: about 2). Checked (the TMP rises relative to the rise, not to TMP0), against the
 issue's target of 2 % at the paper's dt:
 * the arrival time and the outlet peak within 2 % (measured 3.9e-4 and
-  2e-5);
+  8.5e-3);
 * the inlet peak within 3 % (measured 2.5 %: the target is NOT met) and the
   rise inside the pore within 12 % (measured 9.6 %, 0.16 % of TMP0: NOT
   met; it converges at order 2.1, so dt/2 gives 2.2 %). These two bounds
@@ -33,7 +35,7 @@ for k in [1, 2, 4]:
     run(scene(sys.argv[2] + "/parameters/paper/fig08-single-particle.prm", {
         "Mesh/Coarse cell size": 0.25e-6, "Mesh/Global refinements": 0,
         "Mesh/Pore refinements": 0, "Time stepping/Time step": dt0 / k,
-        "Output/Time series interval": k, "Output/Field format": "none"}, out))
+        "Output/Field format": "none"}, out))
     ts = read_csv(out + "/time_series.csv")
     ps = read_csv(out + "/particles.csv")
     check_true(f"dt/{k}: finite", all(math.isfinite(v) for r in ps + ts for v in r.values()))
