@@ -48,21 +48,10 @@ namespace permeate
   using namespace dealii;
   using TrilinosVector = TrilinosWrappers::MPI::Vector;
 
+  using fluid_internal::gather;
+
   namespace
   {
-    template <typename T>
-    std::vector<T>
-    gather(const std::vector<T> &local, const MPI_Comm comm)
-    {
-      if (Utilities::MPI::n_mpi_processes(comm) == 1)
-        return local;
-      const auto     all = dealii::Utilities::MPI::all_gather(comm, local);
-      std::vector<T> r;
-      for (const auto &v : all)
-        r.insert(r.end(), v.begin(), v.end());
-      return r;
-    }
-
     unsigned int
     position_in(const std::vector<types::global_dof_index> &sorted,
                 const types::global_dof_index               i)
@@ -259,16 +248,9 @@ namespace permeate
     // Every DoF the change or the coupling columns reach, whatever the
     // geometry says (the masters of hanging nodes, the ghost faces'
     // neighbours).
-    const PatchSolver &ps = *patch;
-    local_dofs.insert(local_dofs.end(),
-                      ps.change.rows.begin(),
-                      ps.change.rows.end());
-    auto dofs = gather(local_dofs, comm);
-    dofs.insert(dofs.end(),
-                ps.change.column_set.begin(),
-                ps.change.column_set.end());
-    for (const auto &c : ps.rigid_columns)
-      dofs.insert(dofs.end(), c.rows.begin(), c.rows.end());
+    auto       dofs    = gather(local_dofs, comm);
+    const auto changed = change_dofs();
+    dofs.insert(dofs.end(), changed.begin(), changed.end());
     std::sort(dofs.begin(), dofs.end());
     dofs.erase(std::unique(dofs.begin(), dofs.end()), dofs.end());
     return dofs;

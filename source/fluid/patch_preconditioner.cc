@@ -30,21 +30,7 @@ namespace permeate
   using namespace dealii;
   using TrilinosVector = TrilinosWrappers::MPI::Vector;
 
-  namespace
-  {
-    template <typename T>
-    std::vector<T>
-    gather(const std::vector<T> &local, const MPI_Comm comm)
-    {
-      if (Utilities::MPI::n_mpi_processes(comm) == 1)
-        return local;
-      const auto     all = dealii::Utilities::MPI::all_gather(comm, local);
-      std::vector<T> r;
-      for (const auto &v : all)
-        r.insert(r.end(), v.begin(), v.end());
-      return r;
-    }
-  } // namespace
+  using fluid_internal::gather;
 
   template <int dim>
   void

@@ -27,6 +27,8 @@
 
 
 
+#include <deal.II/base/mpi.h>
+
 #include <list>
 #include <vector>
 
@@ -41,6 +43,20 @@ namespace permeate
     public:
       using std::runtime_error::runtime_error;
     };
+
+    /// Every process's entries of @p local, in rank order (deterministic).
+    template <typename T>
+    std::vector<T>
+    gather(const std::vector<T> &local, const MPI_Comm comm)
+    {
+      if (dealii::Utilities::MPI::n_mpi_processes(comm) == 1)
+        return local;
+      const auto     all = dealii::Utilities::MPI::all_gather(comm, local);
+      std::vector<T> r;
+      for (const auto &v : all)
+        r.insert(r.end(), v.begin(), v.end());
+      return r;
+    }
 
     /// The entries (A0^-1)(i, j) for i, j in a set of DoFs (sorted global
     /// indices), column by column: G[c * dofs.size() + r].
