@@ -72,6 +72,19 @@ def check_true(name, condition, detail=""):
         failures.append(name)
 
 
+def check_known_defect(name, condition, reason, detail=""):
+    """A check that does not hold yet (a known defect, stated in REASON):
+    printed as `xfail' with the reason while it fails. When it holds the test
+    fails (`XPASS'), so that the defect is not silently gone: the test and
+    its note are then updated to make it an ordinary check."""
+    if condition:
+        print(f"XPASS {name} {detail}: the known defect ({reason}) is gone; "
+              "make this an ordinary check")
+        failures.append(name + " (unexpected pass)")
+    else:
+        print(f"xfail {name} {detail}: known defect: {reason}")
+
+
 def check_reference(path, values, rel):
     """Compare VALUES (name -> number) with the stored reference output at
     PATH (lines `name value`), each to the relative tolerance REL (a number
