@@ -10,11 +10,11 @@ converged at dt: 2e-5, where it is 0.9 % off) (BDF2 and the second-order couplin
 issue's target of 2 % at the paper's dt:
 * the arrival time and the outlet peak within 2 % (measured 3.9e-4 and
   8.5e-3);
-* the inlet peak within 3 % (measured 2.5 %: the target is NOT met) and the
-  rise inside the pore within 12 % (measured 9.6 %, 0.16 % of TMP0: NOT
-  met; it converges at order 2.1, so dt/2 gives 2.2 %). These two bounds
-  hold today's numbers so that a regression is seen; they are not the
-  target. (With the earlier ghost penalty 0.1 the inlet peak was 25 % off:
+* the inlet peak (measured 2.5 %) and the rise inside the pore (9.6 %,
+  0.16 % of TMP0; it converges at order 2.1, so dt/2 gives 2.2 %) do NOT
+  meet the 2 % target: expected failures at 2 % (check_known_defect), and
+  separate regression bounds of 3 % and 12 % that hold today's numbers so
+  that a regression is seen, labelled as such in the output. (With the earlier ghost penalty 0.1 the inlet peak was 25 % off:
   pressure jumps at vertex crossings, doc/coupling.md.)
 * the observed order of the arrival time between 1 and 3;
 * the particle stays on the centre line of the symmetric mesh: |y - 3 um|
@@ -63,8 +63,17 @@ for q in results[0]:
     print(f"     {q}: dt {a:.6g}, dt/2 {b:.6g}, dt/4 {c:.6g}; order {order:.2f}, "
           f"dt -> 0: {limit:.6g}")
     tol = {"inlet peak": 0.03, "middle": 0.12}.get(q, 0.02)
-    check(f"{q} at the paper's dt against dt -> 0" + (" (target 2 %: not met)" if tol > 0.02 else ""),
-          a, limit, rel=tol)
+    if tol > 0.02:
+        # The target is not met: an expected failure at the target, and
+        # today's value held by a regression bound that says it is one.
+        check_known_defect(f"{q} at the paper's dt within 2% of dt -> 0 (the target)",
+                           abs(a / limit - 1) <= 0.02,
+                           "the moving cut-cell scheme's time error (issue 20)",
+                           f"({a / limit - 1:+.2%})")
+        check(f"{q} at the paper's dt against dt -> 0: regression bound on today's "
+              f"value, not the target", a, limit, rel=tol)
+    else:
+        check(f"{q} at the paper's dt against dt -> 0", a, limit, rel=tol)
     if q == "arrival at x = 15 um":
         check_true(f"{q}: observed order in [1, 3]", 1 <= order <= 3, f"({order:.2f})")
 finish()

@@ -18,6 +18,14 @@ the qualitative signature of the TMP (tmp_plane) during the passage.
   0.5% of the particle-free inflow Q (measured: 0.39% while the particle
   crosses the plane: the cut faces' velocity is rigid only weakly, through
   the Nitsche term; the direct-forcing scheme before the cut-cell one: 2.35%);
+* the outlet peak within 1% (issue 20's target at the paper's dt) of its
+  dt -> 0 value 0.09343, extrapolated from dt/2 and dt/4 at the observed
+  order 2.8 by the long test coupling.passage_time_step (doc/paper-
+  reproduction.md, "Under refinement in time"; a consistency reference:
+  the same scheme in the limit; measured 0.85%);
+* known defect (expected failure): the inlet peak within 1% of its dt -> 0
+  value 0.1046 (the same test; order 2 assumed, the three values are not
+  monotone): measured 2.5% low;
 * the numbers of the signature (TMP0, the peak heights and times, the value
   in the middle, the exit time) against the stored reference output
   tests/paper/reference/single_particle.ref: 1e-6 relative (times 1e-9),
@@ -41,6 +49,12 @@ after = [abs(r["tmp_plane"] / t0 - 1) for r in ts if r["n_particles"] == 0]
 check_true("flat before the approach", before < 1e-3, f"(max |dTMP|/TMP0 = {before:.2e})")
 check_true("peak at the pore inlet", inlet > 5e-3, f"(+{inlet:.4f})")
 check_true("peak at the pore outlet", outlet > 0, f"(+{outlet:.4f})")
+check("outlet peak against its dt -> 0 value (coupling.passage_time_step)", outlet, 0.09343,
+      rel=0.01)
+check_known_defect("inlet peak within 1% of its dt -> 0 value 0.1046 (coupling.passage_time_step)",
+                   abs(inlet / 0.1046 - 1) < 0.01,
+                   "2.5% low at the paper's dt, not monotone in dt (issue 20)",
+                   f"(+{inlet:.4f}, {inlet / 0.1046 - 1:+.2%})")
 check_true("raised inside, below both peaks",
            len(middle) > 0 and min(middle) > 0 and max(middle) < min(inlet, outlet),
            f"(inside: {min(middle):.4f} .. {max(middle):.4f})")
