@@ -208,9 +208,13 @@ namespace permeate
         icntl(mumps, 2) = -1;
         icntl(mumps, 3) = -1;
         icntl(mumps, 4) = 0;
-        // METIS nested dissection: measured on the 85k-DoF single-particle
-        // mesh, 10% faster factorisations and 25% faster back-substitutions
-        // than MUMPS's default (AMD).
+        // METIS nested dissection when MUMPS has it. Debian's MUMPS 5.5 is
+        // built without METIS and SCOTCH, and then takes PORD (INFOG(7) =
+        // 4, measured 2026-12-20 on the 33 111-DoF D = 5 um pore: 4.20e6
+        // factor entries; AMD 4.26e6, QAMD 4.26e6, AMF 4.27e6, METIS_NodeND
+        // called by us and given as PERM_IN 4.74e6, with equal or slower
+        // solves). The earlier measurement "10% faster than AMD" was
+        // therefore PORD's.
         icntl(mumps, 7)  = 5;
         icntl(mumps, 18) = serial ? 0 : 3; // centralised / distributed
         mumps.n          = n;
