@@ -123,6 +123,33 @@ def read_pvtu(path):
     return points, data
 
 
+def prm_entries(text):
+    """The entries a deal.II parameter file TEXT sets (read as
+    scripts/prm_overrides.py reads it: comments after `#' dropped, names
+    with their whitespace collapsed), as 'Subsection/.../Entry' -> value
+    text."""
+    entries, path = {}, []
+    for line in text.splitlines():
+        code = line.split("#", 1)[0].strip()
+        if code.startswith("subsection "):
+            path.append(" ".join(code[len("subsection "):].split()))
+        elif code == "end":
+            if path:
+                path.pop()
+        elif code.startswith("set ") and "=" in code:
+            name = " ".join(code[4:code.index("=")].split())
+            entries["/".join(path + [name])] = code[code.index("=") + 1:].strip()
+    return entries
+
+
+def read_csv_text(path):
+    """A CSV file as (header, rows), the fields as text (read_csv converts
+    them to numbers and fails on the first that is not one)."""
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    return (rows[0] if rows else []), rows[1:]
+
+
 def finish():
     if failures:
         print(f"{len(failures)} check(s) failed: {', '.join(failures)}")

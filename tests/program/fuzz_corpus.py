@@ -10,6 +10,11 @@ Each case is a dict:
             with `entry' in the message, before writing any output)
   entry     the text the refusal must contain (the entry's name)
   ranks     MPI ranks (default 1)
+  reference the overrides of the case's reference scene on top of BASE
+            (PARTICLE, FEED or none): fuzz.py compares an accepted case's
+            output with that scene's (same state checksum when the case
+            only sets the reference's values or output entries; pressures
+            proportional to the density when it only changes the density)
 
 The only randomness is random.Random(SEED), used while the corpus is built:
 the corpus is the same on every run (`python3 fuzz_corpus.py` lists it).
@@ -44,7 +49,7 @@ def _case(name, over, expect, entry=None, raw="", files=None, ranks=1, base=None
         leaf = key.split("/")[-1]
     return {"name": name, "over": o, "raw": raw, "files": files or {},
             "expect": expect, "entry": leaf if expect == "refuse" else None,
-            "ranks": ranks}
+            "ranks": ranks, "reference": dict(base or {})}
 
 
 # (key, accepted values, refused values, base) of single entries. Accepted
