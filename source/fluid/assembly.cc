@@ -166,7 +166,49 @@ namespace permeate
     {
       assemble_outlet_terms(cell, s, local_matrix, local_laplace, local_rhs);
       assemble_outlet_backflow(cell, s, local_matrix, local_rhs);
+      assemble_inlet_traction(cell, s, local_rhs);
     }
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::assemble_inlet_traction(
+    const typename DoFHandler<dim>::active_cell_iterator &cell,
+    ScratchData                                          &s,
+    Vector<double>                                       &local_rhs) const
+  {
+    // Constant-pressure filtration (Inflow/Driving = pressure): the inlet
+    // carries the traction (nu grad u - p I) n = -p_in n (the stress form
+    // alike), so that integrating the viscous and pressure terms by parts
+    // leaves -int_in (-p_in n).v ds on the left, i.e. the residual gets
+    // +p_in int_in n.v ds and the right-hand side -p_in int_in n.v ds
+    // (n = -e_x: the pressure pushes the fluid in). With the do-nothing
+    // outlet (traction 0) the pressure drop across the domain is p_in for
+    // any flow that is parallel at both ends; the flux follows. p_in is in
+    // units of rho U^2 (Scaling::pressure). The term does not depend on
+    // the solution: no matrix entries.
+    if (!prm.pressure_driven || exact)
+      return;
+    const double p_in = prm.inlet_pressure / domain.scaling().pressure();
+    const unsigned int nd = s.fe_values.dofs_per_cell;
+    for (const unsigned int f : cell->face_indices())
+      if (cell->face(f)->at_boundary()
+          && cell->face(f)->boundary_id() == BoundaryIds::inlet)
+      {
+        auto &ff = s.fe_face_values;
+        ff.reinit(cell, f);
+        for (unsigned int q = 0; q < ff.n_quadrature_points; ++q)
+        {
+          const Tensor<1, dim> &n   = ff.normal_vector(q);
+          const double          JxW = ff.JxW(q);
+          for (unsigned int i = 0; i < nd; ++i)
+          {
+            const unsigned int ci = s.component[i];
+            if (ci < dim)
+              local_rhs(i) -= p_in * n[ci] * ff.shape_value(i, q) * JxW;
+          }
+        }
+      }
   }
 
   template <int dim>
@@ -605,6 +647,11 @@ namespace permeate
     FullMatrix<double> *local_mass,
     FullMatrix<double> *local_laplace,
     Vector<double>     &local_rhs) const;
+  template void
+  NavierStokesSolver<2>::assemble_inlet_traction(
+    const typename DoFHandler<2>::active_cell_iterator &,
+    ScratchData &,
+    Vector<double> &) const;
   template void
   NavierStokesSolver<2>::assemble_outlet_backflow(
     const typename DoFHandler<2>::active_cell_iterator &cell,

@@ -313,6 +313,27 @@ namespace permeate
                         "16",
                         Double(0),
                         "Period [s] of the sine inflow, > 0.");
+      prm.declare_entry(
+        "Driving",
+        "flux",
+        Selection("flux|pressure"),
+        "What drives the flow through the inlet x = 0. flux: the inflow "
+        "velocity is prescribed (Profile, Mean velocity: constant-flux "
+        "filtration, the paper's condition). pressure: the pressure drop "
+        "across the domain is held (constant-pressure filtration): the "
+        "inlet carries the traction -p_in n with p_in = Pressure drop "
+        "against the do-nothing outlet (p = 0 there), the inflow is "
+        "parallel (v_y = 0 at the inlet) and the flux is an output "
+        "(time_series.csv: flux, and dp_total). Mean velocity then sets "
+        "only the velocity scale of the non-dimensional problem.");
+      prm.declare_entry("Pressure drop",
+                        "0",
+                        Double(0),
+                        "Driving = pressure: the pressure p_in [Pa] held "
+                        "at the inlet against the outlet, in (0, 1e12]. "
+                        "Plane Poiseuille flow in a channel of height H "
+                        "and length L carries Q = H^3 p_in / (12 mu L) "
+                        "per unit depth.");
     }
     prm.leave_subsection();
 
@@ -358,6 +379,8 @@ namespace permeate
     reference_velocity     = prm.get_double("Reference velocity");
     inflow_time_dependence = prm.get("Time dependence");
     inflow_period          = prm.get_double("Period");
+    pressure_driven        = prm.get("Driving") == "pressure";
+    inlet_pressure         = prm.get_double("Pressure drop");
     prm.leave_subsection();
 
     prm.enter_subsection("Fluid solver");

@@ -288,8 +288,19 @@ namespace permeate
     const Function<dim>               &g
       = homogeneous ? static_cast<const Function<dim> &>(zero) : data;
 
-    VectorTools::interpolate_boundary_values(
-      *mapping, dof_handler, BoundaryIds::inlet, g, c, velocity_mask);
+    if (prm.pressure_driven && !exact)
+      // Constant pressure: only the parallel-inflow condition v_y = 0 is
+      // essential; the traction -p_in n is natural (assemble_inlet_traction).
+      VectorTools::interpolate_boundary_values(
+        *mapping,
+        dof_handler,
+        BoundaryIds::inlet,
+        zero,
+        c,
+        fe->component_mask(FEValuesExtractors::Scalar(1)));
+    else
+      VectorTools::interpolate_boundary_values(
+        *mapping, dof_handler, BoundaryIds::inlet, g, c, velocity_mask);
     for (const auto id : {BoundaryIds::membrane, BoundaryIds::obstacle})
       VectorTools::interpolate_boundary_values(
         *mapping, dof_handler, id, zero, c, velocity_mask);

@@ -401,6 +401,30 @@ namespace permeate
            "must be > 0 m/s when Inflow/Mean velocity is 0 (it sets the "
            "velocity scale)");
 
+    if (pressure_driven)
+    {
+      if (!(inlet_pressure > 0) || !(inlet_pressure <= 1e12))
+        fail("Inflow/Pressure drop",
+             "must be in (0, 1e12] Pa with Inflow/Driving = pressure");
+      if (inflow_time_dependence != "constant")
+        fail("Inflow/Time dependence",
+             "must be constant with Inflow/Driving = pressure (a "
+             "time-dependent pressure drop is not implemented)");
+      if (inflow_profile == InflowProfile::shear)
+        fail("Inflow/Profile",
+             "shear moves the lateral walls with the inflow velocity; it "
+             "needs Inflow/Driving = flux");
+      if (has_manufactured_solution())
+        fail("Inflow/Driving",
+             "must be flux with a manufactured solution (its exact "
+             "velocity is the boundary data on every side)");
+      if (geometry_type == GeometryType::cylinder_in_channel)
+        fail("Inflow/Driving",
+             "pressure is available for the membrane pore and the "
+             "channel, not for the cylinder benchmark (its reference "
+             "values are for the prescribed parabolic inflow)");
+    }
+
     if (geometry_type != GeometryType::cylinder_in_channel)
     {
       if (!(length > 0))

@@ -81,6 +81,10 @@ namespace permeate
     double        reference_velocity = 0; // 0: the mean inflow velocity
     std::string   inflow_time_dependence; // constant | sine
     double        inflow_period;
+    /// `Inflow/Driving = pressure': the inlet carries the traction
+    /// -p_in n (p_in = `Inflow/Pressure drop' [Pa]) instead of a velocity.
+    bool   pressure_driven = false;
+    double inlet_pressure  = 0;
 
     // Fluid solver
     unsigned int        pressure_degree = 1;

@@ -429,6 +429,12 @@ namespace permeate
       ScratchData                                                  &scratch,
       dealii::FullMatrix<double> *local_matrix,
       dealii::Vector<double>     &local_rhs) const;
+    /// Inlet faces with `Inflow/Driving = pressure': the traction -p_in n.
+    void
+    assemble_inlet_traction(
+      const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+      ScratchData                                                  &scratch,
+      dealii::Vector<double> &local_rhs) const;
     /// Outlet faces: the manufactured traction, the stress form's outlet
     /// term, the pressure Laplacian's Dirichlet penalty.
     void
