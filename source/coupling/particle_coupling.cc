@@ -159,7 +159,11 @@ namespace permeate
     // system. The distance of the centre to each solid block of the
     // membrane, {x0 <= x <= x1, y <= y0} and {x0 <= x <= x1, y >= y1}, is
     // that of a point to an axis-aligned box (non-dimensional lengths).
-    if (domain.type() != GeometryType::membrane_pore)
+    // At constant pressure (Inflow/Driving = pressure) both parts keep a
+    // solution: upstream the fluid stands at the inlet pressure, downstream
+    // it drains through the outlet, and the flux falls to zero.
+    if (domain.type() != GeometryType::membrane_pore
+        || flow.parameters().pressure_driven)
       return;
     const double dx
       = std::max({domain.x0 - centre[0], 0., centre[0] - domain.x1});
@@ -179,8 +183,9 @@ namespace permeate
         << " m). With the constant-flux inflow of this scene the flow "
            "problem has then no solution (in 2D a disk resting on both "
            "corners closes the slit). Particles wider than `Geometry/"
-           "Membrane/Pore width' cannot be filtered at constant flux, "
-           "the only inflow condition of permeate (Inflow/Mean velocity).";
+           "Membrane/Pore width' cannot be filtered at constant flux "
+           "(Inflow/Driving = flux); at constant pressure (Inflow/Driving "
+           "= pressure) the run goes on and the flux falls to zero.";
       throw std::runtime_error(s.str());
     }
   }

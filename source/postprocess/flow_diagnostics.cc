@@ -179,8 +179,13 @@ namespace permeate
           integral_u += vx * (hi - lo);
       }
     }
-    return {integral_p / measure * domain.scaling().pressure(),
-            integral_u * domain.scaling().flux_per_depth()};
+    // A particle covering the whole section (a disk sealing the pore at
+    // constant pressure) leaves no fluid on the plane: its mean pressure
+    // is undefined and written as nan (doc/fluid.md), not 0/0 by accident.
+    const double mean_p = measure > 0
+                            ? integral_p / measure * domain.scaling().pressure()
+                            : std::numeric_limits<double>::quiet_NaN();
+    return {mean_p, integral_u * domain.scaling().flux_per_depth()};
   }
 
   template <int dim>

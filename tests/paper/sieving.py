@@ -32,7 +32,26 @@ bound). What must hold:
 * the run then stops with an error naming the cause (the particle seals the
   pore) and the entry (Pore width), instead of a solver failure or NaN;
 * the last state against the stored reference output
-  tests/paper/reference/sieving.ref (1e-5)."""
+  tests/paper/reference/sieving.ref (1e-5).
+The same scene at constant pressure (Inflow/Driving = pressure, p_in = the
+constant-flux run's particle-free dp_total, 1.508e6 Pa), to 4 us:
+* the run goes on to the end (exit 0): the sealed pore is a solution at
+  constant pressure;
+* the particle comes to rest on the corners (x within 1 nm of 5.2 um, the
+  DEM overlap; measured 0.54 nm) and stays: |V| < 1e-6 m/s at the end
+  (measured 2e-12; the bound is 1e-6 of the approach velocity, a particle
+  still moving does so at > 1e-3 m/s here);
+* the flux falls to zero: |J| / J0 < 1e-9 at the end (measured 1.8e-14,
+  rounding; a seal that leaked through a gap of one corner cell would
+  carry more than 1e-3 of J0);
+* validation (exact: hydrostatics): with the fluid at rest the pressure is
+  p_in upstream of the disk and 0 downstream, so the hydrodynamic force on
+  the sealing disk is p_in times the chord between its contact points, D:
+  fh_x = p_in D within 1% (measured 0.27%; the contact points sit 0.5 nm
+  inside the pore, the corner cells are 0.05 um), balanced by contact and
+  van der Waals to 1e-6 of it;
+* tmp_plane is nan while the disk covers the whole inlet plane (no fluid
+  on it: its mean is undefined), tmp_corner and dp_total stay finite."""
 import math
 import sys
 sys.path.insert(0, sys.argv[1])
@@ -77,4 +96,35 @@ check_true("TMP rises while the pore closes", ratio > 1.2, f"({ratio:.4f} x the 
 check_reference(sys.argv[2] + "/tests/paper/reference/sieving.ref", {
     "final_x": last["x"], "final_vx": last["vx"], "final_fh_x": last["fh_x"],
     "tmp_ratio": ratio}, rel=1e-5)
+# The same scene at constant pressure.
+p_in = ts[0]["dp_total"]
+out = "sieving_pressure"
+p = run(scene(sys.argv[2] + "/parameters/single-particle.prm", {
+    "Geometry/Membrane/Pore width": 0.8e-6, "Mesh/Coarse cell size": 0.4e-6,
+    "Mesh/Global refinements": 0, "Mesh/Corner refinement radius": 0.5e-6,
+    "Time stepping/End time": 4e-6, "Output/Field format": "none",
+    "Particles/Initial particles": "3e-6, 3e-6, 1.0, 0",
+    "Inflow/Driving": "pressure", "Inflow/Pressure drop": f"{p_in:.12g}"}, out))
+ps = read_csv(out + "/particles.csv")
+ts = read_csv(out + "/time_series.csv")
+last = ps[-1]
+check_true("constant pressure: the run reaches its end time", ts[-1]["time"] > 4e-6 - 1e-12,
+           f"(t = {ts[-1]['time']:.4g} s)")
+check("constant pressure: at rest on the corners, x", last["x"], 5.2e-6, abs_tol=1e-9)
+check_true("constant pressure: at rest, |V| < 1e-6 m/s", math.hypot(last["vx"], last["vy"]) < 1e-6,
+           f"({math.hypot(last['vx'], last['vy']):.3g} m/s)")
+j = abs(ts[-1]["flux"] / ts[0]["flux"])
+check_true("constant pressure: the flux falls to zero, |J| / J0 < 1e-9", j < 1e-9, f"({j:.3g})")
+check("constant pressure: hydrostatic force on the sealing disk, fh_x = p_in D", last["fh_x"],
+      p_in * 0.8e-6, rel=0.01)
+balance = last["fh_x"] + last["f_contact_x"] + last["f_van_der_Waals_x"] + last["f_double_layer_x"]
+check_true("constant pressure: forces balance at rest (1e-6 of fh_x)",
+           abs(balance) < 1e-6 * abs(last["fh_x"]), f"(sum {balance:.3g} N/m)")
+check_true("constant pressure: tmp_corner and dp_total finite throughout",
+           all(math.isfinite(r["tmp_corner"]) and math.isfinite(r["dp_total"]) for r in ts))
+covered = [r for r, q in zip(ts, ps) if 2 * math.sqrt(max(0.25e-12 - (5.5e-6 - q["x"]) ** 2, 0))
+           >= 0.8e-6 * (1 + 1e-9)]
+check_true("constant pressure: tmp_plane nan exactly while the disk covers the inlet plane",
+           all(math.isnan(r["tmp_plane"]) == (r in covered) for r in ts),
+           f"({len(covered)} covered rows of {len(ts)})")
 finish()
