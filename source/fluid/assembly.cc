@@ -189,8 +189,8 @@ namespace permeate
     // the solution: no matrix entries.
     if (!prm.pressure_driven || exact)
       return;
-    const double p_in = prm.inlet_pressure / domain.scaling().pressure();
-    const unsigned int nd = s.fe_values.dofs_per_cell;
+    const double       p_in = prm.inlet_pressure / domain.scaling().pressure();
+    const unsigned int nd   = s.fe_values.dofs_per_cell;
     for (const unsigned int f : cell->face_indices())
       if (cell->face(f)->at_boundary()
           && cell->face(f)->boundary_id() == BoundaryIds::inlet)

@@ -17,7 +17,44 @@ namespace permeate
 {
   using namespace dealii;
 
-
+  namespace
+  {
+    /// The volume flux the particles carry through the plane x = x_plane,
+    /// a <= y <= b (non-dimensional): a rigid body moving at V_x through
+    /// the chord [c_y - s, c_y + s], s = sqrt(r^2 - (c_x - x_plane)^2),
+    /// carries V_x times the chord's length inside [a, b]. With the fluid's
+    /// flux it is the conserved inflow Q of the dead-end, constant-flux
+    /// scene while a particle crosses the plane.
+    template <int dim>
+    double
+    particles_flux_through_plane(const NavierStokesSolver<dim> &solver,
+                                 const double                   x_plane,
+                                 const double                   a,
+                                 const double                   b)
+    {
+      const auto *immersed = solver.get_immersed_boundary();
+      if (!immersed)
+        return 0;
+      const auto &bodies = immersed->bodies();
+      const auto &states = solver.immersed_body_states();
+      double      flux   = 0;
+      for (unsigned int k = 0; k < bodies.size(); ++k)
+      {
+        const auto  &body = bodies[k];
+        const double dx   = body.centre[0] - x_plane;
+        if (std::abs(dx) >= body.radius)
+          continue;
+        const double s  = std::sqrt(body.radius * body.radius - dx * dx);
+        const double lo = std::max(a, body.centre[1] - s);
+        const double hi = std::min(b, body.centre[1] + s);
+        const double vx
+          = k < states.size() ? states[k].velocity[0] : body.velocity[0];
+        if (hi > lo)
+          flux += vx * (hi - lo);
+      }
+      return flux;
+    }
+  } // namespace
 
   template <int dim>
   double
@@ -154,31 +191,8 @@ namespace permeate
     integral_p          = Utilities::MPI::sum(integral_p, comm);
     integral_u          = Utilities::MPI::sum(integral_u, comm);
     measure             = Utilities::MPI::sum(measure, comm);
-    // The volume flux through the plane is the fluid's plus that of the
-    // particles crossing it: a rigid body moving at V_x through the chord
-    // [c_y - s, c_y + s] of the plane, s = sqrt(r^2 - (c_x - x_plane)^2),
-    // carries V_x times the chord's length inside [a, b]. Only with both is
-    // the flux through the pore the conserved inflow Q of the dead-end,
-    // constant-flux scene while a particle crosses the plane.
-    if (immersed && field == nullptr)
-    {
-      const auto &bodies = immersed->bodies();
-      const auto &states = solver.immersed_body_states();
-      for (unsigned int k = 0; k < bodies.size(); ++k)
-      {
-        const auto  &body = bodies[k];
-        const double dx   = body.centre[0] - x_plane;
-        if (std::abs(dx) >= body.radius)
-          continue;
-        const double s  = std::sqrt(body.radius * body.radius - dx * dx);
-        const double lo = std::max(a, body.centre[1] - s);
-        const double hi = std::min(b, body.centre[1] + s);
-        const double vx
-          = k < states.size() ? states[k].velocity[0] : body.velocity[0];
-        if (hi > lo)
-          integral_u += vx * (hi - lo);
-      }
-    }
+    if (field == nullptr)
+      integral_u += particles_flux_through_plane(solver, x_plane, a, b);
     // A particle covering the whole section (a disk sealing the pore at
     // constant pressure) leaves no fluid on the plane: its mean pressure
     // is undefined and written as nan (doc/fluid.md), not 0/0 by accident.
