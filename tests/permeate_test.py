@@ -141,18 +141,8 @@ def prm_entries(text):
     scripts/prm_overrides.py reads it: comments after `#' dropped, names
     with their whitespace collapsed), as 'Subsection/.../Entry' -> value
     text."""
-    entries, path = {}, []
-    for line in text.splitlines():
-        code = line.split("#", 1)[0].strip()
-        if code.startswith("subsection "):
-            path.append(" ".join(code[len("subsection "):].split()))
-        elif code == "end":
-            if path:
-                path.pop()
-        elif code.startswith("set ") and "=" in code:
-            name = " ".join(code[4:code.index("=")].split())
-            entries["/".join(path + [name])] = code[code.index("=") + 1:].strip()
-    return entries
+    from prm_overrides import read_entries
+    return read_entries(text)
 
 
 def read_csv_text(path):
