@@ -13,7 +13,10 @@ dependent (a shared 2-core machine is noisy by +-20 %); --repeat R keeps
 the fastest of R runs.
 
   scripts/benchmark_particles.py [--np P] [--repeat R] [--counts 0,1,4,16,32]
-                                 [--set 'Sub/Entry=value' ...]"""
+                                 [--set 'Sub/Entry=value' ...] [--sections]
+
+With --sections, where the time of a step goes: the TimerOutput sections
+of run_summary.txt, (long - short) / 20 per step, for every N."""
 import os
 import re
 import subprocess
@@ -91,6 +94,15 @@ def run(n, steps):
     return best
 
 
+def sections(summary):
+    """TimerOutput rows of a run summary: name -> wall seconds."""
+    out = {}
+    for m in re.finditer(r"^\| (.+?)\s+\|\s+\d+ \|\s+([0-9.e+-]+)s \|", summary, re.M):
+        out[m.group(1)] = float(m.group(2))
+    return out
+
+
+breakdown = {}
 print(f"D = 5 um pore, {ranks} rank(s); per step from 25 - 5 steps\n")
 print("| N | DOFs | per step [ms] | / N = 0 | bound 1 + 0.1 N | Krylov its / step | fallbacks |")
 print("|---:|---:|---:|---:|---:|---:|---:|")
@@ -107,3 +119,13 @@ for n in counts:
     ratio = f"{step / base_step:.2f}" if base_step else "-"
     print(f"| {n} | {dofs} | {step * 1e3:.1f} | {ratio} | {1 + 0.1 * n:.1f} | "
           f"{(its(summary) - its(short_summary)) / 20:.1f} | {fb.group(1) if fb else '-'} |")
+    a, b = sections(short_summary), sections(summary)
+    breakdown[n] = {k: (b[k] - a.get(k, 0)) / 20 for k in b}
+
+if "--sections" in sys.argv:
+    names = sorted({k for d in breakdown.values() for k in d})
+    print("\nper step [ms] by timer section (nested sections are inside their parents)\n")
+    print("| section | " + " | ".join(f"N = {n}" for n in counts) + " |")
+    print("|---|" + "---:|" * len(counts))
+    for k in names:
+        print(f"| {k} | " + " | ".join(f"{breakdown[n].get(k, 0) * 1e3:.1f}" for n in counts) + " |")
