@@ -22,7 +22,9 @@ issue's target of 2 % at the paper's dt:
   is not at round-off: it alternates in sign from step to step with an
   amplitude of 1.1e-4 / 1.4e-4 N/m at dt / dt/2 (3% of the drag at the pore
   inlet; v_y 1.5e-3 m/s), a bounded oscillation of the lateral motion
-  seeded by the cut-cell quadrature's asymmetry; printed for every dt."""
+  seeded by an asymmetric mesh and cut-cell classification ties
+  (doc/paper-reproduction.md, "Under refinement in time"); printed for
+  every dt."""
 import math
 import sys
 sys.path.insert(0, sys.argv[1])
