@@ -136,6 +136,18 @@ namespace permeate
       return s.str();
     }
 
+    /// How the flow is driven through the inlet (Inflow/Driving).
+    std::string
+    inflow_summary(const Parameters &prm)
+    {
+      std::ostringstream s;
+      if (prm.pressure_driven)
+        s << "constant pressure, pressure drop " << prm.inlet_pressure << " Pa";
+      else
+        s << "constant flux, " << name_of(prm.inflow_profile) << " profile";
+      return s.str();
+    }
+
     template <int dim>
     std::string
     particle_summary(const simulator::FlowRun<dim> &run)
@@ -212,6 +224,7 @@ namespace permeate
         << "MPI ranks:        " << Utilities::MPI::n_mpi_processes(comm) << "\n"
         << "Reynolds number:  " << sc.reynolds_number() << " (reference length "
         << sc.length << " m, velocity " << sc.velocity << " m/s)\n"
+        << "inflow:           " << inflow_summary(prm) << "\n"
         << "effects active:\n"
         << "  fluid: Navier-Stokes, convection " << to_string(prm.convection)
         << (prm.grad_div > 0 ? ", grad-div " + std::to_string(prm.grad_div)

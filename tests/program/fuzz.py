@@ -97,13 +97,15 @@ nothing about what was computed):
     probe distance). It shows that the final state is the reference's
     (as when the run used the reference's value), not that the output
     prints the value.
+    The inflow (Driving, Pressure drop, Profile): the run summary's
+    `inflow:' line, and at constant pressure dp_total against the pressure
+    drop set (1e-4).
     Not checked when the case sets a value other than the reference's
     (UNOBSERVABLE below says why for each; in short, the output does not
     print them and their effect on the numbers cannot be predicted without
     re-deriving the solver): the geometry (Length, Height, Membrane
     position, thickness, pore width and centre), the mesh entries (cell
-    counts follow from the mesh generator), the inflow profile, Period
-    and time dependence, the lateral boundary, Scheme, Jacobian reuse,
+    counts follow from the mesh generator), Period and time dependence, the lateral boundary, Scheme, Jacobian reuse,
     solver tolerances and iteration limits, Particle patch layers, ILU
     fill, Outlet removal distance (no particle reaches the outlet in two
     steps), Extension factor, Friction coefficient, Damping ratio, Depth
@@ -159,7 +161,6 @@ _CONTACT = ("enters the contact law only (not the printed m* or Rayleigh time); 
 _DLVO = "the base scene builds only the contact model (DEM Forces = contact): unused"
 UNOBSERVABLE = {
     "Inflow/Period": "used only with Time dependence sine; not printed",
-    "Inflow/Profile": "not printed; the flux is measured at the pore, not the inlet",
     "Inflow/Time dependence": "not printed (constant: the state checksum when the reference's)",
     "Geometry/Length": _GEOMETRY, "Geometry/Height": _GEOMETRY,
     "Geometry/Lateral boundary": "not printed; its effect on the flow is not predictable here",
@@ -394,6 +395,24 @@ def check_fluid_line(o, key):
              f"grad-div {m[2]} (set: {g:g})")]
 
 
+def check_inflow(o, key):
+    """The run summary's `inflow:' line says how the flow is driven; at
+    constant pressure the time series' dp_total is the pressure drop set
+    (the pore scene: measured 2.4e-6 off it, checked to 1e-4)."""
+    m = o.grab(r"^inflow:\s+(.+)$", "`inflow'")
+    if o.text("Inflow/Driving") != "pressure":
+        want = f"constant flux, {o.text('Inflow/Profile')} profile"
+        return [(m[1] == want, f"inflow `{m[1]}' (set: {want})")]
+    p = re.match(r"constant pressure, pressure drop (\S+) Pa$", m[1])
+    if not p:
+        return [(False, f"inflow `{m[1]}' (set: constant pressure)")]
+    p_in = o.num("Inflow/Pressure drop")
+    dp = o.ts("dp_total")
+    return [num_item("pressure drop", p[1], p_in, P6),
+            (all(close(v, p_in, 1e-4) for v in dp),
+             f"dp_total {min(dp):.8g} .. {max(dp):.8g} (set: {p_in:.8g})")]
+
+
 def check_line(pattern, what):
     def check(o, key):
         m = o.grab(pattern, what)
@@ -564,6 +583,9 @@ CHECKS = {
     "Fluid solver/Mapping degree": check_element,
     "Fluid solver/Linear solver": check_element,
     "Fluid solver/Convection": check_fluid_line,
+    "Inflow/Driving": check_inflow,
+    "Inflow/Pressure drop": check_inflow,
+    "Inflow/Profile": check_inflow,
     "Fluid solver/Grad-div stabilization": check_fluid_line,
     "Simulation control/Run mode": check_run_mode,
     "Dimension": check_line(r"^dimension:\s+(\S+)$", "`dimension'"),
