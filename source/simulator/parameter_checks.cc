@@ -408,8 +408,8 @@ namespace permeate
              "must be in (0, 1e12] Pa with Inflow/Driving = pressure");
       if (inflow_time_dependence != "constant")
         fail("Inflow/Time dependence",
-             "must be constant with Inflow/Driving = pressure (a "
-             "time-dependent pressure drop is not implemented)");
+             "must be constant with Inflow/Driving = pressure"
+             ": the pressure drop is held constant in time");
       if (inflow_profile == InflowProfile::shear)
         fail("Inflow/Profile",
              "shear moves the lateral walls with the inflow velocity; it "
