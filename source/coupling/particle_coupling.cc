@@ -30,8 +30,9 @@ namespace permeate
       {
         g.membrane_x0 = domain.x0 * L;
         g.membrane_x1 = domain.x1 * L;
-        g.pore_y0     = domain.y0 * L;
-        g.pore_y1     = domain.y1 * L;
+        g.pores.clear();
+        for (const PoreSpan &pore : domain.pores)
+          g.pores.push_back({{pore.lower * L, pore.upper * L}});
       }
       g.lateral = prm.lateral_boundary == LateralBoundary::periodic
                     ? dem::LateralBoundary::periodic
@@ -147,47 +148,72 @@ namespace permeate
 
   template <int dim>
   void
-  ParticleCoupling<dim>::check_not_sealing(const Point<dim>  &centre,
-                                           const double       radius,
-                                           const unsigned int id) const
+  ParticleCoupling<dim>::mark_sealed_pores(
+    const Point<dim>          &centre,
+    const double               radius,
+    const unsigned int         id,
+    std::vector<unsigned int> &sealed_by) const
   {
-    // In 2D a disk that overlaps both pore walls closes the slit: the fluid
-    // region falls apart into an upstream and a downstream part, and a
-    // constant-flux inflow has no solution (the TMP needed to push the
-    // flux through the vanishing gaps grows without bound as they close).
-    // Stop with the cause instead of letting the solver fail on a singular
-    // system. The distance of the centre to each solid block of the
-    // membrane, {x0 <= x <= x1, y <= y0} and {x0 <= x <= x1, y >= y1}, is
-    // that of a point to an axis-aligned box (non-dimensional lengths).
-    // At constant pressure (Inflow/Driving = pressure) both parts keep a
-    // solution: upstream the fluid stands at the inlet pressure, downstream
-    // it drains through the outlet, and the flux falls to zero.
-    if (domain.type() != GeometryType::membrane_pore
-        || flow.parameters().pressure_driven)
+    // In 2D a disk that overlaps both walls of a pore closes that slit.
+    // The distance of the centre to the solid blocks of the membrane on
+    // either side of pore k, {x0 <= x <= x1, y <= y0_k} and {x0 <= x <= x1,
+    // y >= y1_k}, is that of a point to an axis-aligned box
+    // (non-dimensional lengths); with periodic sides the images of the
+    // disk across y = 0 and y = H count too.
+    if (domain.type() != GeometryType::membrane_pore)
       return;
+    std::vector<double> shifts{0.};
+    if (domain.parameters().lateral_boundary == LateralBoundary::periodic)
+      shifts = {0., domain.height, -domain.height};
     const double dx
       = std::max({domain.x0 - centre[0], 0., centre[0] - domain.x1});
-    const double below   = std::max(centre[1] - domain.y0, 0.);
-    const double above   = std::max(domain.y1 - centre[1], 0.);
-    const double d_lower = std::hypot(dx, below);
-    const double d_upper = std::hypot(dx, above);
-    if (d_lower < radius && d_upper < radius)
-    {
-      const Scaling     &sc = domain.scaling();
-      std::ostringstream s;
-      s << std::setprecision(10) << "particle " << id << " (diameter "
-        << 2 * radius * sc.length << " m) at (" << centre[0] * sc.length << ", "
-        << centre[1] * sc.length
-        << ") m seals the pore: it overlaps both pore walls (pore width "
-        << (domain.y1 - domain.y0) * sc.length
-        << " m). With the constant-flux inflow of this scene the flow "
-           "problem has then no solution (in 2D a disk resting on both "
-           "corners closes the slit). Particles wider than `Geometry/"
-           "Membrane/Pore width' cannot be filtered at constant flux "
-           "(Inflow/Driving = flux); at constant pressure (Inflow/Driving "
-           "= pressure) the run goes on and the flux falls to zero.";
-      throw std::runtime_error(s.str());
-    }
+    for (unsigned int k = 0; k < domain.pores.size(); ++k)
+      for (const double shift : shifts)
+      {
+        const double y     = centre[1] + shift;
+        const double below = std::max(y - domain.pores[k].lower, 0.);
+        const double above = std::max(domain.pores[k].upper - y, 0.);
+        if (std::hypot(dx, below) < radius && std::hypot(dx, above) < radius)
+          sealed_by[k] = id;
+      }
+  }
+
+  template <int dim>
+  void
+  ParticleCoupling<dim>::check_not_sealed(
+    const std::vector<unsigned int> &sealed_by) const
+  {
+    // When every pore is closed the fluid region falls apart into an
+    // upstream and a downstream part, and a constant-flux inflow has no
+    // solution (the TMP needed to push the flux through the vanishing gaps
+    // grows without bound as they close). Stop with the cause instead of
+    // letting the solver fail on a singular system. While one pore of
+    // several stays open the flux goes through it. At constant pressure
+    // (Inflow/Driving = pressure) both parts keep a solution: upstream the
+    // fluid stands at the inlet pressure, downstream it drains through the
+    // outlet, and the flux falls to zero.
+    if (flow.parameters().pressure_driven || sealed_by.empty())
+      return;
+    for (const unsigned int id : sealed_by)
+      if (id == numbers::invalid_unsigned_int)
+        return;
+    const Scaling     &sc = domain.scaling();
+    std::ostringstream s;
+    s << std::setprecision(10);
+    for (unsigned int k = 0; k < sealed_by.size(); ++k)
+      s << (k == 0 ? "" : "; ") << "particle " << sealed_by[k]
+        << " seals the pore"
+        << (sealed_by.size() > 1 ? " " + std::to_string(k + 1) : "")
+        << " (width " << domain.pores[k].width() * sc.length << " m)";
+    s << ": it overlaps both pore walls. With every pore closed and the "
+         "constant-flux inflow of this "
+         "scene the flow problem has no solution (in 2D a disk resting on "
+         "both corners closes the slit). Particles wider than `Geometry/"
+         "Membrane/Pore width' cannot be filtered at constant flux when "
+         "they close every pore (Inflow/Driving = flux); at constant "
+         "pressure (Inflow/Driving = pressure) the run goes on and the flux "
+         "falls to zero.";
+    throw std::runtime_error(s.str());
   }
 
   template <int dim>
@@ -260,6 +286,9 @@ namespace permeate
     std::vector<ImmersedBody<dim>> bodies;
     std::vector<Disk<dim>>         disks;
     const auto                    &ps = system->particles();
+    // For each pore, the id of a particle that closes it (invalid: open).
+    std::vector<unsigned int> sealed_by(domain.pores.size(),
+                                        numbers::invalid_unsigned_int);
     for (unsigned int k = 0; k < ps.size(); ++k)
     {
       const auto       &p = ps[k];
@@ -320,7 +349,7 @@ namespace permeate
         b.external_torque
           = dt_si > 0 ? p.dem_angular_impulse(0) / dt_si / (F * sc.length) : 0.;
       }
-      check_not_sealing(b.centre, b.radius, p.id);
+      mark_sealed_pores(b.centre, b.radius, p.id, sealed_by);
       bodies.push_back(b);
       if (b.free && p.contacted)
         add_wall_contacts(k, bodies.back());
@@ -349,6 +378,7 @@ namespace permeate
         }
       }
     }
+    check_not_sealed(sealed_by);
     add_pair_contacts(bodies);
     cut_cells.update(flow.get_triangulation(), bodies, disks, mesh_changed);
   }
@@ -589,7 +619,7 @@ namespace permeate
     const auto names = system->active_model_names();
     if (header)
     {
-      out << "time,id,x,y,vx,vy,omega,fh_x,fh_y,th";
+      out << "time,id,d,x,y,vx,vy,omega,fh_x,fh_y,th";
       for (const auto &n : names)
       {
         std::string c = n;
@@ -605,8 +635,8 @@ namespace permeate
     for (std::size_t k = 0; k < ps.size(); ++k)
     {
       const auto &p = ps[k];
-      out << time_si << ',' << p.id << ',' << p.position(0) << ','
-          << p.position(1) << ',' << p.velocity(0) << ',' << p.velocity(1)
+      out << time_si << ',' << p.id << ',' << 2 * p.radius << ','
+          << p.position(0) << ',' << p.position(1) << ',' << p.velocity(0) << ',' << p.velocity(1)
           << ',' << p.angular_velocity(0) << ',' << p.hydrodynamic_force(0)
           << ',' << p.hydrodynamic_force(1) << ',' << p.hydrodynamic_torque(0);
       for (unsigned int m = 0; m < names.size(); ++m)

@@ -220,6 +220,78 @@ namespace permeate
         return items;
       }
 
+      /// A comma-separated list of numbers (empty: none).
+      ParameterEntry
+      real_list_entry(const std::string  &subsection,
+                      const std::string  &name,
+                      std::vector<double> FeedParameters::*member,
+                      const std::string                   &documentation)
+      {
+        ParameterEntry e;
+        e.subsection    = subsection;
+        e.name          = name;
+        e.documentation = documentation;
+        e.set           = [=](Parameters &p, const std::string &text)
+        {
+          std::vector<double> v;
+          for (const auto &item : list_items(text))
+            v.push_back(parse_double(name, item));
+          p.feed.*member = v;
+        };
+        e.get = [=](const Parameters &p)
+        {
+          std::string s;
+          for (const double v : p.feed.*member)
+            s += (s.empty() ? "" : ", ") + format(v);
+          return s;
+        };
+        e.default_value      = e.get(Parameters());
+        EntryPattern pattern = real_pattern();
+        pattern.kind         = Kind::real_list;
+        pattern.min_size     = 0;
+        pattern.max_size     = 100;
+        return in_file(e, pattern);
+      }
+
+      /// Size distribution of the feed: monodisperse, log-normal or list.
+      ParameterEntry
+      size_distribution_entry()
+      {
+        ParameterEntry e;
+        e.subsection    = "Feed";
+        e.name          = "Size distribution";
+        e.documentation = "Diameters of the fed particles (no unit): "
+                          "monodisperse (all Particles/Diameter), log-normal "
+                          "(number mean Particles/Diameter, spread Diameter "
+                          "spread, truncated at 3 spreads), or list "
+                          "(Diameters drawn with their Number fractions).";
+        const std::array<std::pair<const char *, SizeDistribution>, 3> names{
+          {{"monodisperse", SizeDistribution::monodisperse},
+           {"log-normal", SizeDistribution::log_normal},
+           {"list", SizeDistribution::list}}};
+        e.set = [names](Parameters &p, const std::string &text)
+        {
+          for (const auto &[name, value] : names)
+            if (trimmed(text) == name)
+            {
+              p.feed.size_distribution = value;
+              return;
+            }
+          throw std::invalid_argument(
+            "DEM parameter 'Size distribution': `" + trimmed(text)
+            + "' is not one of monodisperse, log-normal, list");
+        };
+        e.get = [names](const Parameters &p)
+        {
+          for (const auto &[name, value] : names)
+            if (p.feed.size_distribution == value)
+              return std::string(name);
+          return std::string();
+        };
+        e.default_value = e.get(Parameters());
+        return in_file(e, pattern_of(Kind::anything));
+      }
+
       /// Forces: exact model names (the registry itself also accepts other
       /// spellings, the parameter file never did).
       ParameterEntry
@@ -492,9 +564,32 @@ namespace permeate
                                           &P::feed,
                                           &FeedParameters::seed,
                                           "Seed of the lateral positions "
-                                          "(reproducible), an integer in [0, "
-                                          "2147483647] (no unit)."),
+                                          "and of the sizes (reproducible), "
+                                          "an integer in [0, 2147483647] "
+                                          "(no unit)."),
                             seed_pattern));
+        e.push_back(size_distribution_entry());
+        e.push_back(in_file(real_entry(F,
+                                       "Diameter spread",
+                                       &P::feed,
+                                       &FeedParameters::diameter_spread,
+                                       "Standard deviation sigma of ln d [-] "
+                                       "of the log-normal size distribution, "
+                                       "in (0, 1]; the diameters lie within "
+                                       "d_m exp(-sigma^2/2 -+ 3 sigma)."),
+                            real_pattern(0)));
+        e.push_back(
+          real_list_entry(F,
+                          "Diameters",
+                          &FeedParameters::diameters,
+                          "Diameters [m] of the list size "
+                          "distribution, each > 0, comma-separated."));
+        e.push_back(real_list_entry(F,
+                                    "Number fractions",
+                                    &FeedParameters::number_fractions,
+                                    "Fraction by number of each of the "
+                                    "Diameters, each in (0, 1], summing to "
+                                    "1 (no unit)."));
       }
 
       /// The contact and DLVO entries the parameter file does not declare.

@@ -3,9 +3,12 @@
 // number density of each ion species [1/m^3] for c in mol/L.
 #include <permeate/dem/parameters.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 namespace permeate
 {
@@ -164,6 +167,97 @@ namespace permeate
               "> 0 [m/s] when the feed is enabled");
       require(minimum_gap >= 0, "feed minimum gap", minimum_gap, ">= 0 [m]");
       require(attempts >= 1, "feed attempts", attempts, ">= 1");
+      if (size_distribution == SizeDistribution::log_normal)
+        require(diameter_spread > 0 && diameter_spread <= 1,
+                "Diameter spread",
+                diameter_spread,
+                "in (0, 1] (the standard deviation of ln d) with the "
+                "log-normal size distribution");
+      if (size_distribution == SizeDistribution::list)
+      {
+        if (diameters.empty() || diameters.size() != number_fractions.size())
+          throw std::invalid_argument(
+            "DEM parameter 'Number fractions': give one fraction for each of "
+            "the "
+            + std::to_string(diameters.size()) + " Diameters (got "
+            + std::to_string(number_fractions.size())
+            + "; the list size distribution needs at least one diameter)");
+        double sum = 0;
+        for (std::size_t i = 0; i < diameters.size(); ++i)
+        {
+          require(diameters[i] > 0 && std::isfinite(diameters[i]),
+                  "Diameters",
+                  diameters[i],
+                  "> 0 [m] for every size");
+          require(number_fractions[i] > 0 && number_fractions[i] <= 1,
+                  "Number fractions",
+                  number_fractions[i],
+                  "in (0, 1] for every size");
+          sum += number_fractions[i];
+        }
+        require(std::abs(sum - 1) <= 1e-9,
+                "Number fractions",
+                sum,
+                "summing to 1 within 1e-9 (this is their sum)");
+      }
+    }
+
+    std::pair<double, double>
+    FeedParameters::diameter_range(const double mean_diameter) const
+    {
+      switch (size_distribution)
+      {
+        case SizeDistribution::log_normal:
+        {
+          const double s = diameter_spread;
+          const double m = std::log(mean_diameter) - s * s / 2;
+          return {std::exp(m - 3 * s), std::exp(m + 3 * s)};
+        }
+        case SizeDistribution::list:
+          if (!diameters.empty())
+            return {*std::min_element(diameters.begin(), diameters.end()),
+                    *std::max_element(diameters.begin(), diameters.end())};
+          break;
+        case SizeDistribution::monodisperse:
+          break;
+      }
+      return {mean_diameter, mean_diameter};
+    }
+
+    double
+    FeedParameters::diameter_of(const std::uint64_t n,
+                                const double        mean_diameter) const
+    {
+      if (size_distribution == SizeDistribution::monodisperse)
+        return mean_diameter;
+      // A generator of its own for particle n (a Weyl step of the seed),
+      // so that the sizes do not take numbers from the positions' stream.
+      std::mt19937_64 g(seed ^ (0x9E3779B97F4A7C15ULL * (n + 1)));
+      const auto      uniform
+        = [&g] { return static_cast<double>(g() >> 11) * 0x1.0p-53; }; // [0, 1)
+      if (size_distribution == SizeDistribution::list)
+      {
+        const double u   = uniform();
+        double       cum = 0;
+        for (std::size_t i = 0; i + 1 < diameters.size(); ++i)
+        {
+          cum += number_fractions[i];
+          if (u < cum)
+            return diameters[i];
+        }
+        return diameters.back();
+      }
+      // Log-normal by Box-Muller, truncated at 3 sigma by redrawing.
+      constexpr double two_pi = 6.283185307179586476925;
+      const double     s      = diameter_spread;
+      const double     m      = std::log(mean_diameter) - s * s / 2;
+      for (;;)
+      {
+        const double z = std::sqrt(-2 * std::log(1 - uniform()))
+                         * std::cos(two_pi * uniform());
+        if (std::abs(z) <= 3)
+          return std::exp(m + s * z);
+      }
     }
 
     void

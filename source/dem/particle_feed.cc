@@ -1,10 +1,13 @@
 // Removal at the outlet and feed at the inlet of ParticleSystem (see
 // particle_system.h).
 //
-// Feed: particles of diameter d enter with centres on the plane x = x_feed
-// (paper: 1 um) at velocity U, at the rate phi U A_in / V_p (A_in = Ly in 2D,
-// Ly Lz in 3D; V_p the particle area/volume), at random lateral positions
-// that overlap nothing. A particle that finds no free place is fed later.
+// Feed: particles enter with centres on the plane x = x_feed (paper: 1 um)
+// at velocity U, at random lateral positions that overlap nothing, so that
+// the fed volume follows phi U A_in t (A_in = Ly in 2D, Ly Lz in 3D): a
+// particle of volume V_p is fed once that much is owed. Its diameter is
+// the material's, or drawn from the feed's size distribution
+// (FeedParameters::diameter_of). A particle that finds no free place is
+// fed later, with the same size.
 #include <permeate/dem/particle_system.h>
 
 #include <iomanip>
@@ -90,20 +93,26 @@ namespace permeate
 
       if (!parameters.feed.enabled)
         return;
-      const FeedParameters &fp = parameters.feed;
-      Particle<dim>         proto;
-      proto.radius  = 0.5 * parameters.material.particle_diameter;
-      proto.density = parameters.material.particle_density;
-      proto.set_mass_from_density();
-      const double volume     = proto.volume();
-      double       inlet_area = 1.0;
+      const FeedParameters &fp         = parameters.feed;
+      double                inlet_area = 1.0;
       for (int k = 1; k < dim; ++k)
         inlet_area *= membrane.lengths(k);
       owed_volume += fp.volume_fraction * fp.inflow_velocity * inlet_area * dt;
       feed.elapsed_time += dt;
 
-      while (owed_volume >= volume)
+      for (;;)
       {
+        // The next particle's size (FeedParameters::diameter_of: the same
+        // for the n-th fed particle however long it waits for room).
+        Particle<dim> proto;
+        proto.radius
+          = 0.5
+            * fp.diameter_of(feed.n_fed, parameters.material.particle_diameter);
+        proto.density = parameters.material.particle_density;
+        proto.set_mass_from_density();
+        const double volume = proto.volume();
+        if (owed_volume < volume)
+          break;
         bool placed = false;
         for (unsigned int a = 0; a < fp.attempts && !placed; ++a)
         {

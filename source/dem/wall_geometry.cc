@@ -26,12 +26,40 @@ namespace permeate
         if (!(membrane_x0 < membrane_x1))
           throw std::invalid_argument(
             "DEM geometry: membrane x0 must be < x1.");
-        if (!(pore_y0 < pore_y1) || pore_y0 < 0 || pore_y1 > lengths(1))
+        if (pores.empty())
           throw std::invalid_argument(
-            "DEM geometry: the pore [y0, y1] must satisfy 0 <= y0 < y1 <= "
-            "Ly.");
+            "DEM geometry: a membrane needs at least one pore.");
+        if (pores.size() + 1 + 2 * dim > max_wall_bodies<dim>)
+          throw std::invalid_argument(
+            "DEM geometry: too many pores for the wall bodies a particle "
+            "keeps springs for (max_wall_bodies).");
+        double below = 0;
+        for (const auto &[y0, y1] : pores)
+        {
+          if (!(y0 < y1) || y0 < below || y1 > lengths(1))
+            throw std::invalid_argument(
+              "DEM geometry: each pore [y0, y1] must satisfy y0 < y1, lie "
+              "in [0, Ly] and above the previous pore.");
+          below = y1;
+        }
       }
     }
+
+    namespace
+    {
+      /// The name of membrane block k of the n + 1 around n pores (messages).
+      std::string
+      block_name(const std::size_t k, const std::size_t n)
+      {
+        const std::string pore = n == 1 ? "the pore" : "the first pore";
+        if (k == 0)
+          return "membrane below " + pore;
+        if (k == n)
+          return "membrane above " + (n == 1 ? pore : "the last pore");
+        return "membrane between pores " + std::to_string(k) + " and "
+               + std::to_string(k + 1);
+      }
+    } // namespace
 
     template <int dim>
     Walls<dim>::Walls(const MembraneGeometry<dim> &g)
@@ -42,33 +70,35 @@ namespace permeate
 
       if (g.has_membrane)
       {
-        WallBody<dim> lower, upper;
-        lower.lower.setConstant(-inf);
-        lower.upper.setConstant(inf);
-        upper.lower.setConstant(-inf);
-        upper.upper.setConstant(inf);
-        lower.lower(0) = upper.lower(0) = g.membrane_x0;
-        lower.upper(0) = upper.upper(0) = g.membrane_x1;
-        lower.is_membrane = upper.is_membrane = true;
-        lower.name                            = "membrane below the pore";
-        upper.name                            = "membrane above the pore";
-        lower.upper(1)                        = g.pore_y0;
-        upper.lower(1)                        = g.pore_y1;
-        if (g.periodic())
+        // The solid blocks between the pores: k = 0 below the first pore,
+        // k = N above the last.
+        const std::size_t n = g.pores.size();
+        for (std::size_t k = 0; k <= n; ++k)
         {
-          // One solid block across the periodic boundary, seen from
-          // y in [0, Ly) through its two nearest images.
-          lower.lower(1) = g.pore_y1 - Ly;
-          upper.upper(1) = g.pore_y0 + Ly;
-          bodies.push_back(lower);
-          bodies.push_back(upper);
-        }
-        else
-        {
-          if (g.pore_y0 > 0)
-            bodies.push_back(lower);
-          if (g.pore_y1 < Ly)
-            bodies.push_back(upper);
+          WallBody<dim> block;
+          block.lower.setConstant(-inf);
+          block.upper.setConstant(inf);
+          block.lower(0)    = g.membrane_x0;
+          block.upper(0)    = g.membrane_x1;
+          block.is_membrane = true;
+          block.name        = block_name(k, n);
+          if (k > 0)
+            block.lower(1) = g.pores[k - 1][1];
+          if (k < n)
+            block.upper(1) = g.pores[k][0];
+          if (g.periodic())
+          {
+            // One solid block across the periodic boundary, seen from
+            // y in [0, Ly) through its two nearest images.
+            if (k == 0)
+              block.lower(1) = g.pores[n - 1][1] - Ly;
+            if (k == n)
+              block.upper(1) = g.pores[0][0] + Ly;
+          }
+          else if ((k == 0 && !(g.pores[0][0] > 0))
+                   || (k == n && !(g.pores[n - 1][1] < Ly)))
+            continue; // a pore reaching the lateral wall: no block there
+          bodies.push_back(block);
         }
       }
 

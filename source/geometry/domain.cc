@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace permeate
 {
@@ -36,6 +37,48 @@ namespace permeate
     distance_to_cell(const Point<dim> &p, const Cell &cell)
     {
       return distance_to_box(p, cell->bounding_box());
+    }
+
+    /// The automatic coarse cell size (non-dimensional): half the
+    /// narrowest pore, from the non-dimensional walls (the streamwise
+    /// counts round (b - a) / h, and a membrane face at a half-integer
+    /// multiple of h must round the same way every time); a quarter of
+    /// the height without membrane.
+    template <int dim>
+    double
+    automatic_cell_size(const Domain<dim> &domain)
+    {
+      if (!domain.parameters().has_membrane())
+        return domain.height / 4;
+      double h = std::numeric_limits<double>::infinity();
+      for (const PoreSpan &pore : domain.pores)
+        h = std::min(h, (pore.upper - pore.lower) / 2);
+      return h;
+    }
+
+    /// The cell widths of the membrane scene's tensor grid along x and y,
+    /// with lines through the membrane faces and through every pore wall.
+    template <int dim>
+    std::vector<std::vector<double>>
+    membrane_grid_steps(const Domain<dim> &domain, const double h)
+    {
+      std::vector<std::vector<double>> steps(dim);
+      for (const auto &[a, b] : {std::pair{0., domain.x0},
+                                 {domain.x0, domain.x1},
+                                 {domain.x1, domain.length}})
+        for (const double s : spacing(a, b, h))
+          steps[0].push_back(s);
+      std::vector<double> breaks{0.};
+      for (const PoreSpan &pore : domain.pores)
+      {
+        breaks.push_back(pore.lower);
+        breaks.push_back(pore.upper);
+      }
+      breaks.push_back(domain.height);
+      for (unsigned int k = 0; k + 1 < breaks.size(); ++k)
+        for (const double s : spacing(breaks[k], breaks[k + 1], h))
+          steps[1].push_back(s);
+      return steps;
     }
 
     /// Refine once every locally owned cell for which @p predicate holds.
@@ -76,8 +119,8 @@ namespace permeate
     {
       x0 = (prm.membrane_position - prm.membrane_thickness / 2) / L_ref;
       x1 = (prm.membrane_position + prm.membrane_thickness / 2) / L_ref;
-      y0 = (prm.pore_centre - prm.pore_width / 2) / L_ref;
-      y1 = (prm.pore_centre + prm.pore_width / 2) / L_ref;
+      for (const PoreSpan &pore : prm.pores())
+        pores.push_back({pore.lower / L_ref, pore.upper / L_ref});
     }
     body_fitted_mesh = particles.body_fitted_mesh;
     if (body_fitted_mesh && !particles.cut_out.empty())
@@ -89,13 +132,17 @@ namespace permeate
   }
 
   template <int dim>
-  std::array<Point<dim>, 4>
+  std::vector<Point<dim>>
   Domain<dim>::pore_corners() const
   {
-    return {{Point<dim>(x0, y0),
-             Point<dim>(x0, y1),
-             Point<dim>(x1, y0),
-             Point<dim>(x1, y1)}};
+    std::vector<Point<dim>> corners;
+    for (const PoreSpan &pore : pores)
+      for (const Point<dim> &c : {Point<dim>(x0, pore.lower),
+                                  Point<dim>(x0, pore.upper),
+                                  Point<dim>(x1, pore.lower),
+                                  Point<dim>(x1, pore.upper)})
+        corners.push_back(c);
+    return corners;
   }
 
   template <int dim>
@@ -105,8 +152,19 @@ namespace permeate
     // At the lower inlet corner the solid occupies x > x0, y < y0; the
     // bisector of the fluid's 270-degree angle points to (-1, +1). At the
     // lower outlet corner the solid is x < x1, y < y0: bisector (+1, +1).
-    const double s = delta / std::sqrt(2.);
+    const double s  = delta / std::sqrt(2.);
+    const double y0 = pores.front().lower;
     return {{Point<dim>(x0 - s, y0 + s), Point<dim>(x1 + s, y0 + s)}};
+  }
+
+  template <int dim>
+  bool
+  Domain<dim>::in_a_pore(const double y) const
+  {
+    for (const PoreSpan &pore : pores)
+      if (y > pore.lower && y < pore.upper)
+        return true;
+    return false;
   }
 
   template <int dim>
@@ -155,19 +213,14 @@ namespace permeate
       return;
     }
 
-    double h = prm.coarse_cell_size / scales.length;
-    if (h == 0)
-      h = prm.has_membrane() ? (y1 - y0) / 2 : height / 4;
+    const double h = prm.coarse_cell_size > 0
+                       ? prm.coarse_cell_size / scales.length
+                       : automatic_cell_size(*this);
 
     if (prm.has_membrane())
     {
-      std::vector<std::vector<double>> steps(dim);
-      for (const auto &[a, b] : {std::pair{0., x0}, {x0, x1}, {x1, length}})
-        for (const double s : spacing(a, b, h))
-          steps[0].push_back(s);
-      for (const auto &[a, b] : {std::pair{0., y0}, {y0, y1}, {y1, height}})
-        for (const double s : spacing(a, b, h))
-          steps[1].push_back(s);
+      const std::vector<std::vector<double>> steps
+        = membrane_grid_steps(*this, h);
 
       // Cells of the solid membrane get an invalid material id and are
       // removed by the generator.
@@ -182,7 +235,7 @@ namespace permeate
         {
           const double ym = yc + steps[1][j] / 2;
           yc += steps[1][j];
-          const bool solid = xm > x0 && xm < x1 && (ym < y0 || ym > y1);
+          const bool solid = xm > x0 && xm < x1 && !in_a_pore(ym);
           material(i, j)   = solid ? numbers::invalid_material_id : 0;
         }
       }
@@ -246,8 +299,12 @@ namespace permeate
                      [&](const auto &cell)
                      {
                        const Point<dim> c = cell->center();
-                       return c[0] > x0 - m && c[0] < x1 + m && c[1] > y0 - m
-                              && c[1] < y1 + m;
+                       if (!(c[0] > x0 - m && c[0] < x1 + m))
+                         return false;
+                       for (const PoreSpan &pore : pores)
+                         if (c[1] > pore.lower - m && c[1] < pore.upper + m)
+                           return true;
+                       return false;
                      });
 
       // Graded refinement toward the re-entrant corners, where the

@@ -1,6 +1,13 @@
 // Declaration and parsing of `Geometry' and `Mesh'; see
 // include/permeate/geometry/geometry_parameters.h.
+#include <permeate/core/input_error.h>
 #include <permeate/geometry/geometry_parameters.h>
+
+#include <deal.II/base/utilities.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace permeate
 {
@@ -167,16 +174,34 @@ namespace permeate
                           "10e-6",
                           Double(0),
                           "Membrane thickness [m], > 0. Paper: 10 um.");
+        prm.declare_entry("Number of pores",
+                          "1",
+                          Integer(1, max_pores),
+                          "Number N of slit pores through the membrane, 1 to "
+                          "8 (a membrane of several pores; Ishigami et al. "
+                          "2013 has one). Pore k = 1 .. N is centred at "
+                          "Pore centre + (k - 1) x Pore pitch.");
         prm.declare_entry("Pore width",
                           "2e-6",
-                          Double(0),
-                          "Width D of the slit pore [m], > 0 and the pore "
-                          "must fit inside (0, H). Paper: 2, 3, 5 um.");
+                          List(Double(0), 1, max_pores),
+                          "Width D of each slit pore [m], > 0: one value for "
+                          "every pore, or one per pore, lowest first "
+                          "(Number of pores values). Each pore must fit "
+                          "inside (0, H) and leave membrane between it and "
+                          "its neighbours. Paper: 2, 3, 5 um.");
         prm.declare_entry("Pore centre",
                           "3e-6",
                           Double(),
-                          "Lateral position of the pore's centre line [m]. "
-                          "Paper: H/2.");
+                          "Lateral position of the centre line of the first "
+                          "(lowest) pore [m]. Paper: H/2.");
+        prm.declare_entry("Pore pitch",
+                          "0",
+                          Double(0),
+                          "Lateral distance between the centre lines of "
+                          "neighbouring pores [m]; > 0 when Number of pores "
+                          "> 1, ignored with one pore. With a periodic "
+                          "Lateral boundary, Height = N x pitch makes the "
+                          "array of pores periodic as well.");
       }
       prm.leave_subsection();
     }
@@ -198,8 +223,13 @@ namespace permeate
       prm.enter_subsection("Membrane");
       membrane_position  = prm.get_double("Position");
       membrane_thickness = prm.get_double("Thickness");
-      pore_width         = prm.get_double("Pore width");
-      pore_centre        = prm.get_double("Pore centre");
+      n_pores            = prm.get_integer("Number of pores");
+      pore_widths.clear();
+      for (const std::string &w :
+           dealii::Utilities::split_string_list(prm.get("Pore width"), ','))
+        pore_widths.push_back(dealii::Utilities::string_to_double(w));
+      pore_centre = prm.get_double("Pore centre");
+      pore_pitch  = prm.get_double("Pore pitch");
       prm.leave_subsection();
     }
     prm.leave_subsection();
@@ -225,6 +255,120 @@ namespace permeate
       prm.leave_subsection();
     }
     prm.leave_subsection();
+  }
+
+  std::vector<PoreSpan>
+  GeometryParameters::pores() const
+  {
+    std::vector<PoreSpan> spans;
+    if (!has_membrane())
+      return spans;
+    for (unsigned int k = 0; k < n_pores; ++k)
+    {
+      const double width
+        = pore_widths.size() == 1 ? pore_widths[0] : pore_widths.at(k);
+      const double centre = pore_centre + k * pore_pitch;
+      spans.push_back({centre - width / 2, centre + width / 2});
+    }
+    return spans;
+  }
+
+  std::vector<PoreSpan>
+  GeometryParameters::membrane_blocks() const
+  {
+    // The solid between the pores, from below the first to above the last
+    // (unbounded there: with periodic sides the two end blocks are one
+    // block across y = 0 = H, and each is seen through its nearest side).
+    const double          inf = std::numeric_limits<double>::infinity();
+    std::vector<PoreSpan> blocks;
+    double                lower = -inf;
+    for (const PoreSpan &pore : pores())
+    {
+      blocks.push_back({lower, pore.lower});
+      lower = pore.upper;
+    }
+    if (has_membrane())
+      blocks.push_back({lower, inf});
+    return blocks;
+  }
+
+  void
+  GeometryParameters::check_pores() const
+  {
+    const std::string width_entry = "Geometry/Membrane/Pore width";
+    if (!(pore_widths.size() == 1 || pore_widths.size() == n_pores))
+      input::fail(width_entry,
+                  "gives " + std::to_string(pore_widths.size()) + " widths for "
+                    + std::to_string(n_pores)
+                    + " pores (Geometry/Membrane/Number of pores): give one "
+                      "width for every pore, or one per pore");
+    for (const double w : pore_widths)
+    {
+      if (!(w > 0))
+        input::fail(width_entry, "must be > 0 m (got " + input::num(w) + ")");
+      if (!(w < height))
+        input::fail(width_entry,
+                    "the pore (" + input::num(w)
+                      + " m) must be narrower than the channel "
+                        "(Geometry/Height = "
+                      + input::num(height) + " m)");
+    }
+    if (n_pores > 1 && !(pore_pitch > 0))
+      input::fail("Geometry/Membrane/Pore pitch",
+                  "must be > 0 m with " + std::to_string(n_pores)
+                    + " pores (Geometry/Membrane/Number of pores)");
+    const std::vector<PoreSpan> spans = pores();
+    if (!(spans.front().lower > 0 && spans.front().upper < height))
+      input::fail("Geometry/Membrane/Pore centre",
+                  "the pore [" + input::num(spans.front().lower) + ", "
+                    + input::num(spans.front().upper)
+                    + "] m (Pore centre -+ Pore width/2) must lie strictly "
+                      "inside (0, Height = "
+                    + input::num(height) + ") m");
+    for (unsigned int k = 1; k < spans.size(); ++k)
+    {
+      const std::string pore = "pore " + std::to_string(k + 1) + " ["
+                               + input::num(spans[k].lower) + ", "
+                               + input::num(spans[k].upper) + "] m";
+      if (!(spans[k].lower > spans[k - 1].upper))
+        input::fail("Geometry/Membrane/Pore pitch",
+                    "the pores overlap: " + pore + " meets pore "
+                      + std::to_string(k) + " (its upper wall at "
+                      + input::num(spans[k - 1].upper)
+                      + " m); the pitch must exceed the mean width of "
+                        "neighbouring pores");
+      if (!(spans[k].upper < height))
+        input::fail("Geometry/Membrane/Pore pitch",
+                    "the pores do not fit the height: " + pore
+                      + " (Pore centre + " + std::to_string(k)
+                      + " x Pore pitch -+ its width/2) must lie strictly "
+                        "inside (0, Height = "
+                      + input::num(height) + ") m");
+    }
+  }
+
+  double
+  GeometryParameters::distance_to_membrane(const double x, const double y) const
+  {
+    if (!has_membrane())
+      return std::numeric_limits<double>::infinity();
+    const double x0 = membrane_position - membrane_thickness / 2;
+    const double x1 = membrane_position + membrane_thickness / 2;
+    const double dx = std::max({x0 - x, 0., x - x1});
+    double       d  = std::numeric_limits<double>::infinity();
+    for (const PoreSpan &block : membrane_blocks())
+      d = std::min(
+        d, std::hypot(dx, std::max({block.lower - y, 0., y - block.upper})));
+    return d;
+  }
+
+  double
+  GeometryParameters::narrowest_pore_width() const
+  {
+    double w = std::numeric_limits<double>::infinity();
+    for (const PoreSpan &pore : pores())
+      w = std::min(w, pore.width());
+    return w;
   }
 
   double

@@ -27,6 +27,19 @@ namespace permeate
   {
     /// The size field (gmsh's MathEval, non-dimensional) of a mesh with
     /// far-field size @p h_far and particle surface size @p h_p.
+    /// The pore of a body-fitted scene: one at most (a membrane of several
+    /// pores is refused for the gmsh mesh by the scene's checks), {0, 0}
+    /// in the channel.
+    template <int dim>
+    PoreSpan
+    only_pore(const Domain<dim> &domain)
+    {
+      AssertThrow(domain.pores.size() <= 1,
+                  dealii::ExcMessage("the body-fitted particle mesh has one "
+                                     "pore at most"));
+      return domain.pores.empty() ? PoreSpan{0, 0} : domain.pores.front();
+    }
+
     template <int dim>
     std::string
     size_field(const Domain<dim> &domain, const double h_far, const double h_p)
@@ -36,8 +49,9 @@ namespace permeate
       const bool               membrane = domain.parameters().has_membrane();
       const double             r        = domain.particle_diameter / 2;
       const double             H = domain.height, Lx = domain.length;
-      const double             x0 = domain.x0, x1 = domain.x1, y0 = domain.y0,
-                   y1 = domain.y1;
+      const PoreSpan           pore = only_pore(domain);
+      const double             x0 = domain.x0, x1 = domain.x1, y0 = pore.lower,
+                   y1 = pore.upper;
       const double X = domain.particle_centre[0], Y = domain.particle_centre[1];
 
       // Size field (gmsh's MathEval): the minimum of the far-field size and,
@@ -95,18 +109,19 @@ namespace permeate
       const ParticleMeshSizes &bf       = domain.mesh_particles().mesh_sizes;
       const double             L        = domain.scaling().length;
       const bool               membrane = domain.parameters().has_membrane();
-      const double D = membrane ? domain.y1 - domain.y0 : domain.height;
+      const double D = membrane ? only_pore(domain).width() : domain.height;
       const double h_pore
         = bf.pore_cell_size > 0 ? bf.pore_cell_size / L : D / 8;
-      const double h_far = bf.far_cell_size > 0
-                             ? bf.far_cell_size / L
-                             : (membrane ? D / 2 : domain.height / 8);
-      const double d     = domain.particle_diameter;
-      const double r     = d / 2;
-      const double h_p   = d / bf.surface_cells;
-      const double H = domain.height, Lx = domain.length;
-      const double x0 = domain.x0, x1 = domain.x1, y0 = domain.y0,
-                   y1 = domain.y1;
+      const double   h_far = bf.far_cell_size > 0
+                               ? bf.far_cell_size / L
+                               : (membrane ? D / 2 : domain.height / 8);
+      const double   d     = domain.particle_diameter;
+      const double   r     = d / 2;
+      const double   h_p   = d / bf.surface_cells;
+      const double   H = domain.height, Lx = domain.length;
+      const PoreSpan pore = only_pore(domain);
+      const double   x0 = domain.x0, x1 = domain.x1, y0 = pore.lower,
+                   y1 = pore.upper;
       const double X = domain.particle_centre[0], Y = domain.particle_centre[1];
 
       std::ostringstream g;

@@ -317,7 +317,7 @@ namespace permeate
     {
       if (plugin->declare_parameters)
         prm.enter_subsection(plugin->name);
-      postprocessors.push_back(plugin->create(prm));
+      postprocessors.push_back(plugin->create(prm, scene));
       if (plugin->declare_parameters)
         prm.leave_subsection();
       names.push_back(plugin->name);

@@ -1,11 +1,11 @@
 // Postprocessor `particles in pore' (named in `Output/Postprocessors'): the
-// number of particles inside the membrane pore, the quantity the clogging
+// number of particles inside the membrane pores, the quantity the clogging
 // statistics of a filtration run count.
 //
 //   particles_in_pore  the number of particles (bodies, not periodic images)
-//                      in the pore, the slit x0 <= x <= x1, y0 <= y <= y1
-//                      between the membrane faces x0, x1 and the pore walls
-//                      y0, y1 (include/permeate/geometry/domain.h), by
+//                      in a pore, a slit x0 <= x <= x1, y0 <= y <= y1
+//                      between the membrane faces x0, x1 and the walls y0,
+//                      y1 of one of the pores (geometry/domain.h), by
 //                      `Output/particles in pore/Criterion':
 //                        overlap  the disk of radius r and centre c meets
 //                                 the slit: |c - P(c)| < r, P the nearest
@@ -49,11 +49,18 @@ namespace permeate
           {
             // Non-dimensional coordinates, as the domain's.
             const double x = body.centre[0], y = body.centre[1];
-            const double px        = std::clamp(x, domain.x0, domain.x1);
-            const double py        = std::clamp(y, domain.y0, domain.y1);
-            const double distance2 = (x - px) * (x - px) + (y - py) * (y - py);
-            if (by_centre ? distance2 == 0
-                          : distance2 < body.radius * body.radius)
+            const double px = std::clamp(x, domain.x0, domain.x1);
+            bool         in = false;
+            for (const PoreSpan &pore : domain.pores)
+            {
+              const double py = std::clamp(y, pore.lower, pore.upper);
+              const double distance2
+                = (x - px) * (x - px) + (y - py) * (y - py);
+              in = in
+                   || (by_centre ? distance2 == 0
+                                 : distance2 < body.radius * body.radius);
+            }
+            if (in)
               ++count;
           }
         return {static_cast<double>(count)};
@@ -80,7 +87,7 @@ namespace permeate
                           "faces and the pore walls) or centre (its centre "
                           "lies in the slit).");
       };
-      p.create = [](dealii::ParameterHandler &prm)
+      p.create = [](dealii::ParameterHandler &prm, const PostprocessorScene &)
       {
         return std::make_unique<ParticlesInPore<2>>(prm.get("Criterion")
                                                     == "centre");

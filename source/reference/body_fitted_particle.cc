@@ -337,13 +337,15 @@ namespace permeate
       for (unsigned int k = 0; k < 2; ++k)
       {
         const double x = k == 0 ? domain.x0 : domain.x1;
-        const auto   s
-          = sampled_plane_mean(solver, domain, x, domain.y0, domain.y1);
+        // One pore (a body-fitted scene of several is refused).
+        const PoreSpan pore = domain.pores.front();
+        const auto     s
+          = sampled_plane_mean(solver, domain, x, pore.lower, pore.upper);
         sampled[k] = s.first;
         plane[k]   = plane_is_meshed(domain, x)
                        ? diagnostics.plane_mean_pressure_and_flux(x,
-                                                                domain.y0,
-                                                                domain.y1)
+                                                                pore.lower,
+                                                                pore.upper)
                        : s;
       }
       for (auto &[name, value] : values)

@@ -43,20 +43,6 @@ namespace permeate
     /// a particle exactly touching a wall or another particle is accepted.
     constexpr double contact_tolerance = 1e-9;
 
-    /// Distance from p to the box [a0, a1] x [b0, b1] (SI).
-    double
-    distance_to_box(const std::array<double, 2> &p,
-                    double                       a0,
-                    double                       a1,
-                    double                       b0,
-                    double                       b1)
-    {
-      return permeate::distance_to_box(
-        dealii::Point<2>(p[0], p[1]),
-        dealii::BoundingBox<2>(
-          std::make_pair(dealii::Point<2>(a0, b0), dealii::Point<2>(a1, b1))));
-    }
-
     /// The scene's reference length and velocity as the domain chooses them
     /// (geometry/domain.cc) and its extent: the scales the ranges of the
     /// other entries are relative to.
@@ -218,6 +204,15 @@ namespace permeate
                     "kg/m^3, within a factor 1e6 of the fluid density");
       // The particles' own entries (coupling/particle_parameters.cc).
       pp.validate();
+      // The feed's sizes before any check uses them.
+      try
+      {
+        pp.dem.feed.validate();
+      }
+      catch (const std::invalid_argument &e)
+      {
+        throw InputError(std::string("invalid DEM parameter: ") + e.what());
+      }
     }
 
     /// The particles of `Particles/Initial particles' and of `Particles/
@@ -275,14 +270,10 @@ namespace permeate
     check_particles(const Parameters &p)
     {
       const auto       &pp  = p.particles;
-      const double      d   = pp.dem.material.particle_diameter;
       const SceneScales sc  = scene_scales(p);
       const bool   periodic = p.lateral_boundary == LateralBoundary::periodic;
       const double H        = p.height;
       const double x0       = p.membrane_position - p.membrane_thickness / 2;
-      const double x1       = p.membrane_position + p.membrane_thickness / 2;
-      const double py0      = p.pore_centre - p.pore_width / 2;
-      const double py1      = p.pore_centre + p.pore_width / 2;
 
       const std::vector<Candidate> all = initial_candidates(p);
 
@@ -315,16 +306,9 @@ namespace permeate
         bool inside = c.x - c.r >= -tol && c.x + c.r <= p.length + tol
                       && (periodic ? c.y >= 0 && c.y <= H
                                    : c.y - c.r >= -tol && c.y + c.r <= H + tol);
-        if (inside && p.has_membrane())
-        {
-          // Distance of the centre to the solid blocks of the membrane,
-          // [x0, x1] x (-inf, y0] and [x0, x1] x [y1, inf).
-          const double dx = std::max({x0 - c.x, 0., c.x - x1});
-          const double dl = std::hypot(dx, std::max(c.y - py0, 0.));
-          const double du = std::hypot(dx, std::max(py1 - c.y, 0.));
-          if (std::min(dl, du) < c.r - tol)
-            inside = false;
-        }
+        // Distance of the centre to the solid blocks of the membrane.
+        if (inside && p.distance_to_membrane(c.x, c.y) < c.r - tol)
+          inside = false;
         if (!inside)
           fail(c.entry,
                describe(c)
@@ -357,6 +341,10 @@ namespace permeate
 
       if (pp.dem.feed.enabled)
       {
+        // The largest particle the feed can give (its size distribution).
+        const double d
+          = pp.dem.feed.diameter_range(pp.dem.material.particle_diameter)
+              .second;
         const double r   = d / 2;
         const double tol = contact_tolerance * d;
         const double xf  = pp.dem.feed.feed_x;
@@ -466,29 +454,10 @@ namespace permeate
           << length << ") m";
         fail("Geometry/Membrane/Position", s.str());
       }
-      if (!(pore_width > 0))
-        fail("Geometry/Membrane/Pore width", "must be > 0 m");
-      if (!(pore_width < height))
-      {
-        std::ostringstream s;
-        s << "the pore (" << pore_width
-          << " m) must be narrower than the channel (Geometry/Height = "
-          << height << " m)";
-        fail("Geometry/Membrane/Pore width", s.str());
-      }
-      const double y0 = pore_centre - pore_width / 2;
-      const double y1 = pore_centre + pore_width / 2;
-      if (!(y0 > 0 && y1 < height))
-      {
-        std::ostringstream s;
-        s << "the pore [" << y0 << ", " << y1
-          << "] m (Pore centre -+ Pore width/2) must lie strictly inside "
-             "(0, Height = "
-          << height << ") m";
-        fail("Geometry/Membrane/Pore centre", s.str());
-      }
+      check_pores();
       if (!(corner_probe_distance > 0
-            && corner_probe_distance < 0.5 * std::min(pore_width, x0)))
+            && corner_probe_distance
+                 < 0.5 * std::min(narrowest_pore_width(), x0)))
         fail("Output/Corner probe distance",
              "must be > 0 and below half the pore width and the membrane's "
              "distance from the inlet");
@@ -511,7 +480,7 @@ namespace permeate
     {
       // The automatic size as the domain chooses it (geometry/domain.cc).
       const double h = coarse_cell_size > 0 ? coarse_cell_size
-                       : has_membrane()     ? pore_width / 2
+                       : has_membrane()     ? narrowest_pore_width() / 2
                                             : height / 4;
       const double n = std::max(length, height) / h;
       if (!(n <= 4000))
@@ -657,6 +626,11 @@ namespace permeate
       throw InputError(
         "invalid value of `Geometry/Type': the body-fitted particle is "
         "available in the membrane pore and channel scenes");
+    if (has_membrane() && n_pores > 1)
+      fail("Geometry/Membrane/Number of pores",
+           "the body-fitted particle mesh (gmsh, geometry/particle_mesh.h) "
+           "is made for a membrane of one pore; use 1 (got "
+             + std::to_string(n_pores) + ")");
     if (lateral_boundary == LateralBoundary::periodic)
       throw InputError("invalid value of `Geometry/Lateral boundary': the "
                        "body-fitted particle mesh has no periodic sides; use "
@@ -691,17 +665,7 @@ namespace permeate
       std::string where = "the domain's boundary";
       if (has_membrane())
       {
-        const double x0 = membrane_position - membrane_thickness / 2;
-        const double x1 = membrane_position + membrane_thickness / 2;
-        const double y0 = pore_centre - pore_width / 2;
-        const double y1 = pore_centre + pore_width / 2;
-        const bool   inside_solid
-          = p[0] >= x0 && p[0] <= x1 && (p[1] <= y0 || p[1] >= y1);
-        const double g = inside_solid
-                           ? -r
-                           : std::min(distance_to_box(p, x0, x1, -1e300, y0),
-                                      distance_to_box(p, x0, x1, y1, 1e300))
-                               - r;
+        const double g = distance_to_membrane(p[0], p[1]) - r;
         if (g < gap)
         {
           gap   = g;
@@ -722,7 +686,7 @@ namespace permeate
     }
 
     if (body_fitted.pore_cell_size > 0 && has_membrane()
-        && body_fitted.pore_cell_size > pore_width)
+        && body_fitted.pore_cell_size > narrowest_pore_width())
       fail("Body-fitted particle/Pore cell size",
            "must not exceed the pore width");
     const double h_far = body_fitted.far_cell_size;

@@ -7,6 +7,7 @@
 
 #include <deal.II/base/utilities.h>
 
+#include <algorithm>
 #include <sstream>
 
 namespace permeate
@@ -181,10 +182,17 @@ namespace permeate
                          {geometry_type,
                           has_manufactured_solution(),
                           energy_diagnostics,
-                          particles.active()});
+                          particles.active(),
+                          n_pores});
     {
+      // Default: one diameter of the largest particle the scene can have.
+      const auto  &dem = particles.dem;
+      const double largest
+        = dem.feed.enabled
+            ? dem.feed.diameter_range(dem.material.particle_diameter).second
+            : dem.material.particle_diameter;
       const double d              = particles.outlet_removal_distance < 0
-                                      ? particles.dem.material.particle_diameter
+                                      ? std::max(largest, dem.material.particle_diameter)
                                       : particles.outlet_removal_distance;
       particles.dem.feed.outlet_x = length - d;
     }

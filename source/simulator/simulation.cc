@@ -148,6 +148,22 @@ namespace permeate
       return s.str();
     }
 
+    /// The membrane's pores (membrane pore scenes): their number, and each
+    /// pore's lateral walls [m].
+    std::string
+    pore_summary(const Parameters &prm)
+    {
+      if (!prm.has_membrane())
+        return "";
+      std::ostringstream s;
+      s << std::setprecision(10) << "pores:            " << prm.n_pores
+        << " (walls";
+      for (const PoreSpan &pore : prm.pores())
+        s << " [" << pore.lower << ", " << pore.upper << "]";
+      s << " m)\n";
+      return s.str();
+    }
+
     template <int dim>
     std::string
     particle_summary(const simulator::FlowRun<dim> &run)
@@ -220,7 +236,7 @@ namespace permeate
         << "scene:            " << parameter_file << "\n"
         << "run mode:         " << to_string(prm.run_mode) << "\n"
         << "geometry:         " << to_string(prm.geometry_type) << "\n"
-        << "dimension:        " << dim << "\n"
+        << pore_summary(prm) << "dimension:        " << dim << "\n"
         << "MPI ranks:        " << Utilities::MPI::n_mpi_processes(comm) << "\n"
         << "Reynolds number:  " << sc.reynolds_number() << " (reference length "
         << sc.length << " m, velocity " << sc.velocity << " m/s)\n"

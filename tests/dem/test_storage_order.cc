@@ -55,8 +55,7 @@ namespace
     p.feed.enabled = true;
     p.feed.volume_fraction = 0.15;
     MembraneGeometry<2> g;
-    g.pore_y0 = 1.5e-6;
-    g.pore_y1 = 4.5e-6;
+    g.pores = {{1.5e-6, 4.5e-6}};
     ParticleSystem<2>        system(p, g);
     std::vector<Particle<2>> list = initial_particles();
     std::mt19937_64          shuffle_rng(order);

@@ -22,14 +22,19 @@ FLUID_DENSITY = 1000.0
 
 class Pore:
     """The membrane-pore scene's solid (doc/dem.md, "Walls"): lateral walls
-    y = 0 and y = H (slip sides are walls for the particles), and the two
-    blocks of the membrane, [x0, x1] x [0, y0] and [x0, x1] x [y1, H]."""
+    y = 0 and y = H (slip sides are walls for the particles), and the
+    blocks of the membrane around its pores, [x0, x1] x [0, y0] and
+    [x0, x1] x [y1, H] for one pore (width, centre) or, with PORES, a list
+    of (y0, y1) lowest first, the blocks below, between and above them."""
 
     def __init__(self, length=21e-6, height=6e-6, position=10.5e-6, thickness=10e-6,
-                 width=2e-6, centre=3e-6):
+                 width=2e-6, centre=3e-6, pores=None):
         self.length, self.height = length, height
         self.x0, self.x1 = position - thickness / 2, position + thickness / 2
-        self.y0, self.y1 = centre - width / 2, centre + width / 2
+        self.pores = pores or [(centre - width / 2, centre + width / 2)]
+        self.y0, self.y1 = self.pores[0]
+        edges = [0.0] + [y for pore in self.pores for y in pore] + [height]
+        self.blocks = [(edges[2 * k], edges[2 * k + 1]) for k in range(len(self.pores) + 1)]
 
     @staticmethod
     def _box_distance(x, y, xa, xb, ya, yb):
@@ -44,9 +49,15 @@ class Pore:
     def wall_gap(self, x, y, r):
         """Smallest surface gap of a disk (centre x, y, radius r) to any
         wall or membrane block; negative: overlap."""
-        return min(y - r, self.height - y - r,
-                   self._box_distance(x, y, self.x0, self.x1, 0.0, self.y0) - r,
-                   self._box_distance(x, y, self.x0, self.x1, self.y1, self.height) - r)
+        return min([y - r, self.height - y - r]
+                   + [self._box_distance(x, y, self.x0, self.x1, a, b) - r
+                      for a, b in self.blocks])
+
+
+def radius_of(row, radius):
+    """A particle's radius: from its diameter `d' in particles.csv, else
+    RADIUS (the scene's)."""
+    return row["d"] / 2 if "d" in row else radius
 
 
 def all_finite(path):
@@ -84,11 +95,12 @@ def min_gaps(particle_rows, pore, radius):
     pair, wall = (math.inf, None), (math.inf, None)
     for t, ps in by_time(particle_rows):
         for i, a in enumerate(ps):
-            g = pore.wall_gap(a["x"], a["y"], radius)
+            ra = radius_of(a, radius)
+            g = pore.wall_gap(a["x"], a["y"], ra)
             if g < wall[0]:
                 wall = (g, t)
             for b in ps[i + 1:]:
-                g = math.hypot(a["x"] - b["x"], a["y"] - b["y"]) - 2 * radius
+                g = math.hypot(a["x"] - b["x"], a["y"] - b["y"]) - ra - radius_of(b, radius)
                 if g < pair[0]:
                     pair = (g, t)
     return pair, wall
@@ -117,9 +129,10 @@ def overlap_bound(particle_rows, radius, density):
     (hydrodynamic, van der Waals, double layer) adds its static overlap
     F/K_n, at most twice that when it is applied suddenly (the overshoot of
     an undamped oscillator). m = rho_p pi r^2 per unit depth; v_max, F_max
-    the largest particle speed and non-contact force in particles.csv.
-    Returns (bound [m], v_max, F_max)."""
-    m = density * math.pi * radius**2
+    the largest particle speed and non-contact force in particles.csv
+    (with particles of several sizes, m of the largest: the bound holds for
+    each). Returns (bound [m], v_max, F_max)."""
+    m = density * math.pi * max(radius_of(r, radius) for r in particle_rows)**2
     v_max = max(math.hypot(r["vx"], r["vy"]) for r in particle_rows)
     f_max = 0.0
     for r in particle_rows:
@@ -139,7 +152,13 @@ def check_overlaps(out, pore, radius, density, stopped=False):
     small-overlap model). Returns the measured values."""
     rows = read_csv(os.path.join(out, "particles.csv"))
     bound, v_max, f_max = overlap_bound(rows, radius, density)
-    dem = summary_max_overlap(out) * radius
+    # The DEM reports its overlap as a fraction of the smaller radius of
+    # each contact: with particles of several sizes, that fraction of the
+    # largest radius bounds the overlap in metres, and the small-overlap
+    # check is made against the smallest radius.
+    r_max = max(radius_of(r, radius) for r in rows)
+    radius = min(radius_of(r, radius) for r in rows)
+    dem = summary_max_overlap(out) * r_max
     (pair, tp), (wall, tw) = min_gaps(rows, pore, radius)
     print(f"     {out}: v_max {v_max:.4g} m/s, F_max {f_max:.4g} N/m -> overlap bound "
           f"{bound:.4g} m ({bound / radius:.3g} r)")
@@ -159,7 +178,7 @@ def check_overlaps(out, pore, radius, density, stopped=False):
             "overlap_bound": bound}
 
 
-def check_energy(out, velocity, height, skip=0):
+def check_energy(out, velocity, height, skip=0, pressure_driven=False):
     """Kinetic energy (fluid + particles, time_series.csv with
     `Output/Energy diagnostics') against the power the inflow supplies.
 
@@ -177,15 +196,23 @@ def check_energy(out, velocity, height, skip=0):
     inlet's pressure work as Q times the mean inlet-minus-outlet pressure.
     A blow-up grows K by orders of magnitude per step. The first SKIP
     steps are left out (an impulsive start from rest injects the energy of
-    the boundary data's jump in one step). Returns the largest ratio of
+    the boundary data's jump in one step). PRESSURE_DRIVEN (Inflow/Driving
+    = pressure): Q is the flux of each row (time_series.csv `flux', the
+    flux through the pore inlet planes, equal to the inflow's at steady
+    state) and U = Q / H, instead of VELOCITY. Returns the largest ratio of
     the increase to its bound."""
     ts = read_csv(os.path.join(out, "time_series.csv"))
-    q = velocity * height
+
+    def power(r):
+        q = abs(r["flux"]) if pressure_driven else velocity * height
+        u = q / height
+        return q * abs(r["dp_total"]) + 0.5 * FLUID_DENSITY * u**2 * q
+
     worst, at = -math.inf, None
     for a, b in list(zip(ts, ts[1:]))[skip:]:
         k0 = a["kinetic_energy"] + a.get("particle_kinetic_energy", 0.0)
         k1 = b["kinetic_energy"] + b.get("particle_kinetic_energy", 0.0)
-        p = max(q * abs(r["dp_total"]) + 0.5 * FLUID_DENSITY * velocity**2 * q for r in (a, b))
+        p = max(power(r) for r in (a, b))
         ratio = (k1 - k0) / (2 * (b["time"] - a["time"]) * p)
         if ratio > worst:
             worst, at = ratio, b["time"]

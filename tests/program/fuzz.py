@@ -100,11 +100,14 @@ nothing about what was computed):
     The inflow (Driving, Pressure drop, Profile): the run summary's
     `inflow:' line, and at constant pressure dp_total against the pressure
     drop set (1e-4).
+    The pores (Number of pores, Pore width, Pore centre, Pore pitch): the
+    run summary's `pores:' line (the number and each pore's walls), and
+    with several pores the time series' flux_1 .. flux_N summing to flux.
     Not checked when the case sets a value other than the reference's
     (UNOBSERVABLE below says why for each; in short, the output does not
     print them and their effect on the numbers cannot be predicted without
     re-deriving the solver): the geometry (Length, Height, Membrane
-    position, thickness, pore width and centre), the mesh entries (cell
+    position and thickness), the mesh entries (cell
     counts follow from the mesh generator), Period and time dependence, the lateral boundary, Scheme, Jacobian reuse,
     solver tolerances and iteration limits, Particle patch layers, ILU
     fill, Outlet removal distance (no particle reaches the outlet in two
@@ -165,7 +168,6 @@ UNOBSERVABLE = {
     "Geometry/Length": _GEOMETRY, "Geometry/Height": _GEOMETRY,
     "Geometry/Lateral boundary": "not printed; its effect on the flow is not predictable here",
     "Geometry/Membrane/Position": _GEOMETRY, "Geometry/Membrane/Thickness": _GEOMETRY,
-    "Geometry/Membrane/Pore width": _GEOMETRY, "Geometry/Membrane/Pore centre": _GEOMETRY,
     "Mesh/Coarse cell size": _MESH, "Mesh/Global refinements": _MESH,
     "Mesh/Corner refinements": _MESH, "Mesh/Corner refinement radius": _MESH,
     "Mesh/Pore refinements": _MESH, "Mesh/Pore refinement margin": _MESH,
@@ -413,6 +415,34 @@ def check_inflow(o, key):
              f"dp_total {min(dp):.8g} .. {max(dp):.8g} (set: {p_in:.8g})")]
 
 
+def check_pores(o, key):
+    """The run summary's `pores:' line gives the number of pores and each
+    pore's walls, from Number of pores, Pore width (one or one per pore),
+    Pore centre (the first pore) and Pore pitch; with several pores the
+    time series has flux_k for k = 1 .. N, which sum to flux."""
+    m = o.grab(r"^pores:\s+(\d+) \(walls((?: \[\S+, \S+\])+) m\)$", "`pores'")
+    n = int(o.num("Geometry/Membrane/Number of pores"))
+    widths = [float(w) for w in o.eff["Geometry/Membrane/Pore width"].split(",")]
+    centre, pitch = o.num("Geometry/Membrane/Pore centre"), o.num("Geometry/Membrane/Pore pitch")
+    want = [(centre + k * pitch - widths[k % len(widths)] / 2,
+             centre + k * pitch + widths[k % len(widths)] / 2) for k in range(n)]
+    walls = [tuple(float(v) for v in w.split(", "))
+             for w in re.findall(r"\[(\S+, \S+)\]", m[2])]
+    items = [(int(m[1]) == n, f"pores {m[1]} (set: {n})"),
+             (len(walls) == n and all(close(a, b, P10) for w, v in zip(walls, want)
+                                      for a, b in zip(w, v)),
+              f"pore walls {m[2].strip()} (set: {want})")]
+    columns = [c for c in o.ts_header if re.fullmatch(r"flux_\d+", c)]
+    if n == 1:
+        items.append((not columns, f"no per-pore columns with one pore ({columns})"))
+    else:
+        total = [sum(float(r[f"flux_{k}"]) for k in range(1, n + 1)) for r in o.ts_rows]
+        items.append((columns == [f"flux_{k}" for k in range(1, n + 1)]
+                      and all(close(t, f, 1e-9) for t, f in zip(total, o.ts("flux"))),
+                      f"columns {columns} summing to flux"))
+    return items
+
+
 def check_line(pattern, what):
     def check(o, key):
         m = o.grab(pattern, what)
@@ -586,6 +616,10 @@ CHECKS = {
     "Inflow/Driving": check_inflow,
     "Inflow/Pressure drop": check_inflow,
     "Inflow/Profile": check_inflow,
+    "Geometry/Membrane/Number of pores": check_pores,
+    "Geometry/Membrane/Pore width": check_pores,
+    "Geometry/Membrane/Pore centre": check_pores,
+    "Geometry/Membrane/Pore pitch": check_pores,
     "Fluid solver/Grad-div stabilization": check_fluid_line,
     "Simulation control/Run mode": check_run_mode,
     "Dimension": check_line(r"^dimension:\s+(\S+)$", "`dimension'"),

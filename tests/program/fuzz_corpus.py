@@ -54,6 +54,8 @@ def _case(name, over, expect, entry=None, raw="", files=None, ranks=1, base=None
 
 # (key, accepted values, refused values, base) of single entries. Accepted
 # values keep the run cheap (no large refinement levels).
+_TWO_PORES = {"Geometry/Membrane/Number of pores": 2, "Geometry/Membrane/Pore width": 1e-6,
+              "Geometry/Membrane/Pore centre": 1.5e-6, "Geometry/Membrane/Pore pitch": 3e-6}
 ENTRIES = [
     ("Physical properties/Fluid density", [1000, 1, 1e9], [0, -1, 1e300, 1e10, 1e-7], None),
     ("Physical properties/Kinematic viscosity", [1e-6, 1e-4, 1e-7], [0, 1e-300, 1e300, -1e-6, 1e-13], None),
@@ -69,6 +71,14 @@ ENTRIES = [
     ("Geometry/Membrane/Thickness", [10e-6, 5e-6], [0, -1, 1e300], None),
     ("Geometry/Membrane/Pore width", [2e-6, 3e-6], [0, 6e-6, 1e300, -2e-6], None),
     ("Geometry/Membrane/Pore centre", [3e-6, 2.5e-6], [0.5e-6, 6e-6, -1, 1e300], None),
+    # A membrane of two pores in the 6 um channel: 1 um wide at 1.5 and
+    # 4.5 um (pitch 3 um). Refused: no pore, more than 8, a widths list of
+    # the wrong length, pores that overlap (pitch 1 um) or leave the channel
+    # (pitch 5 um), no pitch.
+    ("Geometry/Membrane/Number of pores", [2, 1], [0, 9, -1, 2.5], _TWO_PORES),
+    ("Geometry/Membrane/Pore pitch", [3e-6, 2.5e-6], [0, 1e-6, 5e-6, -1], _TWO_PORES),
+    ("Geometry/Membrane/Pore width", ["1e-6, 0.8e-6"], ["1e-6, 1e-6, 1e-6", "1e-6, 0", "1e-6; 2e-6"],
+     _TWO_PORES),
     ("Mesh/Coarse cell size", [0, 1e-6, 2e-6], [1e300, -1, 1e-9], None),
     ("Mesh/Global refinements", [0, 1], [-1, 13, 2.5], None),
     ("Mesh/Corner refinements", [0, 2], [21, -1], None),

@@ -136,13 +136,17 @@ namespace permeate
     /// The contact constraints of overlapping particle pairs.
     void
     add_pair_contacts(std::vector<ImmersedBody<dim>> &bodies) const;
-    /// Throws (a run-time error naming the cause) when a particle overlaps
-    /// both pore walls: the slit is then closed and a constant-flux inflow
-    /// has no solution.
+    /// Records in @p sealed_by[k] the id of the particle when it overlaps
+    /// both walls of pore k (that slit is then closed).
     void
-    check_not_sealing(const dealii::Point<dim> &centre,
-                      double                    radius,
-                      unsigned int              id) const;
+    mark_sealed_pores(const dealii::Point<dim>  &centre,
+                      double                     radius,
+                      unsigned int               id,
+                      std::vector<unsigned int> &sealed_by) const;
+    /// Throws (a run-time error naming the cause) when every pore is
+    /// closed at constant flux: the flow problem then has no solution.
+    void
+    check_not_sealed(const std::vector<unsigned int> &sealed_by) const;
 
     const ParticleParameters                 &prm;
     const Domain<dim>                        &domain;

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace permeate
@@ -149,9 +150,27 @@ namespace permeate
     };
 
     /// Feed at the inlet and removal at the outlet.
+    /// `Particles/Feed/Size distribution': the diameters of the fed
+    /// particles.
+    enum class SizeDistribution
+    {
+      monodisperse, ///< all of Particles/Diameter
+      log_normal,   ///< ln d normal, number mean Particles/Diameter
+      list          ///< Diameters with their Number fractions
+    };
+
     struct FeedParameters
     {
       bool enabled = false;
+      /// The fed particles' sizes: one diameter (the material's), a
+      /// log-normal distribution of number mean d_m = the material's
+      /// diameter and spread sigma = the standard deviation of ln d
+      /// (ln d ~ N(ln d_m - sigma^2 / 2, sigma^2), truncated at 3 sigma),
+      /// or a list of diameters [m] drawn with their number fractions.
+      SizeDistribution    size_distribution = SizeDistribution::monodisperse;
+      double              diameter_spread   = 0.2;
+      std::vector<double> diameters;
+      std::vector<double> number_fractions;
       /// Feed volume (area in 2D) fraction phi [-].
       double volume_fraction = 0.05;
       /// Inflow velocity U [m/s] (x direction); paper: Re = 1 gives 1 m/s.
@@ -169,6 +188,17 @@ namespace permeate
 
       void
       validate() const;
+
+      /// The smallest and largest diameter [m] the feed can give, with
+      /// @p mean_diameter the material's (Particles/Diameter).
+      std::pair<double, double>
+      diameter_range(double mean_diameter) const;
+
+      /// The diameter [m] of the n-th fed particle (n = 0, 1, ...): a
+      /// function of the seed and n alone, so that a restart or a particle
+      /// that waits for room draws the same sizes in the same order.
+      double
+      diameter_of(std::uint64_t n, double mean_diameter) const;
     };
 
     struct Parameters

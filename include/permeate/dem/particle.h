@@ -25,9 +25,11 @@ namespace permeate
       prescribed ///< moves with its given (constant) velocity and spin
     };
 
-    /// Largest number of wall bodies a geometry has (see Walls).
+    /// Largest number of wall bodies a geometry has (see Walls): the
+    /// membrane's blocks around up to 8 pores (9; geometry's max_pores)
+    /// and a wall on each side of the box (2 dim).
     template <int dim>
-    constexpr unsigned int max_wall_bodies = 2 + 2 * dim;
+    constexpr unsigned int max_wall_bodies = 9 + 2 * dim;
 
     template <int dim>
     struct Particle

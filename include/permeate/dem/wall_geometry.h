@@ -1,14 +1,16 @@
-// Walls seen by the particles: the membrane with a slit pore, and the
-// lateral boundaries of the domain, as exact geometry.
+// Walls seen by the particles: the membrane with one or several slit pores,
+// and the lateral boundaries of the domain, as exact geometry.
 //
 // Domain [0, Lx] x [0, Ly] (x [0, Lz] in 3D). The membrane occupies
-// x0 <= x <= x1 outside the pore y0 < y < y1 (a slit through the membrane,
-// extruded along z in 3D). Lateral boundaries (y, and z in 3D) are walls or
-// periodic; x is open (feed at the inlet, removal at the outlet) unless
-// end_walls closes it.
+// x0 <= x <= x1 outside the pores y0_k < y < y1_k (slits through the
+// membrane, extruded along z in 3D). Lateral boundaries (y, and z in 3D) are
+// walls or periodic; x is open (feed at the inlet, removal at the outlet)
+// unless end_walls closes it.
 //
-// The solid is a union of bodies: two boxes for the membrane (each side of
-// the pore) and a half-space per lateral wall. Each body gives the exact
+// The solid is a union of bodies: boxes for the membrane (below the first
+// pore, between neighbouring pores, above the last; with periodic sides the
+// first and last are one block across y = 0 = Ly) and a half-space per
+// lateral wall. Each body gives the exact
 // nearest point to a particle centre (faces, edges and corners), hence the
 // signed distance and the unit normal. Units: m.
 #pragma once
@@ -16,6 +18,7 @@
 #include <permeate/dem/particle.h>
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <string>
 #include <vector>
@@ -42,10 +45,10 @@ namespace permeate
       /// Membrane x-range [x0, x1]; paper: 10 um thick, centred.
       double membrane_x0 = 5.5e-6;
       double membrane_x1 = 15.5e-6;
-      /// Pore y-range [y0, y1]; paper: pore width D = 2, 3, 5 um, centred.
-      double          pore_y0 = 2.0e-6;
-      double          pore_y1 = 4.0e-6;
-      LateralBoundary lateral = LateralBoundary::slip_wall;
+      /// The pores' y-ranges [y0, y1], lowest first, disjoint; paper: one
+      /// pore of width D = 2, 3, 5 um, centred.
+      std::vector<std::array<double, 2>> pores   = {{{2.0e-6, 4.0e-6}}};
+      LateralBoundary                    lateral = LateralBoundary::slip_wall;
       /// Walls at x = 0 and x = Lx as well (a closed box, for tests and
       /// benchmarks; the membrane scenes have an open inlet and outlet).
       bool end_walls = false;

@@ -104,8 +104,14 @@ namespace permeate
     // Non-dimensional geometry.
     double length, height;
     /// membrane pore: membrane faces x0 (pore inlet plane), x1 (outlet
-    /// plane); pore walls y0 (lower), y1 (upper).
-    double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+    /// plane); the walls of each pore, lowest first
+    /// (GeometryParameters::pores(), made non-dimensional).
+    double                x0 = 0, x1 = 0;
+    std::vector<PoreSpan> pores;
+
+    /// Whether the lateral position y lies strictly inside a pore.
+    bool
+    in_a_pore(double y) const;
     /// cylinder in channel: centre and diameter.
     dealii::Point<dim> obstacle_centre;
     double             obstacle_diameter = 0;
@@ -122,14 +128,14 @@ namespace permeate
       return particle_diameter > 0;
     }
 
-    /// The four re-entrant corners of the pore (membrane pore only):
-    /// lower inlet, upper inlet, lower outlet, upper outlet.
-    std::array<dealii::Point<dim>, 4>
+    /// The re-entrant corners of the pores (membrane pore only), four per
+    /// pore: lower inlet, upper inlet, lower outlet, upper outlet.
+    std::vector<dealii::Point<dim>>
     pore_corners() const;
 
-    /// The probe points of tmp_corner: the lower inlet and lower outlet
-    /// corner moved by delta (non-dimensional) into the fluid along the
-    /// bisector of the 270-degree fluid angle.
+    /// The probe points of tmp_corner: the first pore's lower inlet and
+    /// lower outlet corner moved by delta (non-dimensional) into the fluid
+    /// along the bisector of the 270-degree fluid angle.
     std::array<dealii::Point<dim>, 2>
     corner_probe_points(double delta) const;
 

@@ -51,21 +51,50 @@ namespace permeate
     return names;
   }
 
+  /// Largest `Geometry/Membrane/Number of pores' (the DEM keeps one
+  /// tangential spring per wall body and particle, dem/particle.h).
+  constexpr unsigned int max_pores = 8;
+
+  /// A lateral interval [lower, upper] (a pore between its walls, or a
+  /// solid block of the membrane between two pores); the unit is the
+  /// caller's (m in the parameters, non-dimensional in Domain).
+  struct PoreSpan
+  {
+    double lower;
+    double upper;
+
+    double
+    width() const
+    {
+      return upper - lower;
+    }
+
+    double
+    centre() const
+    {
+      return (lower + upper) / 2;
+    }
+  };
+
   struct GeometryParameters
   {
     /// `Dimension' (declared by the scene, simulator/parameters.cc).
     unsigned int dimension = 2;
 
     // Geometry
-    GeometryType    geometry_type = GeometryType::membrane_pore;
-    double          length        = 21e-6;
-    double          height        = 6e-6;
-    double          membrane_position;
-    double          membrane_thickness;
-    double          pore_width;
-    double          pore_centre;
-    LateralBoundary lateral_boundary = LateralBoundary::slip;
-    double          reference_length = 0; // 0: chosen by the geometry
+    GeometryType geometry_type = GeometryType::membrane_pore;
+    double       length        = 21e-6;
+    double       height        = 6e-6;
+    double       membrane_position;
+    double       membrane_thickness;
+    /// `Number of pores', `Pore width' (one value, or one per pore),
+    /// `Pore centre' (of the first pore), `Pore pitch'.
+    unsigned int        n_pores = 1;
+    std::vector<double> pore_widths;
+    double              pore_centre;
+    double              pore_pitch       = 0;
+    LateralBoundary     lateral_boundary = LateralBoundary::slip;
+    double              reference_length = 0; // 0: chosen by the geometry
 
     // Mesh
     double       coarse_cell_size = 0; // 0: automatic
@@ -101,6 +130,34 @@ namespace permeate
     {
       return geometry_type == GeometryType::membrane_pore;
     }
+
+    /// The pores, lowest first [m] (membrane pore scenes; empty otherwise):
+    /// pore k is centred at Pore centre + k Pore pitch. The one place the
+    /// entries become walls: the mesh (geometry/domain.h), the DEM walls,
+    /// the checks and the diagnostics all take the pores from here.
+    std::vector<PoreSpan>
+    pores() const;
+
+    /// The solid blocks of the membrane between and around the pores [m],
+    /// lowest first: N + 1 lateral intervals, the first from -inf, the last
+    /// to +inf; with the membrane's x-range they are its solid region.
+    std::vector<PoreSpan>
+    membrane_blocks() const;
+
+    /// Refuses (input::fail, naming the entry) pores that are not > 0 wide,
+    /// do not fit inside (0, H), overlap their neighbours, or have a
+    /// number of widths other than 1 or `Number of pores'.
+    void
+    check_pores() const;
+
+    /// Distance [m] from the point (x, y) [m] to the membrane's solid (0
+    /// inside it, +inf without membrane); periodic images are not seen.
+    double
+    distance_to_membrane(double x, double y) const;
+
+    /// The width of the narrowest pore [m] (+inf without membrane).
+    double
+    narrowest_pore_width() const;
 
     /// The reference length the geometry chooses when `Geometry/Reference
     /// length' is 0 [m]: the paper's particle diameter (1 um) for the pore,

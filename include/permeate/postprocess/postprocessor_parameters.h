@@ -28,6 +28,8 @@ namespace permeate
     bool         manufactured_solution = false;
     bool         energy_diagnostics    = false;
     bool         particles             = false;
+    /// `Geometry/Membrane/Number of pores' (membrane pore scenes).
+    unsigned int n_pores = 1;
   };
 
   /// A registered flow postprocessor (PERMEATE_REGISTER_PLUGIN in its .cc
@@ -40,10 +42,11 @@ namespace permeate
     std::string description;
     /// Declares the plugin's entries inside `Output/<name>' (empty: none).
     std::function<void(dealii::ParameterHandler &)> declare_parameters;
-    /// Builds the postprocessor, reading its entries (the handler is inside
-    /// `Output/<name>' when the plugin declared entries).
-    std::function<std::unique_ptr<FlowPostprocessor<dim>>(
-      dealii::ParameterHandler &)>
+    /// Builds the postprocessor for the scene, reading its entries (the
+    /// handler is inside `Output/<name>' when the plugin declared entries).
+    std::function<
+      std::unique_ptr<FlowPostprocessor<dim>>(dealii::ParameterHandler &,
+                                              const PostprocessorScene &)>
       create;
     /// Set: built in every scene for which it returns true, and never
     /// named. Empty: built only when `Output/Postprocessors' names it.
@@ -68,7 +71,7 @@ namespace permeate
     FlowPostprocessorPlugin<2> p;
     p.name        = name;
     p.description = description;
-    p.create      = [](dealii::ParameterHandler &)
+    p.create      = [](dealii::ParameterHandler &, const PostprocessorScene &)
     { return std::unique_ptr<FlowPostprocessor<2>>(new Postprocessor()); };
     p.automatic    = std::move(automatic);
     p.column_group = column_group;
