@@ -107,6 +107,7 @@ permeate_scene_test(hard.feed hard/feed.py hard)
 permeate_scene_test(hard.polydisperse_feed hard/polydisperse_feed.py hard)
 # Postprocessor plugins (source/postprocess/).
 permeate_scene_test(postprocess.particles_in_pore postprocess/particles_in_pore.py quick)
+permeate_scene_test(postprocess.capture postprocess/capture.py quick)
 # The blocking-law tool on synthetic data (scripts/blocking_laws.py,
 # doc/filtration.md; no permeate run).
 permeate_scene_test(analysis.blocking_laws analysis/blocking_laws.py quick)

@@ -619,7 +619,7 @@ namespace permeate
     const auto names = system->active_model_names();
     if (header)
     {
-      out << "time,id,d,x,y,vx,vy,omega,fh_x,fh_y,th";
+      out << "time,id,d,x,y,vx,vy,omega,fh_x,fh_y,th,place,pore";
       for (const auto &n : names)
       {
         std::string c = n;
@@ -636,9 +636,17 @@ namespace permeate
     {
       const auto &p = ps[k];
       out << time_si << ',' << p.id << ',' << 2 * p.radius << ','
-          << p.position(0) << ',' << p.position(1) << ',' << p.velocity(0) << ',' << p.velocity(1)
-          << ',' << p.angular_velocity(0) << ',' << p.hydrodynamic_force(0)
-          << ',' << p.hydrodynamic_force(1) << ',' << p.hydrodynamic_torque(0);
+          << p.position(0) << ',' << p.position(1) << ',' << p.velocity(0)
+          << ',' << p.velocity(1) << ',' << p.angular_velocity(0) << ','
+          << p.hydrodynamic_force(0) << ',' << p.hydrodynamic_force(1) << ','
+          << p.hydrodynamic_torque(0);
+      // Where it is relative to the membrane (Domain::place_of).
+      Point<dim> centre;
+      for (unsigned int i = 0; i < dim; ++i)
+        centre[i] = p.position(i) / domain.scaling().length;
+      const auto [place, pore]
+        = domain.place_of(centre, p.radius / domain.scaling().length);
+      out << ',' << static_cast<int>(place) << ',' << pore;
       for (unsigned int m = 0; m < names.size(); ++m)
       {
         const auto &f = system->model_forces(m);

@@ -175,13 +175,17 @@ namespace permeate
                 "log-normal size distribution");
       if (size_distribution == SizeDistribution::list)
       {
-        if (diameters.empty() || diameters.size() != number_fractions.size())
+        if (diameters.empty())
+          throw std::invalid_argument(
+            "DEM parameter 'Diameters': the list size distribution needs at "
+            "least one diameter [m]");
+        if (diameters.size() != number_fractions.size())
           throw std::invalid_argument(
             "DEM parameter 'Number fractions': give one fraction for each of "
             "the "
             + std::to_string(diameters.size()) + " Diameters (got "
             + std::to_string(number_fractions.size())
-            + "; the list size distribution needs at least one diameter)");
+            + ")");
         double sum = 0;
         for (std::size_t i = 0; i < diameters.size(); ++i)
         {

@@ -158,6 +158,37 @@ namespace permeate
   }
 
   template <int dim>
+  std::pair<ParticlePlace, unsigned int>
+  Domain<dim>::place_of(const Point<dim> &c, const double radius) const
+  {
+    if (!prm.has_membrane())
+      return {ParticlePlace::suspended, 0};
+    const double px = std::clamp(c[0], x0, x1);
+    for (unsigned int k = 0; k < pores.size(); ++k)
+    {
+      const double py = std::clamp(c[1], pores[k].lower, pores[k].upper);
+      if (Point<dim>(px, py).distance_square(c) < radius * radius)
+        return {ParticlePlace::in_pore, k + 1};
+    }
+    if (c[0] > x1)
+      return {ParticlePlace::passed, 0};
+    if (c[0] < x0)
+    {
+      // The membrane's solid is the face x = x0 between the pores: the
+      // nearest point is on the face, or on a pore's corner.
+      double gap = x0 - c[0];
+      if (in_a_pore(c[1]))
+        for (const PoreSpan &pore : pores)
+          if (c[1] > pore.lower && c[1] < pore.upper)
+            gap = std::min(Point<dim>(x0, pore.lower).distance(c),
+                           Point<dim>(x0, pore.upper).distance(c));
+      if (gap - radius <= 0.01 * radius)
+        return {ParticlePlace::at_face, 0};
+    }
+    return {ParticlePlace::suspended, 0};
+  }
+
+  template <int dim>
   bool
   Domain<dim>::in_a_pore(const double y) const
   {

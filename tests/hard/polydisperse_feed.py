@@ -23,9 +23,9 @@ Checked:
 * the per-pore fluxes add up to the total (printed to 12 digits: 1e-9);
 * the kinetic energy never grows faster than the pressure drop and the
   inflow supply it (hard_checks.check_energy at constant pressure).
-The time series' flux and the number of particles in the pores are
-printed (the clogging itself is not asserted: when a pore closes depends
-on the feed's seed)."""
+The time series' flux, where the particles are and the pores' open
+fractions (postprocessor `capture') are printed; the clogging itself is
+not asserted (when a pore closes depends on the feed's seed)."""
 import math
 import os
 import re
@@ -39,7 +39,7 @@ L, H, D, sigma = 10e-6, 6e-6, 1.2e-6, 0.25
 out = "polydisperse_feed"
 run(scene(sys.argv[1] + "/hard/polydisperse_feed.prm",
           {"Output/Energy diagnostics": "true",
-           "Output/Postprocessors": "particles in pore"}, out))
+           "Output/Postprocessors": "capture"}, out))
 ts = read_csv(out + "/time_series.csv")
 bad = {k for r in ts for k, v in r.items() if not math.isfinite(v)}
 check_true("time_series.csv finite except the covered pores' tmp_plane",
@@ -71,8 +71,10 @@ worst = max(abs(r["flux_1"] + r["flux_2"] - r["flux"]) / max(abs(r["flux"]), 1e-
 check_true("flux_1 + flux_2 = flux", worst < 1e-9, f"(largest relative difference {worst:.3g})")
 for r in ts[::200] + [ts[-1]]:
     print(f"     t = {r['time'] * 1e6:6.3f} us: flux {r['flux']:.4g} m^2/s (pore 1 {r['flux_1']:.3g}, "
-          f"pore 2 {r['flux_2']:.3g}), particles {r['n_particles']:g}, "
-          f"in the pores {r['particles_in_pore']:g}")
+          f"pore 2 {r['flux_2']:.3g}), particles {r['n_particles']:g}: in pore 1 / 2 "
+          f"{r['particles_in_pore_1']:g} / {r['particles_in_pore_2']:g}, at the face "
+          f"{r['particles_at_face']:g}, at rest {r['particles_at_rest']:g}; open fractions "
+          f"{r['open_fraction_1']:.3f} / {r['open_fraction_2']:.3f}")
 print(f"     {fed} fed, {removed} left through the outlet")
 check_energy(out, 1.0, H, pressure_driven=True)
 finish()

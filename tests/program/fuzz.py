@@ -197,6 +197,12 @@ UNOBSERVABLE = {
     "Particles/DEM/Electrolyte concentration": _DLVO,
     "Particles/Feed/Feed position": "no particle is fed in two steps (`0 fed')",
     "Particles/Feed/Seed": "no particle is fed in two steps (`0 fed')",
+    "Particles/Feed/Size distribution": "no particle is fed in two steps (`0 fed')",
+    "Particles/Feed/Diameter spread": "no particle is fed in two steps (`0 fed')",
+    "Particles/Feed/Diameters": "no particle is fed in two steps (`0 fed')",
+    "Particles/Feed/Number fractions": "no particle is fed in two steps (`0 fed')",
+    "Output/capture/Rest speed": ("only particles_at_rest reads it, whose count the test cannot "
+                                  "predict"),
 }
 
 
@@ -443,6 +449,20 @@ def check_pores(o, key):
     return items
 
 
+def check_postprocessors(o, key):
+    """The run summary's `postprocessors:' line ends with the ones
+    `Output/Postprocessors' names, in its order (after the automatic
+    ones), and each adds its columns (capture: particles_at_rest)."""
+    m = o.grab(r"^  postprocessors:\s+(.+)$", "`postprocessors'")
+    named = [n.strip() for n in o.eff[key].split(",") if n.strip()]
+    printed = [n.strip() for n in m[1].split(",")]
+    items = [(printed[len(printed) - len(named):] == named if named else True,
+              f"postprocessors `{m[1]}' (set: {', '.join(named)})")]
+    if "capture" in named:
+        items.append(("particles_at_rest" in o.ts_header, "column particles_at_rest"))
+    return items
+
+
 def check_line(pattern, what):
     def check(o, key):
         m = o.grab(pattern, what)
@@ -617,6 +637,7 @@ CHECKS = {
     "Inflow/Pressure drop": check_inflow,
     "Inflow/Profile": check_inflow,
     "Geometry/Membrane/Number of pores": check_pores,
+    "Output/Postprocessors": check_postprocessors,
     "Geometry/Membrane/Pore width": check_pores,
     "Geometry/Membrane/Pore centre": check_pores,
     "Geometry/Membrane/Pore pitch": check_pores,

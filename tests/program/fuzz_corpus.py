@@ -33,6 +33,8 @@ BASE = {
 }
 PARTICLE = {"Particles/Initial particles": "2e-6, 3e-6"}
 FEED = {"Particles/Feed/Enabled": "true"}
+_LIST_FEED = {**FEED, "Particles/Feed/Size distribution": "list",
+              "Particles/Feed/Diameters": "0.8e-6, 1e-6", "Particles/Feed/Number fractions": "0.5, 0.5"}
 
 # Scene geometry (pore-flow.prm): L = 21 um, H = 6 um, membrane [5.5, 15.5] um,
 # pore y in [2, 4] um, d = 1 um.
@@ -131,6 +133,13 @@ ENTRIES = [
     ("Particles/Feed/Volume fraction", [0.05, 0.2], [0, 0.5, -0.1, 0.6], {**FEED}),
     ("Particles/Feed/Feed position", [1e-6, 0.5e-6, 5e-6], [0, 8e-6, 0.4e-6, 5.1e-6, 1e300], {**FEED}),
     ("Particles/Feed/Seed", [7], [-1], {**FEED}),
+    # The feed's sizes (issue 18).
+    ("Particles/Feed/Diameter spread", [0.2, 1], [0, 1.5, -1],
+     {**FEED, "Particles/Feed/Size distribution": "log-normal"}),
+    ("Particles/Feed/Diameters", ["0.8e-6, 1.2e-6"], ["-1e-6, 1e-6", "0, 1e-6"], _LIST_FEED),
+    ("Particles/Feed/Number fractions", ["0.25, 0.75"], ["0.5, 0.6", "1", "0, 1"], _LIST_FEED),
+    ("Output/capture/Rest speed", [1e-3, 0.5], [0, -1],
+     {"Output/Postprocessors": "capture", "Particles/Initial particles": "2e-6, 3e-6"}),
 ]
 
 SELECTIONS = [
@@ -302,6 +311,14 @@ def cases():
                      entry="Particle refinement region"))
     out.append(_case("membrane thicker than the domain",
                      {"Geometry/Membrane/Thickness": 30e-6}, "refuse", entry="Thickness"))
+    out.append(_case("log-normal feed", {"Particles/Feed/Size distribution": "log-normal"},
+                     "accept", base=FEED))
+    out.append(_case("list feed", {"Particles/Feed/Size distribution": "list"}, "accept",
+                     base=_LIST_FEED))
+    out.append(_case("unknown size distribution", {"Particles/Feed/Size distribution": "bimodal"},
+                     "refuse", base=FEED))
+    out.append(_case("list feed without diameters", {"Particles/Feed/Size distribution": "list"},
+                     "refuse", entry="Diameters", base=FEED))
     out.append(_case("feed wider than the channel",
                      {"Particles/Diameter": 6e-6, "Particles/Feed/Feed position": 3e-6,
                       "Geometry/Membrane/Position": 14e-6, "Geometry/Membrane/Thickness": 2e-6},

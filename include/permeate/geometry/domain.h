@@ -24,6 +24,7 @@
 #include <deal.II/base/types.h>
 
 #include <array>
+#include <utility>
 #include <vector>
 
 namespace dealii
@@ -52,6 +53,18 @@ namespace permeate
     /// The surface of a body-fitted particle (geometry/particle_mesh.h).
     constexpr dealii::types::boundary_id particle = 7;
   } // namespace BoundaryIds
+
+  /// Where a particle is relative to the membrane (Domain::place_of): in
+  /// the suspension upstream, resting at the membrane's upstream face, in
+  /// a pore, or past the membrane. Written as these numbers (column
+  /// `place' of particles.csv).
+  enum class ParticlePlace
+  {
+    suspended = 0,
+    at_face   = 1,
+    in_pore   = 2,
+    passed    = 3
+  };
 
   template <int dim>
   class Domain
@@ -108,6 +121,19 @@ namespace permeate
     /// (GeometryParameters::pores(), made non-dimensional).
     double                x0 = 0, x1 = 0;
     std::vector<PoreSpan> pores;
+
+    /// Where a disk of this centre and radius (non-dimensional) is, and
+    /// the pore (1 .. N) when it is in one (0 otherwise), by the first rule
+    /// that holds: in pore k when the disk meets pore k's slit
+    /// [x0, x1] x [y0_k, y1_k] (its front has reached the inlet plane and
+    /// its back has not left the outlet plane); passed when its centre is
+    /// downstream of the outlet plane x1; at the face when its centre is
+    /// upstream of x0 and its surface within 1% of its radius of the
+    /// membrane (resting there: the DEM's contact overlaps are about 1e-4
+    /// r, the DLVO minimum a few nm); suspended otherwise. Scenes without
+    /// membrane: suspended.
+    std::pair<ParticlePlace, unsigned int>
+    place_of(const dealii::Point<dim> &centre, double radius) const;
 
     /// Whether the lateral position y lies strictly inside a pore.
     bool
