@@ -117,8 +117,8 @@ namespace permeate
     }
     if (prm.has_membrane())
     {
-      x0 = (prm.membrane_position - prm.membrane_thickness / 2) / L_ref;
-      x1 = (prm.membrane_position + prm.membrane_thickness / 2) / L_ref;
+      x0 = prm.membrane_span().lower / L_ref;
+      x1 = prm.membrane_span().upper / L_ref;
       for (const PoreSpan &pore : prm.pores())
         pores.push_back({pore.lower / L_ref, pore.upper / L_ref});
     }

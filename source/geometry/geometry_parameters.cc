@@ -352,10 +352,9 @@ namespace permeate
   {
     if (!has_membrane())
       return std::numeric_limits<double>::infinity();
-    const double x0 = membrane_position - membrane_thickness / 2;
-    const double x1 = membrane_position + membrane_thickness / 2;
-    const double dx = std::max({x0 - x, 0., x - x1});
-    double       d  = std::numeric_limits<double>::infinity();
+    const PoreSpan m  = membrane_span();
+    const double   dx = std::max({m.lower - x, 0., x - m.upper});
+    double         d  = std::numeric_limits<double>::infinity();
     for (const PoreSpan &block : membrane_blocks())
       d = std::min(
         d, std::hypot(dx, std::max({block.lower - y, 0., y - block.upper})));

@@ -273,7 +273,7 @@ namespace permeate
       const SceneScales sc  = scene_scales(p);
       const bool   periodic = p.lateral_boundary == LateralBoundary::periodic;
       const double H        = p.height;
-      const double x0       = p.membrane_position - p.membrane_thickness / 2;
+      const double x0       = p.membrane_span().lower;
 
       const std::vector<Candidate> all = initial_candidates(p);
 
@@ -441,8 +441,8 @@ namespace permeate
   {
     if (has_membrane())
     {
-      const double x0 = membrane_position - membrane_thickness / 2;
-      const double x1 = membrane_position + membrane_thickness / 2;
+      const double x0 = membrane_span().lower;
+      const double x1 = membrane_span().upper;
       if (!(membrane_thickness > 0))
         fail("Geometry/Membrane/Thickness", "must be > 0 m");
       if (!(x0 > 0 && x1 < length))

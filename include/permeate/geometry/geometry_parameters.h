@@ -131,6 +131,16 @@ namespace permeate
       return geometry_type == GeometryType::membrane_pore;
     }
 
+    /// The membrane's streamwise extent [m]: {x0, x1} = Position -+
+    /// Thickness / 2, the pore inlet and outlet planes (membrane pore
+    /// scenes).
+    PoreSpan
+    membrane_span() const
+    {
+      return {membrane_position - membrane_thickness / 2,
+              membrane_position + membrane_thickness / 2};
+    }
+
     /// The pores, lowest first [m] (membrane pore scenes; empty otherwise):
     /// pore k is centred at Pore centre + k Pore pitch. The one place the
     /// entries become walls: the mesh (geometry/domain.h), the DEM walls,
