@@ -21,7 +21,12 @@ Checked (exact geometry of the seat; the DEM holds the contacts):
   7.9% of the open pore's flux J0. The corners are closed as the single
   disk's are (each disk overlaps its corner by 0.05 nm); the one contact
   the sieving disk does not have is disk against disk (overlap 0.04 nm),
-  where the fluid must then pass: not localised further."""
+  where the fluid must then pass. A likely cause: both sides of that
+  contact lie in the same cut cells, whose continuous pressure cannot
+  carry the jump p_in across it (at a corner the mesh vertex separates the
+  sides). The leak is a discretisation error that falls with the cells:
+  2.4% at 0.1 um cells (coarse size and corner radius halved, 81 193 DOFs;
+  measured by hand 2026-12-23), 7.9% at 0.2 um, about h^1.7."""
 import math
 import sys
 sys.path.insert(0, sys.argv[1])
