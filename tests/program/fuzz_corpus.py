@@ -134,7 +134,7 @@ ENTRIES = [
     ("Particles/Feed/Feed position", [1e-6, 0.5e-6, 5e-6], [0, 8e-6, 0.4e-6, 5.1e-6, 1e300], {**FEED}),
     ("Particles/Feed/Seed", [7], [-1], {**FEED}),
     # The feed's sizes (issue 18).
-    ("Particles/Feed/Diameter spread", [0.2, 0.3], [0, 1.5, -1],
+    ("Particles/Feed/Diameter spread", [0.2, 0.1], [0, 1.5, -1],
      {**FEED, "Particles/Feed/Size distribution": "log-normal"}),
     ("Particles/Feed/Diameters", ["0.8e-6, 1.2e-6"], ["-1e-6, 1e-6", "0, 1e-6"], _LIST_FEED),
     ("Particles/Feed/Number fractions", ["0.25, 0.75"], ["0.5, 0.6", "1", "0, 1"], _LIST_FEED),
