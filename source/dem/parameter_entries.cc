@@ -96,6 +96,18 @@ namespace permeate
         return p;
       }
 
+      /// A comma-separated list of min_size to max_size numbers.
+      EntryPattern
+      real_list_pattern(const unsigned int min_size,
+                        const unsigned int max_size)
+      {
+        EntryPattern p = real_pattern();
+        p.kind         = Kind::real_list;
+        p.min_size     = min_size;
+        p.max_size     = max_size;
+        return p;
+      }
+
       EntryPattern
       pattern_of(const Kind kind)
       {
@@ -245,12 +257,8 @@ namespace permeate
             s += (s.empty() ? "" : ", ") + format(v);
           return s;
         };
-        e.default_value      = e.get(Parameters());
-        EntryPattern pattern = real_pattern();
-        pattern.kind         = Kind::real_list;
-        pattern.min_size     = 0;
-        pattern.max_size     = 100;
-        return in_file(e, pattern);
+        e.default_value = e.get(Parameters());
+        return in_file(e, real_list_pattern(0, 100));
       }
 
       /// Size distribution of the feed: monodisperse, log-normal or list.
@@ -375,12 +383,8 @@ namespace permeate
           return format(v[0]) + ", " + format(v[1])
                  + (v[2] == 0.0 ? "" : ", " + format(v[2]));
         };
-        g.default_value      = g.get(Parameters());
-        EntryPattern pattern = real_pattern();
-        pattern.kind         = Kind::real_list;
-        pattern.min_size     = 2;
-        pattern.max_size     = 3;
-        return in_file(g, pattern);
+        g.default_value = g.get(Parameters());
+        return in_file(g, real_list_pattern(2, 3));
       }
 
       ParameterEntry

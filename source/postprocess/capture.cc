@@ -135,14 +135,7 @@ namespace permeate
           input::fail("Output/capture/Rest speed", "must be > 0 m/s");
         return std::make_unique<Capture<2>>(s.n_pores, rest);
       };
-      p.refuses = [](const PostprocessorScene &s) -> std::string
-      {
-        if (s.geometry != GeometryType::membrane_pore)
-          return "needs `Geometry/Type' = membrane pore";
-        if (!s.particles)
-          return "needs particles (`Particles/Initial particles' or a feed)";
-        return "";
-      };
+      p.refuses = needs_particles_at_a_membrane;
       return p;
     }
   } // namespace

@@ -92,14 +92,7 @@ namespace permeate
         return std::make_unique<ParticlesInPore<2>>(prm.get("Criterion")
                                                     == "centre");
       };
-      p.refuses = [](const PostprocessorScene &s) -> std::string
-      {
-        if (s.geometry != GeometryType::membrane_pore)
-          return "needs `Geometry/Type' = membrane pore";
-        if (!s.particles)
-          return "needs particles (`Particles/Initial particles' or a feed)";
-        return "";
-      };
+      p.refuses = needs_particles_at_a_membrane;
       return p;
     }
   } // namespace

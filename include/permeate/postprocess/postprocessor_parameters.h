@@ -32,6 +32,19 @@ namespace permeate
     unsigned int n_pores = 1;
   };
 
+  /// The refusal of a postprocessor about the particles in the membrane
+  /// (FlowPostprocessorPlugin::refuses): why a scene without membrane pore
+  /// or without particles cannot use it ("" if it can).
+  inline std::string
+  needs_particles_at_a_membrane(const PostprocessorScene &s)
+  {
+    if (s.geometry != GeometryType::membrane_pore)
+      return "needs `Geometry/Type' = membrane pore";
+    if (!s.particles)
+      return "needs particles (`Particles/Initial particles' or a feed)";
+    return "";
+  }
+
   /// A registered flow postprocessor (PERMEATE_REGISTER_PLUGIN in its .cc
   /// file): its name in `Output/Postprocessors', what it reports, its own
   /// entries (subsection `Output/<name>'), and when it is built.
