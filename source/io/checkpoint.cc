@@ -104,9 +104,26 @@ namespace permeate
       const fs::path final_path = fs::path(directory) / name_of(step);
       fs::remove_all(final_path);
       fs::rename(partial, final_path);
+      // Keep the newest two. A checkpoint is first renamed out of the
+      // names a resumption or a user looks for (checkpoint-<step>), then
+      // removed: a run killed while removing it leaves a `.removing'
+      // directory, cleared by the next commit, never a half-emptied
+      // checkpoint-<step> beside the complete ones.
       auto all = complete_checkpoints(directory);
       for (std::size_t i = 0; i + 2 < all.size(); ++i)
-        fs::remove_all(all[i].second);
+      {
+        const fs::path doomed = all[i].second.string() + ".removing";
+        fs::remove_all(doomed);
+        fs::rename(all[i].second, doomed);
+      }
+      std::vector<fs::path> leftovers;
+      for (const auto &e : fs::directory_iterator(directory))
+        if (e.is_directory()
+            && e.path().filename().string().rfind(prefix, 0) == 0
+            && e.path().extension() == ".removing")
+          leftovers.push_back(e.path());
+      for (const auto &p : leftovers)
+        fs::remove_all(p);
     }
     MPI_Barrier(comm);
   }

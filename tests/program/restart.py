@@ -220,6 +220,10 @@ shutil.rmtree(k21, ignore_errors=True)
 shutil.copytree(k2, k21)
 for d in sorted(glob.glob(k21 + "/checkpoint-*[0-9]"))[1:]:
     shutil.rmtree(d)  # resume from the older of the two
+# (Before the checkpoint store renamed a checkpoint before removing it, a
+# kill during that removal could leave an emptied checkpoint-<step>
+# directory, which this glob then took for the older checkpoint; seen once
+# in CI, 2026-12-23.)
 p = run(resume_scene(over, k21))
 check_true("a 2-rank checkpoint resumes at 1 rank", "resumed from" in p.stdout)
 close_series("2-rank checkpoint resumed at 1 rank against the 1-rank run",
