@@ -184,8 +184,7 @@ namespace permeate
             "DEM parameter 'Number fractions': give one fraction for each of "
             "the "
             + std::to_string(diameters.size()) + " Diameters (got "
-            + std::to_string(number_fractions.size())
-            + ")");
+            + std::to_string(number_fractions.size()) + ")");
         double sum = 0;
         for (std::size_t i = 0; i < diameters.size(); ++i)
         {

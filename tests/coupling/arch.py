@@ -7,8 +7,10 @@ Checked (exact geometry of the seat; the DEM holds the contacts):
 * the run reaches its end (exit 0);
 * both disks are in the pore (particles.csv place 2, pore 1) and seated
   in the arch: each centre within 1 nm of (x0 - sqrt(r^2 - (W/2 - r)^2),
-  3 -+ 0.5 um) = (5.1, 2.5 / 3.5) um (the DEM overlaps of the three
-  contacts; measured 0.3 nm at most);
+  3 -+ 0.5 um) = (5.1, 2.5 / 3.5) um (measured 0.33 nm at most: the DEM
+  overlaps of the three contacts under the load; the bound is three times
+  that, and a disk off its seat is off by more than the 0.5 um it
+  travelled to it);
 * the arch holds: over the last 50 steps no centre moves by more than
   4e-13 m (measured 8.6e-14 m), and both are at rest, |V| < 1e-6 m/s
   (measured 7.4e-8 m/s, a residual creep; the bound is that of

@@ -7,9 +7,13 @@ Constant flux (U H = 1.2e-5 m^2/s):
 * the run goes on to its end (exit 0): only when every pore is closed has
   the constant-flux problem no solution (tests/paper/sieving.py, one pore);
 * the particle comes to rest on pore 1's corners: x within 1 nm of
-  x0 - sqrt(r^2 - (D1/2)^2) = 5.2 um (the DEM overlap; measured 0.1 nm),
-  y on the centre line within 1e-9 m (measured 1.7e-12 m), |V| < 1e-6 m/s
-  (measured 2e-12);
+  x0 - sqrt(r^2 - (D1/2)^2) = 5.2 um (measured 0.1 nm; the bound is the
+  scale of the DEM's contact overlaps, not five times today's value: a
+  particle not seated is off by the 5 nm it started from or more), y on
+  the centre line within 1e-9 m (measured 1.7e-12 m; the same scale: a
+  disk that slid off the seat towards pore 2 moves by far more),
+  |V| < 1e-6 m/s (measured 2e-12; the bound of tests/paper/sieving.py: a
+  particle still moving does so at more than 1e-3 m/s here);
 * pore 1 carries nothing: |flux_1| < 1e-9 of the inflow (measured 7e-15,
   rounding; a gap of one corner cell would leave more than 1e-4);
 * the whole flux goes through pore 2: flux_2 equals the plane flux of the
