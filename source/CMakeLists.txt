@@ -8,7 +8,6 @@
 file(GLOB permeate_postprocessor_sources CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/postprocess/*.cc)
 add_library(permeate_lib STATIC
-  core/input_error.cc
   core/clock.cc
   geometry/geometry_parameters.cc
   geometry/domain.cc

@@ -15,7 +15,11 @@ function(permeate_dem_optimise target)
   endif()
 endfunction()
 
+# The deal.II-free part of core/ that the DEM uses (input errors, the
+# parameter table) is compiled here, once; permeate_lib links this library.
 add_library(permeate_dem STATIC
+  ../core/input_error.cc
+  ../core/parameter_table.cc
   force_models.cc
   neighbour_search.cc
   parameter_entries.cc

@@ -21,101 +21,13 @@ namespace permeate
   {
     namespace
     {
-      using Kind = EntryPattern::Kind;
-
-      std::string
-      trimmed(const std::string &s)
-      {
-        const auto b = s.find_first_not_of(" \t\r\n");
-        if (b == std::string::npos)
-          return "";
-        return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
-      }
-
-      /// The shortest text that reads back to @p v (fixed or scientific,
-      /// whichever is shorter), with the exponent written as a user would:
-      /// 3.83e9, 1e-6.
-      std::string
-      format(const double v)
-      {
-        char        buffer[64];
-        const auto  end = std::to_chars(buffer, buffer + sizeof(buffer), v).ptr;
-        std::string s(buffer, end);
-        const std::size_t e = s.find('e');
-        if (e == std::string::npos)
-          return s;
-        std::string exponent = s.substr(e + 1);
-        const bool  negative = !exponent.empty() && exponent[0] == '-';
-        if (!exponent.empty() && (exponent[0] == '-' || exponent[0] == '+'))
-          exponent.erase(0, 1);
-        while (exponent.size() > 1 && exponent[0] == '0')
-          exponent.erase(0, 1);
-        return s.substr(0, e + 1) + (negative ? "-" : "") + exponent;
-      }
-
-      double
-      parse_double(const std::string &name, const std::string &text)
-      {
-        const std::string t = trimmed(text);
-        try
-        {
-          std::size_t  used = 0;
-          const double v    = std::stod(t, &used);
-          if (used == t.size())
-            return v;
-        }
-        catch (const std::exception &)
-        {
-        }
-        throw std::invalid_argument("DEM parameter '" + name + "': '" + text
-                                    + "' is not a number.");
-      }
-
-      bool
-      parse_bool(const std::string &name, const std::string &text)
-      {
-        std::string t;
-        for (const char c : trimmed(text))
-          t.push_back(
-            static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
-        if (t == "true" || t == "yes" || t == "1")
-          return true;
-        if (t == "false" || t == "no" || t == "0")
-          return false;
-        throw std::invalid_argument("DEM parameter '" + name + "': '" + text
-                                    + "' is not true or false.");
-      }
-
-      EntryPattern
-      real_pattern(const double lower = std::numeric_limits<double>::lowest(),
-                   const double upper = std::numeric_limits<double>::max())
-      {
-        EntryPattern p;
-        p.kind  = Kind::real;
-        p.lower = lower;
-        p.upper = upper;
-        return p;
-      }
-
-      /// A comma-separated list of min_size to max_size numbers.
-      EntryPattern
-      real_list_pattern(const unsigned int min_size,
-                        const unsigned int max_size)
-      {
-        EntryPattern p = real_pattern();
-        p.kind         = Kind::real_list;
-        p.min_size     = min_size;
-        p.max_size     = max_size;
-        return p;
-      }
-
-      EntryPattern
-      pattern_of(const Kind kind)
-      {
-        EntryPattern p;
-        p.kind = kind;
-        return p;
-      }
+      using entry_text::format;
+      using entry_text::joined;
+      using entry_text::list_items;
+      using entry_text::parse_bool;
+      using entry_text::parse_double;
+      using entry_text::trimmed;
+      using pattern::real;
 
       /// Marks @p e as an entry of the parameter file, checked by @p pattern.
       ParameterEntry
@@ -137,27 +49,18 @@ namespace permeate
                  std::function<std::string(const Parameters &)>         get)
       {
         ParameterEntry e;
-        e.subsection    = subsection;
-        e.name          = name;
-        e.documentation = documentation;
-        e.set           = std::move(set);
-        e.get           = std::move(get);
-        e.default_value = e.get(Parameters());
+        e.subsection        = subsection;
+        e.name              = name;
+        e.documentation     = documentation;
+        e.in_parameter_file = false;
+        e.set               = std::move(set);
+        e.get               = std::move(get);
+        e.default_value     = e.get(Parameters());
         return e;
       }
 
-      /// @p items joined by ", ".
-      template <typename Items, typename Format>
-      std::string
-      joined(const Items &items, const Format &format_item)
-      {
-        std::string s;
-        for (const auto &item : items)
-          s += (s.empty() ? "" : ", ") + format_item(item);
-        return s;
-      }
-
-      /// A number (double) or a switch (bool) of the struct @p group.
+      /// A value (a number, a switch, a whole number) of the struct @p group,
+      /// read and written as core/parameter_table.h reads its type.
       template <typename Struct, typename Value>
       ParameterEntry
       value_entry(const std::string &subsection,
@@ -166,114 +69,14 @@ namespace permeate
                   Value Struct::    *member,
                   const std::string &documentation)
       {
-        static_assert(
-          std::is_same_v<Value, double> || std::is_same_v<Value, bool>);
         return make_entry(
           subsection,
           name,
           documentation,
           [=](Parameters &p, const std::string &text)
-          {
-            if constexpr (std::is_same_v<Value, double>)
-              (p.*group).*member = parse_double(name, text);
-            else
-              (p.*group).*member = parse_bool(name, text);
-          },
+          { (p.*group).*member = entry_text::from_text<Value>(name, text); },
           [=](const Parameters &p)
-          {
-            if constexpr (std::is_same_v<Value, double>)
-              return format((p.*group).*member);
-            else
-              return std::string((p.*group).*member ? "true" : "false");
-          });
-      }
-
-      template <typename Struct, typename Integer>
-      ParameterEntry
-      integer_entry(const std::string &subsection,
-                    const std::string &name,
-                    Struct Parameters::*group,
-                    Integer Struct::  *member,
-                    const std::string &documentation)
-      {
-        const auto set = [=](Parameters &p, const std::string &text)
-        {
-          const std::string  t    = trimmed(text);
-          std::size_t        used = 0;
-          unsigned long long v    = 0;
-          try
-          {
-            v = std::stoull(t, &used);
-          }
-          catch (const std::exception &)
-          {
-            used = 0;
-          }
-          if (t.empty() || used != t.size() || t[0] == '-'
-              || v != static_cast<unsigned long long>(static_cast<Integer>(v)))
-            throw std::invalid_argument("DEM parameter '" + name + "': '" + text
-                                        + "' is not a non-negative integer.");
-          (p.*group).*member = static_cast<Integer>(v);
-        };
-        return make_entry(subsection,
-                          name,
-                          documentation,
-                          set,
-                          [=](const Parameters &p)
-                          { return std::to_string((p.*group).*member); });
-      }
-
-      /// The items of a comma-separated list as deal.II's
-      /// Utilities::split_string_list(text, ',') gives them (blanks around
-      /// each trimmed, no item after a trailing comma), so that the names
-      /// are checked exactly as the parameter file has always read them.
-      std::vector<std::string>
-      list_items(const std::string &text)
-      {
-        std::vector<std::string> items;
-        std::string              rest = text;
-        while (!rest.empty())
-        {
-          std::string       item  = rest;
-          const std::size_t comma = rest.find(',');
-          if (comma != std::string::npos)
-          {
-            item.erase(comma);
-            rest.erase(0, comma + 1);
-          }
-          else
-            rest.clear();
-          while (!item.empty()
-                 && std::isspace(static_cast<unsigned char>(item.front())))
-            item.erase(0, 1);
-          while (!item.empty()
-                 && std::isspace(static_cast<unsigned char>(item.back())))
-            item.pop_back();
-          items.push_back(item);
-        }
-        return items;
-      }
-
-      /// A comma-separated list of numbers (empty: none).
-      ParameterEntry
-      real_list_entry(const std::string  &subsection,
-                      const std::string  &name,
-                      std::vector<double> FeedParameters::*member,
-                      const std::string                   &documentation)
-      {
-        const auto set = [=](Parameters &p, const std::string &text)
-        {
-          std::vector<double> v;
-          for (const auto &item : list_items(text))
-            v.push_back(parse_double(name, item));
-          p.feed.*member = v;
-        };
-        const auto get = [=](const Parameters &p) {
-          return joined(p.feed.*member,
-                        [](const double v) { return format(v); });
-        };
-        return in_file(make_entry(subsection, name, documentation, set, get),
-                       real_list_pattern(0, 100));
+          { return entry_text::to_text((p.*group).*member); });
       }
 
       /// Size distribution of the feed: monodisperse, log-normal or list.
@@ -299,7 +102,7 @@ namespace permeate
               return;
             }
           throw std::invalid_argument(
-            "DEM parameter 'Size distribution': `" + trimmed(text)
+            "parameter 'Size distribution': `" + trimmed(text)
             + "' is not one of monodisperse, log-normal, list");
         };
         const auto get = [names](const Parameters &p)
@@ -311,7 +114,7 @@ namespace permeate
         };
         return in_file(
           make_entry("Feed", "Size distribution", documentation, set, get),
-          pattern_of(Kind::anything));
+          pattern::anything());
       }
 
       /// Forces: exact model names (the registry itself also accepts other
@@ -333,7 +136,7 @@ namespace permeate
             if (std::find(known.begin(), known.end(), name) == known.end())
             {
               throw std::invalid_argument(
-                "DEM parameter 'Forces': unknown force model `" + name
+                "parameter 'Forces': unknown force model `" + name
                 + "'; known: "
                 + joined(known, [](const std::string &k) { return k; }));
             }
@@ -341,7 +144,7 @@ namespace permeate
             // rather than when the particle system is built.
             if (std::find(names.begin(), names.end(), name) != names.end())
               throw std::invalid_argument(
-                "DEM parameter 'Forces': force model `" + name
+                "parameter 'Forces': force model `" + name
                 + "' is named twice; name each model once");
             names.push_back(name);
           }
@@ -350,7 +153,7 @@ namespace permeate
         const auto get = [](const Parameters &p)
         { return joined(p.forces, [](const std::string &n) { return n; }); };
         return in_file(make_entry("DEM", "Forces", documentation, set, get),
-                       pattern_of(Kind::anything));
+                       pattern::anything());
       }
 
       /// Gravity: two or three components; a zero third one is not printed
@@ -372,12 +175,12 @@ namespace permeate
           {
             if (k == 3)
               throw std::invalid_argument(
-                "DEM parameter 'Gravity': more than three components.");
+                "parameter 'Gravity': more than three components.");
             v[k++] = parse_double("Gravity", item);
           }
           if (k < 2)
             throw std::invalid_argument(
-              "DEM parameter 'Gravity': give two or three components.");
+              "parameter 'Gravity': give two or three components.");
           p.gravity.gravity = v;
         };
         const auto get = [](const Parameters &p)
@@ -387,7 +190,7 @@ namespace permeate
                  + (v[2] == 0.0 ? "" : ", " + format(v[2]));
         };
         return in_file(make_entry("DEM", "Gravity", documentation, set, get),
-                       real_list_pattern(2, 3));
+                       pattern::real_list(2, 3));
       }
 
       ParameterEntry
@@ -404,7 +207,7 @@ namespace permeate
           else if (t == "hertz")
             p.contact.law = ContactLaw::hertz;
           else
-            throw std::invalid_argument("DEM parameter 'contact law': '" + text
+            throw std::invalid_argument("parameter 'contact law': '" + text
                                         + "' is not linear or Hertz.");
         };
         const auto get = [](const Parameters &p)
@@ -426,7 +229,7 @@ namespace permeate
       void
       add_file_material_entries(std::vector<ParameterEntry> &e)
       {
-        const auto nonnegative = real_pattern(0);
+        const auto nonnegative = real(0);
         e.push_back(
           in_file(value_entry("",
                               "Diameter",
@@ -460,7 +263,7 @@ namespace permeate
                                         &MaterialParameters::poisson_ratio,
                                         "Poisson ratio nu [-], in [0, 0.5). "
                                         "Paper Table 1: 0.34."),
-                            real_pattern(0, 0.5)));
+                            real(0, 0.5)));
         e.push_back(
           in_file(value_entry(D,
                               "Friction coefficient",
@@ -504,7 +307,7 @@ namespace permeate
                                         &DLVOParameters::hamaker_constant,
                                         "Hamaker constant A [J], in [0, "
                                         "1e-17). Paper Table 1: 1.4e-20."),
-                            real_pattern(0)));
+                            real(0)));
         e.push_back(in_file(value_entry(D,
                                         "Zeta potential",
                                         &P::dlvo,
@@ -512,7 +315,7 @@ namespace permeate
                                         "Zeta potential [V] of particles and "
                                         "membrane, in (-1, 1). Paper Table 1: "
                                         "-40 mV."),
-                            real_pattern()));
+                            real()));
         e.push_back(
           in_file(value_entry(D,
                               "Electrolyte concentration",
@@ -523,7 +326,7 @@ namespace permeate
                               "default (pure water) puts the van der "
                               "Waals/double layer crossover at about 20 nm "
                               "(paper Fig. 3), see doc/dem.md."),
-                  real_pattern(0)));
+                  real(0)));
         e.push_back(gravity_entry());
         e.push_back(
           in_file(value_entry(D,
@@ -532,7 +335,7 @@ namespace permeate
                               &IntegratorParameters::contact_time_fraction,
                               "DEM sub-step as a fraction [-] of the contact "
                               "duration, in (0, 0.5]."),
-                  real_pattern(0, 1)));
+                  real(0, 1)));
       }
 
       /// `Particles/Feed', in the parameter file's order.
@@ -547,14 +350,14 @@ namespace permeate
                                         "Feed particles at the feed plane with "
                                         "the inflow velocity, at the rate of "
                                         "the volume fraction (true or false)."),
-                            pattern_of(Kind::boolean)));
+                            pattern::boolean()));
         e.push_back(in_file(value_entry(F,
                                         "Volume fraction",
                                         &P::feed,
                                         &FeedParameters::volume_fraction,
                                         "Feed area fraction phi [-] in (0, "
                                         "0.5). Paper: 0.05, 0.10, 0.15."),
-                            real_pattern(0, 0.5)));
+                            real(0, 0.5)));
         e.push_back(in_file(value_entry(F,
                                         "Feed position",
                                         &P::feed,
@@ -563,18 +366,16 @@ namespace permeate
                                         "centres), at least one radius from "
                                         "the inlet and from the membrane face "
                                         "(or the outlet). Paper: 1 um."),
-                            real_pattern(0)));
-        EntryPattern seed_pattern  = pattern_of(Kind::integer);
-        seed_pattern.integer_lower = 0;
-        e.push_back(in_file(integer_entry(F,
-                                          "Seed",
-                                          &P::feed,
-                                          &FeedParameters::seed,
-                                          "Seed of the lateral positions "
-                                          "and of the sizes (reproducible), "
-                                          "an integer in [0, 2147483647] "
-                                          "(no unit)."),
-                            seed_pattern));
+                            real(0)));
+        e.push_back(in_file(value_entry(F,
+                                        "Seed",
+                                        &P::feed,
+                                        &FeedParameters::seed,
+                                        "Seed of the lateral positions "
+                                        "and of the sizes (reproducible), "
+                                        "an integer in [0, 2147483647] "
+                                        "(no unit)."),
+                            pattern::integer(0)));
         e.push_back(size_distribution_entry());
         e.push_back(in_file(value_entry(F,
                                         "Diameter spread",
@@ -584,19 +385,23 @@ namespace permeate
                                         "of the log-normal size distribution, "
                                         "in (0, 1]; the diameters lie within "
                                         "d_m exp(-sigma^2/2 -+ 3 sigma)."),
-                            real_pattern(0)));
-        e.push_back(
-          real_list_entry(F,
-                          "Diameters",
-                          &FeedParameters::diameters,
-                          "Diameters [m] of the list size "
-                          "distribution, each > 0, comma-separated."));
-        e.push_back(real_list_entry(F,
-                                    "Number fractions",
-                                    &FeedParameters::number_fractions,
-                                    "Fraction by number of each of the "
-                                    "Diameters, each in (0, 1], summing to "
-                                    "1 (no unit)."));
+                            real(0)));
+        e.push_back(in_file(value_entry(F,
+                                        "Diameters",
+                                        &P::feed,
+                                        &FeedParameters::diameters,
+                                        "Diameters [m] of the list size "
+                                        "distribution, each > 0, "
+                                        "comma-separated."),
+                            pattern::real_list(0, 100)));
+        e.push_back(in_file(value_entry(F,
+                                        "Number fractions",
+                                        &P::feed,
+                                        &FeedParameters::number_fractions,
+                                        "Fraction by number of each of the "
+                                        "Diameters, each in (0, 1], summing "
+                                        "to 1 (no unit)."),
+                            pattern::real_list(0, 100)));
       }
 
       /// The contact and DLVO entries the parameter file does not declare.
@@ -693,12 +498,12 @@ namespace permeate
                                 &P::integrator,
                                 &IntegratorParameters::neighbour_skin,
                                 "Verlet-list skin [m], > 0."));
-        e.push_back(integer_entry(I,
-                                  "maximum sub-steps",
-                                  &P::integrator,
-                                  &IntegratorParameters::max_substeps,
-                                  "Safety limit of sub-steps per fluid step, "
-                                  ">= 1 (no unit)."));
+        e.push_back(value_entry(I,
+                                "maximum sub-steps",
+                                &P::integrator,
+                                &IntegratorParameters::max_substeps,
+                                "Safety limit of sub-steps per fluid step, "
+                                ">= 1 (no unit)."));
         const std::string F = "DEM/Feed";
         e.push_back(value_entry(F,
                                 "inflow velocity",
@@ -717,12 +522,12 @@ namespace permeate
                                 &FeedParameters::minimum_gap,
                                 "Smallest surface gap [m] of a fed particle, "
                                 ">= 0."));
-        e.push_back(integer_entry(F,
-                                  "feed attempts",
-                                  &P::feed,
-                                  &FeedParameters::attempts,
-                                  "Random positions tried per particle and "
-                                  "step, >= 1 (no unit)."));
+        e.push_back(value_entry(F,
+                                "feed attempts",
+                                &P::feed,
+                                &FeedParameters::attempts,
+                                "Random positions tried per particle and "
+                                "step, >= 1 (no unit)."));
       }
     } // namespace
 

@@ -1,9 +1,8 @@
 // Declaration and parsing of `Geometry' and `Mesh'; see
 // include/permeate/geometry/geometry_parameters.h.
 #include <permeate/core/input_error.h>
+#include <permeate/core/parameter_handler.h>
 #include <permeate/geometry/geometry_parameters.h>
-
-#include <deal.II/base/utilities.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,44 +10,122 @@
 
 namespace permeate
 {
-  using dealii::ParameterHandler;
-  using namespace dealii::Patterns; // the entries' patterns
-
   namespace
   {
-    /// The subsection `Mesh': the coarse mesh and its refinements.
+    using P = GeometryParameters;
+
     void
-    declare_mesh(ParameterHandler &prm)
+    add_geometry_entries(ParameterTable<P> &t)
     {
-      prm.enter_subsection("Mesh");
-      {
-        prm.declare_entry(
-          "Coarse cell size",
-          "0",
-          Double(0),
-          "Target edge length [m] of the coarse mesh before "
-          "refinement; 0 or in (0, domain size], at most 4000 "
-          "coarse cells along the domain. 0: automatic (half the pore "
-          "width; a quarter of the height for a channel).");
-        prm.declare_entry("Global refinements",
-                          "2",
-                          Integer(0, 12),
-                          "Uniform refinements of the coarse mesh, 0..12.");
-        prm.declare_entry("Corner refinements",
-                          "3",
-                          Integer(0, 20),
-                          "Graded refinements toward the four pore corners, "
-                          "0..20: refinement i refines the cells within "
-                          "radius R/2^i of a corner.");
-        prm.declare_entry("Corner refinement radius",
-                          "1e-6",
-                          Double(0),
-                          "Radius R [m] of the outermost corner-refinement "
-                          "disk, in (0, domain size].");
-        prm.declare_entry(
+      t.in("Geometry")
+        .add("Type",
+             &P::geometry_type,
+             "membrane pore: channel [0,L]x[0,H] with a membrane of a given "
+             "thickness across it, pierced by a straight slit pore (Ishigami "
+             "et al. 2013, Fig. 2). channel: plain channel [0,L]x[0,H]. "
+             "cylinder in channel: the DFG benchmark geometry of Schaefer & "
+             "Turek 1996 ([0,2.2]x[0,0.41] m, cylinder of radius 0.05 m at "
+             "(0.2,0.2)); Length and Height are ignored.")
+        .add("Length",
+             &P::length,
+             pattern::real(0),
+             "Streamwise length L of the domain [m], > 0, within a "
+             "factor 1e6 of the reference length. Paper: "
+             "21 d = 21 um.")
+        .add("Height",
+             &P::height,
+             pattern::real(0),
+             "Lateral height H of the domain [m], > 0, within a "
+             "factor 1e6 of the reference length. Paper: "
+             "6 d = 6 um.")
+        .add("Lateral boundary",
+             &P::lateral_boundary,
+             "Condition on the lateral sides y = 0 and y = H: "
+             "slip (symmetry: no normal flow, no shear stress), "
+             "no-slip (walls), or periodic (a membrane of many "
+             "pores).")
+        .add("Reference length",
+             &P::reference_length,
+             pattern::real(0),
+             "Length scale [m] of the internal non-dimensional "
+             "problem; 0 or within a factor 1e6 of the domain size. "
+             "0 chooses it from the geometry (pore "
+             "scene: 1 um, channel: the height, DFG: 1 m).");
+    }
+
+    void
+    add_membrane_entries(ParameterTable<P> &t)
+    {
+      t.in("Geometry/Membrane")
+        .add("Position",
+             &P::membrane_position,
+             pattern::real(),
+             "Streamwise position of the membrane's centre "
+             "plane [m]; the membrane must lie inside (0, L). "
+             "Paper: the middle of the domain.")
+        .add("Thickness",
+             &P::membrane_thickness,
+             pattern::real(0),
+             "Membrane thickness [m], > 0. Paper: 10 um.")
+        .add("Number of pores",
+             &P::n_pores,
+             pattern::integer(1, max_pores),
+             "Number N of slit pores through the membrane, 1 to "
+             "8 (a membrane of several pores; Ishigami et al. "
+             "2013 has one). Pore k = 1 .. N is centred at "
+             "Pore centre + (k - 1) x Pore pitch.")
+        .add("Pore width",
+             &P::pore_widths,
+             pattern::real_list(1, max_pores, 0),
+             "Width D of each slit pore [m], > 0: one value for "
+             "every pore, or one per pore, lowest first "
+             "(Number of pores values). Each pore must fit "
+             "inside (0, H) and leave membrane between it and "
+             "its neighbours. Paper: 2, 3, 5 um.")
+        .add("Pore centre",
+             &P::pore_centre,
+             pattern::real(),
+             "Lateral position of the centre line of the first "
+             "(lowest) pore [m]. Paper: H/2.")
+        .add("Pore pitch",
+             &P::pore_pitch,
+             pattern::real(0),
+             "Lateral distance between the centre lines of "
+             "neighbouring pores [m]; > 0 when Number of pores "
+             "> 1, ignored with one pore. With a periodic "
+             "Lateral boundary, Height = N x pitch makes the "
+             "array of pores periodic as well.");
+    }
+
+    void
+    add_mesh_entries(ParameterTable<P> &t)
+    {
+      t.in("Mesh")
+        .add("Coarse cell size",
+             &P::coarse_cell_size,
+             pattern::real(0),
+             "Target edge length [m] of the coarse mesh before "
+             "refinement; 0 or in (0, domain size], at most 4000 "
+             "coarse cells along the domain. 0: automatic (half the pore "
+             "width; a quarter of the height for a channel).")
+        .add("Global refinements",
+             &P::global_refinements,
+             pattern::integer(0, 12),
+             "Uniform refinements of the coarse mesh, 0..12.")
+        .add("Corner refinements",
+             &P::corner_refinements,
+             pattern::integer(0, 20),
+             "Graded refinements toward the four pore corners, "
+             "0..20: refinement i refines the cells within "
+             "radius R/2^i of a corner.")
+        .add("Corner refinement radius",
+             &P::corner_refinement_radius,
+             pattern::real(0),
+             "Radius R [m] of the outermost corner-refinement "
+             "disk, in (0, domain size].")
+        .add(
           "Symmetric corner refinement",
-          "false",
-          Bool(),
+          &P::symmetric_corner_refinement,
           "Count a cell at a corner-refinement radius up to round-off (a "
           "relative 1e-9) as outside, so that the refinement decides every "
           "tie the same way at mirror-image corners and a scene symmetric "
@@ -56,219 +133,88 @@ namespace permeate
           "scene: 40 cells differ without it). With Particles/Coupling/Ghost "
           "penalty band it removes most of the lateral force on a particle "
           "on the centre line (doc/coupling.md). Off by default: the "
-          "documented pore numbers were computed without it.");
-        prm.declare_entry("Pore refinements",
-                          "1",
-                          Integer(0, 10),
-                          "Extra uniform refinements, 0..10, of the cells in "
-                          "the pore and within the margin of its inlet and "
-                          "outlet planes.");
-        prm.declare_entry("Pore refinement margin",
-                          "1e-6",
-                          Double(0),
-                          "Distance [m] upstream of the pore inlet and "
-                          "downstream of its outlet included in the pore "
-                          "refinement, in [0, domain size].");
-        prm.declare_entry("Obstacle refinements",
-                          "0",
-                          Integer(0, 10),
-                          "Cylinder scene: extra refinements, 0..10, of the "
-                          "cells within one diameter of the cylinder.");
-        prm.declare_entry("Particle refinements",
-                          "0",
-                          Integer(0, 10),
-                          "Extra refinements, 0..10, of the cells within the "
-                          "margin below of the particles: of the initial "
-                          "particles (a static fine region, e.g. around a "
-                          "fixed particle) or of every particle as it moves "
-                          "(Particle refinement region).");
-        prm.declare_entry("Particle refinement margin",
-                          "1e-6",
-                          Double(0),
-                          "Distance [m] from the initial particles' surfaces "
-                          "within which the particle refinements apply, in [0, "
-                          "domain size].");
-        prm.declare_entry("Particle refinement region",
-                          "initial positions",
-                          Selection("initial positions|moving band"),
-                          "initial positions: the particle refinements are "
-                          "made once, around the initial particles. moving "
-                          "band: they follow every particle (fed ones too): "
-                          "cells within the margin are refined, cells left "
-                          "behind are coarsened back to the static mesh, and "
-                          "the solution is transferred (unsteady runs).");
-        prm.declare_entry("Band update fraction",
-                          "0.5",
-                          Double(0.01, 1),
-                          "Moving band: the mesh is adapted when a particle "
-                          "has moved this fraction of the margin since the "
-                          "last adaptation (or particles entered or left), "
-                          "in [0.01, 1]. The band then always reaches at "
-                          "least (1 - fraction) x margin beyond a particle.");
-        prm.enter_subsection("Adaptive refinement");
-        {
-          prm.declare_entry("Cycles",
-                            "0",
-                            Integer(0, 20),
-                            "Steady runs: solve-estimate-refine cycles with "
-                            "the Kelly error indicator of the velocity, "
-                            "0..20. 0 switches adaptivity off.");
-          prm.declare_entry("Refine fraction",
-                            "0.3",
-                            Double(0, 1),
-                            "Fraction of cells refined per cycle, in [0,1].");
-          prm.declare_entry("Coarsen fraction",
-                            "0.0",
-                            Double(0, 1),
-                            "Fraction of cells coarsened per cycle, in [0,1].");
-          prm.declare_entry("Maximum cells",
-                            "400000",
-                            Integer(1),
-                            "Adaptive refinement stops growing the mesh "
-                            "beyond this number of cells, >= 1.");
-        }
-        prm.leave_subsection();
-      }
-      prm.leave_subsection();
+          "documented pore numbers were computed without it.")
+        .add("Pore refinements",
+             &P::pore_refinements,
+             pattern::integer(0, 10),
+             "Extra uniform refinements, 0..10, of the cells in "
+             "the pore and within the margin of its inlet and "
+             "outlet planes.")
+        .add("Pore refinement margin",
+             &P::pore_refinement_margin,
+             pattern::real(0),
+             "Distance [m] upstream of the pore inlet and "
+             "downstream of its outlet included in the pore "
+             "refinement, in [0, domain size].")
+        .add("Obstacle refinements",
+             &P::obstacle_refinements,
+             pattern::integer(0, 10),
+             "Cylinder scene: extra refinements, 0..10, of the "
+             "cells within one diameter of the cylinder.")
+        .add("Particle refinements",
+             &P::particle_refinements,
+             pattern::integer(0, 10),
+             "Extra refinements, 0..10, of the cells within the "
+             "margin below of the particles: of the initial "
+             "particles (a static fine region, e.g. around a "
+             "fixed particle) or of every particle as it moves "
+             "(Particle refinement region).")
+        .add("Particle refinement margin",
+             &P::particle_refinement_margin,
+             pattern::real(0),
+             "Distance [m] from the initial particles' surfaces "
+             "within which the particle refinements apply, in [0, "
+             "domain size].")
+        .add_named("Particle refinement region",
+                   &P::particle_band,
+                   {{false, "initial positions"}, {true, "moving band"}},
+                   "initial positions: the particle refinements are "
+                   "made once, around the initial particles. moving "
+                   "band: they follow every particle (fed ones too): "
+                   "cells within the margin are refined, cells left "
+                   "behind are coarsened back to the static mesh, and "
+                   "the solution is transferred (unsteady runs).")
+        .add("Band update fraction",
+             &P::particle_band_update,
+             pattern::real(0.01, 1),
+             "Moving band: the mesh is adapted when a particle "
+             "has moved this fraction of the margin since the "
+             "last adaptation (or particles entered or left), "
+             "in [0.01, 1]. The band then always reaches at "
+             "least (1 - fraction) x margin beyond a particle.");
+    }
+
+    void
+    add_adaptive_refinement_entries(ParameterTable<P> &t)
+    {
+      t.in("Mesh/Adaptive refinement")
+        .add("Cycles",
+             &P::adaptive_cycles,
+             pattern::integer(0, 20),
+             "Steady runs: solve-estimate-refine cycles with "
+             "the Kelly error indicator of the velocity, "
+             "0..20. 0 switches adaptivity off.")
+        .add("Refine fraction",
+             &P::adaptive_refine_fraction,
+             pattern::real(0, 1),
+             "Fraction of cells refined per cycle, in [0,1].")
+        .add("Coarsen fraction",
+             &P::adaptive_coarsen_fraction,
+             pattern::real(0, 1),
+             "Fraction of cells coarsened per cycle, in [0,1].")
+        .add("Maximum cells",
+             &P::adaptive_max_cells,
+             pattern::integer(1),
+             "Adaptive refinement stops growing the mesh "
+             "beyond this number of cells, >= 1.");
     }
   } // namespace
 
-  void
-  GeometryParameters::declare(ParameterHandler &prm)
-  {
-    prm.enter_subsection("Geometry");
-    {
-      prm.declare_entry(
-        "Type",
-        "membrane pore",
-        Selection(selection_of<GeometryType>()),
-        "membrane pore: channel [0,L]x[0,H] with a membrane of a given "
-        "thickness across it, pierced by a straight slit pore (Ishigami "
-        "et al. 2013, Fig. 2). channel: plain channel [0,L]x[0,H]. "
-        "cylinder in channel: the DFG benchmark geometry of Schaefer & "
-        "Turek 1996 ([0,2.2]x[0,0.41] m, cylinder of radius 0.05 m at "
-        "(0.2,0.2)); Length and Height are ignored.");
-      prm.declare_entry("Length",
-                        "21e-6",
-                        Double(0),
-                        "Streamwise length L of the domain [m], > 0, within a "
-                        "factor 1e6 of the reference length. Paper: "
-                        "21 d = 21 um.");
-      prm.declare_entry("Height",
-                        "6e-6",
-                        Double(0),
-                        "Lateral height H of the domain [m], > 0, within a "
-                        "factor 1e6 of the reference length. Paper: "
-                        "6 d = 6 um.");
-      prm.declare_entry("Lateral boundary",
-                        "slip",
-                        Selection(selection_of<LateralBoundary>()),
-                        "Condition on the lateral sides y = 0 and y = H: "
-                        "slip (symmetry: no normal flow, no shear stress), "
-                        "no-slip (walls), or periodic (a membrane of many "
-                        "pores).");
-      prm.declare_entry("Reference length",
-                        "0",
-                        Double(0),
-                        "Length scale [m] of the internal non-dimensional "
-                        "problem; 0 or within a factor 1e6 of the domain size. "
-                        "0 chooses it from the geometry (pore "
-                        "scene: 1 um, channel: the height, DFG: 1 m).");
-      prm.enter_subsection("Membrane");
-      {
-        prm.declare_entry("Position",
-                          "10.5e-6",
-                          Double(),
-                          "Streamwise position of the membrane's centre "
-                          "plane [m]; the membrane must lie inside (0, L). "
-                          "Paper: the middle of the domain.");
-        prm.declare_entry("Thickness",
-                          "10e-6",
-                          Double(0),
-                          "Membrane thickness [m], > 0. Paper: 10 um.");
-        prm.declare_entry("Number of pores",
-                          "1",
-                          Integer(1, max_pores),
-                          "Number N of slit pores through the membrane, 1 to "
-                          "8 (a membrane of several pores; Ishigami et al. "
-                          "2013 has one). Pore k = 1 .. N is centred at "
-                          "Pore centre + (k - 1) x Pore pitch.");
-        prm.declare_entry("Pore width",
-                          "2e-6",
-                          List(Double(0), 1, max_pores),
-                          "Width D of each slit pore [m], > 0: one value for "
-                          "every pore, or one per pore, lowest first "
-                          "(Number of pores values). Each pore must fit "
-                          "inside (0, H) and leave membrane between it and "
-                          "its neighbours. Paper: 2, 3, 5 um.");
-        prm.declare_entry("Pore centre",
-                          "3e-6",
-                          Double(),
-                          "Lateral position of the centre line of the first "
-                          "(lowest) pore [m]. Paper: H/2.");
-        prm.declare_entry("Pore pitch",
-                          "0",
-                          Double(0),
-                          "Lateral distance between the centre lines of "
-                          "neighbouring pores [m]; > 0 when Number of pores "
-                          "> 1, ignored with one pore. With a periodic "
-                          "Lateral boundary, Height = N x pitch makes the "
-                          "array of pores periodic as well.");
-      }
-      prm.leave_subsection();
-    }
-    prm.leave_subsection();
-
-    declare_mesh(prm);
-  }
-
-  void
-  GeometryParameters::parse(ParameterHandler &prm)
-  {
-    prm.enter_subsection("Geometry");
-    {
-      geometry_type    = value_of<GeometryType>(prm.get("Type"));
-      length           = prm.get_double("Length");
-      height           = prm.get_double("Height");
-      lateral_boundary = value_of<LateralBoundary>(prm.get("Lateral boundary"));
-      reference_length = prm.get_double("Reference length");
-      prm.enter_subsection("Membrane");
-      membrane_position  = prm.get_double("Position");
-      membrane_thickness = prm.get_double("Thickness");
-      n_pores            = prm.get_integer("Number of pores");
-      pore_widths.clear();
-      for (const std::string &w :
-           dealii::Utilities::split_string_list(prm.get("Pore width"), ','))
-        pore_widths.push_back(dealii::Utilities::string_to_double(w));
-      pore_centre = prm.get_double("Pore centre");
-      pore_pitch  = prm.get_double("Pore pitch");
-      prm.leave_subsection();
-    }
-    prm.leave_subsection();
-
-    prm.enter_subsection("Mesh");
-    {
-      coarse_cell_size            = prm.get_double("Coarse cell size");
-      global_refinements          = prm.get_integer("Global refinements");
-      corner_refinements          = prm.get_integer("Corner refinements");
-      corner_refinement_radius    = prm.get_double("Corner refinement radius");
-      symmetric_corner_refinement = prm.get_bool("Symmetric corner refinement");
-      pore_refinements            = prm.get_integer("Pore refinements");
-      pore_refinement_margin      = prm.get_double("Pore refinement margin");
-      obstacle_refinements        = prm.get_integer("Obstacle refinements");
-      particle_refinements        = prm.get_integer("Particle refinements");
-      particle_refinement_margin = prm.get_double("Particle refinement margin");
-      particle_band = prm.get("Particle refinement region") == "moving band";
-      particle_band_update = prm.get_double("Band update fraction");
-      prm.enter_subsection("Adaptive refinement");
-      adaptive_cycles           = prm.get_integer("Cycles");
-      adaptive_refine_fraction  = prm.get_double("Refine fraction");
-      adaptive_coarsen_fraction = prm.get_double("Coarsen fraction");
-      adaptive_max_cells        = prm.get_integer("Maximum cells");
-      prm.leave_subsection();
-    }
-    prm.leave_subsection();
-  }
+  PERMEATE_PARAMETER_TABLE(GeometryParameters,
+                           add_geometry_entries,
+                           add_membrane_entries,
+                           add_mesh_entries,
+                           add_adaptive_refinement_entries)
 
   std::vector<PoreSpan>
   GeometryParameters::pores() const

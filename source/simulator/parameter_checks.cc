@@ -68,29 +68,12 @@ namespace permeate
     /// physically absurd magnitudes (more than about 1e6 away from the
     /// scene's scales), before any cross-entry check.
     void
-    check_entries(const Parameters &p)
+    check_scene_entries(const Parameters &p)
     {
       const bool dfg = p.geometry_type == GeometryType::cylinder_in_channel;
-      require_range("Physical properties/Fluid density",
-                    p.fluid_density,
-                    1e-6,
-                    1e9,
-                    "kg/m^3 (water: 1000)");
-      require_range("Physical properties/Kinematic viscosity",
-                    p.kinematic_viscosity,
-                    1e-12,
-                    1e6,
-                    "m^2/s (water: 1e-6)");
-      require_range(
-        "Inflow/Mean velocity", p.mean_inflow_velocity, 0, 1e6, "m/s");
-      require_range(
-        "Inflow/Reference velocity", p.reference_velocity, 0, 1e6, "m/s");
+      // The ranges the fluid's table states next to its entries.
+      check_entries<FluidParameters>(FluidParameters::parameter_table(), p);
       require_positive("Inflow/Period", p.inflow_period, "s");
-      require_range("Fluid solver/Grad-div stabilization",
-                    p.grad_div,
-                    0,
-                    1e6,
-                    "(non-dimensional)");
 
       if (!dfg)
       {
@@ -380,7 +363,7 @@ namespace permeate
       fail("Dimension",
            "only 2 is available in this version (3D is planned); got "
              + std::to_string(dimension));
-    check_entries(*this);
+    check_scene_entries(*this);
     check_particle_entries(*this);
 
     if (!(fluid_density > 0))

@@ -7,8 +7,6 @@
 #include <permeate/dem/parameter_entries.h>
 #include <permeate/dem/parameters.h>
 
-#include <deal.II/base/parameter_handler.h>
-
 #include <array>
 #include <string>
 #include <vector>
@@ -41,10 +39,11 @@ namespace permeate
       return !initial.empty() || !initial_file.empty() || dem.feed.enabled;
     }
 
-    static void
-    declare(dealii::ParameterHandler &prm);
-    /// Reads the entries; @p fluid_density and @p inflow_velocity come from
-    /// the scene's fluid parameters (buoyancy and feed velocity).
+    /// The entries of `Particles', with those of the DEM's table
+    /// (core/parameter_table.h), from the top level.
+    static const ParameterTable<ParticleParameters> &
+    parameter_table();
+
     /// Refuses an entry of `Particles' outside the range its documentation
     /// states (InputError naming the entry). The checks against the rest
     /// of the scene (a particle inside the fluid, its size against the
@@ -52,10 +51,5 @@ namespace permeate
     /// (simulator/parameter_checks.cc).
     void
     validate() const;
-
-    void
-    parse(dealii::ParameterHandler &prm,
-          double                    fluid_density,
-          double                    inflow_velocity);
   };
 } // namespace permeate

@@ -5,11 +5,10 @@
 
 #include <permeate/core/clock.h>
 #include <permeate/core/enum_names.h>
+#include <permeate/core/parameter_table.h>
 
 #include <permeate/core/scaling.h>
 #include <permeate/geometry/geometry_parameters.h>
-
-#include <deal.II/base/parameter_handler.h>
 
 #include <string>
 
@@ -86,22 +85,22 @@ namespace permeate
       return inflow_profile == InflowProfile::shear
              || inflow_profile == InflowProfile::plug;
     }
-    double      mean_inflow_velocity;
-    double      reference_velocity = 0; // 0: the mean inflow velocity
-    std::string inflow_time_dependence; // constant | sine
-    double      inflow_period;
+    double      mean_inflow_velocity   = 1;
+    double      reference_velocity     = 0; // 0: the mean inflow velocity
+    std::string inflow_time_dependence = "constant"; // constant | sine
+    double      inflow_period          = 16;
     /// `Inflow/Driving = pressure': the inlet carries the traction
     /// -p_in n (p_in = `Inflow/Pressure drop' [Pa]) instead of a velocity.
     bool   pressure_driven = false;
     double inlet_pressure  = 0;
 
     // Fluid solver
-    unsigned int        pressure_degree = 1;
-    unsigned int        mapping_degree  = 0; // 0: velocity degree
-    ConvectionTreatment convection      = ConvectionTreatment::implicit;
-    double              grad_div        = 0;
-    LinearSolverType    linear_solver   = LinearSolverType::direct;
-    std::string         direct_solver_package;
+    unsigned int        pressure_degree       = 1;
+    unsigned int        mapping_degree        = 0; // 0: velocity degree
+    ConvectionTreatment convection            = ConvectionTreatment::implicit;
+    double              grad_div              = 0;
+    LinearSolverType    linear_solver         = LinearSolverType::direct;
+    std::string         direct_solver_package = "Amesos_Mumps";
     /// Direct solver processes = first: the factorisations and solves on
     /// the first MPI process only (bit-reproducible on any number).
     bool serial_direct_solver = false;
@@ -114,23 +113,27 @@ namespace permeate
     std::string particle_preconditioner = "auto";
     /// Viscous term: auto (the stress form with particles, else the
     /// gradient form), stress or gradient.
-    std::string  viscous_form = "auto";
-    double       linear_tolerance;
-    unsigned int linear_max_iterations;
-    double       nonlinear_tolerance;
-    unsigned int nonlinear_max_iterations;
-    bool         jacobian_reuse = true;
-    /// Directional do-nothing outlet (Outlet backflow stabilization).
+    std::string  viscous_form             = "auto";
+    double       linear_tolerance         = 1e-10;
+    unsigned int linear_max_iterations    = 1000;
+    double       nonlinear_tolerance      = 1e-10;
+    unsigned int nonlinear_max_iterations = 25;
+    bool         jacobian_reuse           = true;
+    /// `Outlet backflow stabilization': auto | on | off, and what it
+    /// means for the scene's profile (auto: on unless shear), the
+    /// directional do-nothing outlet.
+    std::string  outlet_backflow               = "auto";
     bool         outlet_backflow_stabilization = true;
-    std::string  velocity_preconditioner; // auto | AMG | ILU
-    unsigned int ilu_fill = 1;
+    std::string  velocity_preconditioner       = "auto"; // auto | AMG | ILU
+    unsigned int ilu_fill                      = 1;
 
     // Time stepping
-    unsigned int bdf_order = 2;
-    double       time_step;
-    double       end_time;
+    unsigned int bdf_order               = 2;
+    double       time_step               = 1.88e-8;
+    double       end_time                = 1e-6;
     bool         start_from_steady_state = true;
-    /// Adaptive steps (0: fixed), their bounds [s] and the particles' bound.
+    /// Adaptive steps (0: fixed), their bounds [s] (0 in the file: 1/1024
+    /// and 64 times the time step) and the particles' bound.
     double time_tolerance          = 0;
     double minimum_time_step       = 0;
     double maximum_time_step       = 0;
@@ -153,19 +156,17 @@ namespace permeate
     }
 
     // Manufactured solution (replaces boundary data and body force)
-    std::string manufactured_solution; // none | ...
+    std::string manufactured_solution = "none"; // none | ...
 
-    /// Declare the five subsections, with documentation, units and
-    /// allowed ranges.
-    static void
-    declare(dealii::ParameterHandler &prm);
-    /// The subsection Time stepping (fixed and adaptive steps).
-    static void
-    declare_time_stepping(dealii::ParameterHandler &prm);
+    /// The entries of the five subsections (core/parameter_table.h).
+    static const ParameterTable<FluidParameters> &
+    parameter_table();
 
-    /// Read them (after parsing).
+    /// After reading: the values the file leaves to the scene (time-step
+    /// bounds of 0: 1/1024 and 64 times the time step; the outlet backflow
+    /// stabilisation of `auto': on unless the profile is shear).
     void
-    parse(dealii::ParameterHandler &prm);
+    complete();
 
     bool
     has_manufactured_solution() const

@@ -6,8 +6,7 @@
 #pragma once
 
 #include <permeate/core/enum_names.h>
-
-#include <deal.II/base/parameter_handler.h>
+#include <permeate/core/parameter_table.h>
 
 #include <array>
 #include <string>
@@ -82,49 +81,44 @@ namespace permeate
     unsigned int dimension = 2;
 
     // Geometry
-    GeometryType geometry_type = GeometryType::membrane_pore;
-    double       length        = 21e-6;
-    double       height        = 6e-6;
-    double       membrane_position;
-    double       membrane_thickness;
+    GeometryType geometry_type      = GeometryType::membrane_pore;
+    double       length             = 21e-6;
+    double       height             = 6e-6;
+    double       membrane_position  = 10.5e-6;
+    double       membrane_thickness = 10e-6;
     /// `Number of pores', `Pore width' (one value, or one per pore),
     /// `Pore centre' (of the first pore), `Pore pitch'.
     unsigned int        n_pores = 1;
-    std::vector<double> pore_widths;
-    double              pore_centre;
+    std::vector<double> pore_widths{2e-6};
+    double              pore_centre      = 3e-6;
     double              pore_pitch       = 0;
     LateralBoundary     lateral_boundary = LateralBoundary::slip;
     double              reference_length = 0; // 0: chosen by the geometry
 
     // Mesh
-    double       coarse_cell_size = 0; // 0: automatic
-    unsigned int global_refinements;
-    unsigned int corner_refinements;
-    double       corner_refinement_radius;
+    double       coarse_cell_size         = 0; // 0: automatic
+    unsigned int global_refinements       = 2;
+    unsigned int corner_refinements       = 3;
+    double       corner_refinement_radius = 1e-6;
     /// Ties at the corner-refinement radius counted as outside.
     bool         symmetric_corner_refinement = false;
-    unsigned int pore_refinements;
-    double       pore_refinement_margin;
-    unsigned int obstacle_refinements;
-    unsigned int particle_refinements;
-    double       particle_refinement_margin;
+    unsigned int pore_refinements            = 1;
+    double       pore_refinement_margin      = 1e-6;
+    unsigned int obstacle_refinements        = 0;
+    unsigned int particle_refinements        = 0;
+    double       particle_refinement_margin  = 1e-6;
     /// false: the particle refinements are a static region around the
     /// initial particles; true: a band that follows every particle.
-    bool         particle_band        = false;
-    double       particle_band_update = 0.5; ///< fraction of the margin
-    unsigned int adaptive_cycles;
-    double       adaptive_refine_fraction;
-    double       adaptive_coarsen_fraction;
-    unsigned int adaptive_max_cells;
+    bool         particle_band             = false;
+    double       particle_band_update      = 0.5; ///< fraction of the margin
+    unsigned int adaptive_cycles           = 0;
+    double       adaptive_refine_fraction  = 0.3;
+    double       adaptive_coarsen_fraction = 0;
+    unsigned int adaptive_max_cells        = 400000;
 
-    /// Declare `Geometry' and `Mesh', with documentation, units and
-    /// allowed ranges.
-    static void
-    declare(dealii::ParameterHandler &prm);
-
-    /// Read them (after parsing).
-    void
-    parse(dealii::ParameterHandler &prm);
+    /// The entries of `Geometry' and `Mesh' (core/parameter_table.h).
+    static const ParameterTable<GeometryParameters> &
+    parameter_table();
 
     /// Whether the scene has a membrane with a pore.
     bool

@@ -3,7 +3,7 @@
 // source/io/output_parameters.cc.
 #pragma once
 
-#include <deal.II/base/parameter_handler.h>
+#include <permeate/core/parameter_table.h>
 
 #include <string>
 
@@ -11,21 +11,17 @@ namespace permeate
 {
   struct OutputParameters
   {
-    /// `Simulation control/Output directory' (declared with the simulation
-    /// control, read here so that every writer finds it).
-    std::string  output_directory;
-    unsigned int time_series_interval;
-    bool         energy_diagnostics = false;
-    unsigned int field_interval;
-    std::string  field_format; // vtu | hdf5 | none
-    double       corner_probe_distance;
+    /// `Simulation control/Output directory' (declared here, in the
+    /// subsection of the simulation control, so that every writer finds it).
+    std::string  output_directory      = "output";
+    unsigned int time_series_interval  = 1;
+    bool         energy_diagnostics    = false;
+    unsigned int field_interval        = 0;
+    std::string  field_format          = "vtu"; // vtu | hdf5 | none
+    double       corner_probe_distance = 7.5e-8;
 
-    /// Declare the subsection `Output'.
-    static void
-    declare(dealii::ParameterHandler &prm);
-
-    /// Read `Output' and `Simulation control/Output directory'.
-    void
-    parse(dealii::ParameterHandler &prm);
+    /// The entries (core/parameter_table.h), from the top level.
+    static const ParameterTable<OutputParameters> &
+    parameter_table();
   };
 } // namespace permeate

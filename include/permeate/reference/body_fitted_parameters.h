@@ -5,9 +5,8 @@
 #pragma once
 
 #include <permeate/core/enum_names.h>
+#include <permeate/core/parameter_table.h>
 #include <permeate/geometry/geometry_parameters.h>
-
-#include <deal.II/base/parameter_handler.h>
 
 #include <array>
 #include <vector>
@@ -53,9 +52,8 @@ namespace permeate
     unsigned int free_max_iterations = 20;
     double       free_tolerance      = 1e-9;
 
-    static void
-    declare(dealii::ParameterHandler &prm);
-    void
-    parse(dealii::ParameterHandler &prm);
+    /// The entries (core/parameter_table.h), from the top level.
+    static const ParameterTable<BodyFittedParameters> &
+    parameter_table();
   };
 } // namespace permeate

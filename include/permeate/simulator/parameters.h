@@ -78,9 +78,9 @@ namespace permeate
   struct Parameters : GeometryParameters, FluidParameters, OutputParameters
   {
     // Simulation control
-    RunMode      run_mode = RunMode::steady;
-    std::string  progress;                // auto | on | off
-    unsigned int checkpoint_interval = 0; // steps; 0: none
+    RunMode      run_mode            = RunMode::steady;
+    std::string  progress            = "auto"; // auto | on | off
+    unsigned int checkpoint_interval = 0;      // steps; 0: none
     bool         resume              = false;
     /// Hash of every entry except those a resumed run may change
     /// (Resume, Checkpoint interval, Progress, Output directory, End time):
@@ -88,9 +88,10 @@ namespace permeate
     std::string scene_fingerprint;
 
     // Convergence study
-    ConvergenceParameter          convergence_parameter;
-    unsigned int                  convergence_first;
-    unsigned int                  convergence_last;
+    ConvergenceParameter convergence_parameter
+      = ConvergenceParameter::refinement;
+    unsigned int                  convergence_first = 0;
+    unsigned int                  convergence_last  = 3;
     std::map<std::string, double> reference_values;
 
     // Particles (subsection `Particles'); inactive unless the scene names
@@ -104,6 +105,11 @@ namespace permeate
     // The flow postprocessors (`Output/Postprocessors' and the plugins'
     // own entries), built when the scene is read.
     PostprocessorParameters postprocessing;
+
+    /// The run's own entries: `Dimension', `Simulation control' and
+    /// `Convergence study' (core/parameter_table.h).
+    static const ParameterTable<Parameters> &
+    parameter_table();
 
     /// Declare every entry, with its documentation, unit and allowed range.
     static void
