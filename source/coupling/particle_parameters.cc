@@ -52,12 +52,17 @@ namespace permeate
       t.in(subsection.empty() ? "Particles" : "Particles/" + subsection);
       for (const auto &e : dem::parameter_entries())
         if (e.in_parameter_file && e.subsection == subsection)
+        {
           t.add(
             e.name,
             e.documentation,
             e.pattern,
             [set = e.set](P &p, const std::string &text) { set(p.dem, text); },
             [get = e.get](const P &p) { return get(p.dem); });
+          if (e.check)
+            t.checked_by([check = e.check](const P &p, const std::string &path)
+                         { check(p.dem, path); });
+        }
     }
     void
     add_dem_entries(ParameterTable<P> &t)
@@ -211,56 +216,12 @@ namespace permeate
                "outlet");
     // The ranges the table states next to the entries.
     check_entries(parameter_table(), *this);
-    require_range(
-      "Particles/DEM/Young's modulus", m.youngs_modulus, 1e3, 1e13, "Pa");
-    require_range(
-      "Particles/DEM/Poisson ratio", m.poisson_ratio, 0, 0.5, "", false, true);
-    require_range("Particles/DEM/Friction coefficient",
-                  dem.contact.friction_coefficient,
-                  0,
-                  100,
-                  "");
-    require_range(
-      "Particles/DEM/Damping ratio", dem.contact.damping_ratio, 0, 100, "");
     require_range("Particles/DEM/Depth",
                   m.depth,
                   1e-6 * d,
                   1e6 * d,
                   "m, within a factor 1e6 of the particle diameter");
-    require_range("Particles/DEM/Hamaker constant",
-                  dem.dlvo.hamaker_constant,
-                  0,
-                  1e-17,
-                  "J",
-                  false,
-                  true);
-    require_range("Particles/DEM/Zeta potential",
-                  dem.dlvo.zeta_potential,
-                  -1,
-                  1,
-                  "V",
-                  true,
-                  true);
-    require_range("Particles/DEM/Electrolyte concentration",
-                  dem.dlvo.electrolyte_concentration,
-                  0,
-                  10,
-                  "mol/L",
-                  true);
     for (const double g : dem.gravity.gravity)
       require_range("Particles/DEM/Gravity", g, -1e6, 1e6, "m/s^2");
-    require_range("Particles/DEM/Contact time fraction",
-                  dem.integrator.contact_time_fraction,
-                  0,
-                  0.5,
-                  "",
-                  true);
-    require_range("Particles/Feed/Volume fraction",
-                  dem.feed.volume_fraction,
-                  0,
-                  0.5,
-                  "",
-                  true,
-                  true);
   }
 } // namespace permeate

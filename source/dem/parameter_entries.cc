@@ -38,9 +38,8 @@ namespace permeate
         return e;
       }
 
-      /// The entry @p subsection / @p name with its reader @p set and
-      /// writer @p get; its default is what @p get gives for the struct's
-      /// defaults, so that the default lives in one place.
+      /// The entry @p subsection / @p name (core/parameter_table.h), not
+      /// in the parameter file until in_file() says so.
       ParameterEntry
       make_entry(const std::string &subsection,
                  const std::string &name,
@@ -48,14 +47,9 @@ namespace permeate
                  std::function<void(Parameters &, const std::string &)> set,
                  std::function<std::string(const Parameters &)>         get)
       {
-        ParameterEntry e;
-        e.subsection        = subsection;
-        e.name              = name;
-        e.documentation     = documentation;
+        ParameterEntry e = permeate::make_entry<Parameters>(
+          subsection, name, documentation, pattern::anything(), set, get);
         e.in_parameter_file = false;
-        e.set               = std::move(set);
-        e.get               = std::move(get);
-        e.default_value     = e.get(Parameters());
         return e;
       }
 
@@ -69,7 +63,7 @@ namespace permeate
                   Value Struct::    *member,
                   const std::string &documentation)
       {
-        return make_entry(
+        ParameterEntry e = make_entry(
           subsection,
           name,
           documentation,
@@ -77,6 +71,10 @@ namespace permeate
           { (p.*group).*member = entry_text::from_text<Value>(name, text); },
           [=](const Parameters &p)
           { return entry_text::to_text((p.*group).*member); });
+        if constexpr (std::is_arithmetic_v<Value>)
+          e.number = [=](const Parameters &p)
+          { return static_cast<double>((p.*group).*member); };
+        return e;
       }
 
       /// Size distribution of the feed: monodisperse, log-normal or list.
@@ -250,29 +248,42 @@ namespace permeate
                   nonnegative));
         e.push_back(forces_entry());
         const std::string D = "DEM";
-        e.push_back(in_file(value_entry(D,
-                                        "Young's modulus",
-                                        &P::material,
-                                        &MaterialParameters::youngs_modulus,
-                                        "Young's modulus E [Pa], in [1e3, "
-                                        "1e13]. Paper Table 1: 3.83e9."),
-                            nonnegative));
-        e.push_back(in_file(value_entry(D,
-                                        "Poisson ratio",
-                                        &P::material,
-                                        &MaterialParameters::poisson_ratio,
-                                        "Poisson ratio nu [-], in [0, 0.5). "
-                                        "Paper Table 1: 0.34."),
-                            real(0, 0.5)));
         e.push_back(
+          with_range(in_file(value_entry(D,
+                                         "Young's modulus",
+                                         &P::material,
+                                         &MaterialParameters::youngs_modulus,
+                                         "Young's modulus E [Pa], in [1e3, "
+                                         "1e13]. Paper Table 1: 3.83e9."),
+                             nonnegative),
+                     1e3,
+                     1e13,
+                     "Pa"));
+        e.push_back(
+          with_range(in_file(value_entry(D,
+                                         "Poisson ratio",
+                                         &P::material,
+                                         &MaterialParameters::poisson_ratio,
+                                         "Poisson ratio nu [-], in [0, 0.5). "
+                                         "Paper Table 1: 0.34."),
+                             real(0, 0.5)),
+                     0,
+                     0.5,
+                     "",
+                     false,
+                     true));
+        e.push_back(with_range(
           in_file(value_entry(D,
                               "Friction coefficient",
                               &P::contact,
                               &ContactParameters::friction_coefficient,
                               "Coulomb friction coefficient [-], in [0, 100]. "
                               "Paper Table 1: 0.1."),
-                  nonnegative));
-        e.push_back(
+                  nonnegative),
+          0,
+          100,
+          ""));
+        e.push_back(with_range(
           in_file(value_entry(D,
                               "Damping ratio",
                               &P::contact,
@@ -281,7 +292,10 @@ namespace permeate
                               "critical damping, eta_n = 2 zeta sqrt(m* K_n), "
                               "in [0, 100] (paper eq 18: eta = 2 sqrt(m K), "
                               "zeta = 1 at a wall)."),
-                  nonnegative));
+                  nonnegative),
+          0,
+          100,
+          ""));
         e.push_back(
           in_file(value_entry(D,
                               "Depth",
@@ -301,22 +315,34 @@ namespace permeate
       add_file_interaction_entries(std::vector<ParameterEntry> &e)
       {
         const std::string D = "DEM";
-        e.push_back(in_file(value_entry(D,
-                                        "Hamaker constant",
-                                        &P::dlvo,
-                                        &DLVOParameters::hamaker_constant,
-                                        "Hamaker constant A [J], in [0, "
-                                        "1e-17). Paper Table 1: 1.4e-20."),
-                            real(0)));
-        e.push_back(in_file(value_entry(D,
-                                        "Zeta potential",
-                                        &P::dlvo,
-                                        &DLVOParameters::zeta_potential,
-                                        "Zeta potential [V] of particles and "
-                                        "membrane, in (-1, 1). Paper Table 1: "
-                                        "-40 mV."),
-                            real()));
         e.push_back(
+          with_range(in_file(value_entry(D,
+                                         "Hamaker constant",
+                                         &P::dlvo,
+                                         &DLVOParameters::hamaker_constant,
+                                         "Hamaker constant A [J], in [0, "
+                                         "1e-17). Paper Table 1: 1.4e-20."),
+                             real(0)),
+                     0,
+                     1e-17,
+                     "J",
+                     false,
+                     true));
+        e.push_back(
+          with_range(in_file(value_entry(D,
+                                         "Zeta potential",
+                                         &P::dlvo,
+                                         &DLVOParameters::zeta_potential,
+                                         "Zeta potential [V] of particles and "
+                                         "membrane, in (-1, 1). Paper Table 1: "
+                                         "-40 mV."),
+                             real()),
+                     -1,
+                     1,
+                     "V",
+                     true,
+                     true));
+        e.push_back(with_range(
           in_file(value_entry(D,
                               "Electrolyte concentration",
                               &P::dlvo,
@@ -326,16 +352,24 @@ namespace permeate
                               "default (pure water) puts the van der "
                               "Waals/double layer crossover at about 20 nm "
                               "(paper Fig. 3), see doc/dem.md."),
-                  real(0)));
+                  real(0)),
+          0,
+          10,
+          "mol/L",
+          true));
         e.push_back(gravity_entry());
-        e.push_back(
+        e.push_back(with_range(
           in_file(value_entry(D,
                               "Contact time fraction",
                               &P::integrator,
                               &IntegratorParameters::contact_time_fraction,
                               "DEM sub-step as a fraction [-] of the contact "
                               "duration, in (0, 0.5]."),
-                  real(0, 1)));
+                  real(0, 1)),
+          0,
+          0.5,
+          "",
+          true));
       }
 
       /// `Particles/Feed', in the parameter file's order.
@@ -351,13 +385,19 @@ namespace permeate
                                         "the inflow velocity, at the rate of "
                                         "the volume fraction (true or false)."),
                             pattern::boolean()));
-        e.push_back(in_file(value_entry(F,
-                                        "Volume fraction",
-                                        &P::feed,
-                                        &FeedParameters::volume_fraction,
-                                        "Feed area fraction phi [-] in (0, "
-                                        "0.5). Paper: 0.05, 0.10, 0.15."),
-                            real(0, 0.5)));
+        e.push_back(
+          with_range(in_file(value_entry(F,
+                                         "Volume fraction",
+                                         &P::feed,
+                                         &FeedParameters::volume_fraction,
+                                         "Feed area fraction phi [-] in (0, "
+                                         "0.5). Paper: 0.05, 0.10, 0.15."),
+                             real(0, 0.5)),
+                     0,
+                     0.5,
+                     "",
+                     true,
+                     true));
         e.push_back(in_file(value_entry(F,
                                         "Feed position",
                                         &P::feed,

@@ -304,6 +304,46 @@ namespace permeate
     std::function<void(const Struct &, const std::string &)> check;
   };
 
+  /// The entry @p subsection / @p name of the parameter file with its
+  /// reader @p set and writer @p get; its default is what @p get gives for
+  /// a default-constructed Struct, so that the default lives in one place.
+  template <typename Struct>
+  ParameterEntry<Struct>
+  make_entry(const std::string                                 &subsection,
+             const std::string                                 &name,
+             const std::string                                 &documentation,
+             const EntryPattern                                &pattern,
+             std::function<void(Struct &, const std::string &)> set,
+             std::function<std::string(const Struct &)>         get)
+  {
+    ParameterEntry<Struct> e{
+      subsection, name, "", documentation, true, pattern, set, get, {}, {}};
+    e.default_value = e.get(Struct());
+    return e;
+  }
+
+  /// @p e (a number entry) with the check that its value is finite and lies
+  /// between @p lower and @p upper (closed ends unless said open), in
+  /// @p unit: run by check_entries() with input::require_range, so that the
+  /// refusal names the entry and the range.
+  template <typename Struct>
+  ParameterEntry<Struct>
+  with_range(ParameterEntry<Struct> e,
+             const double           lower,
+             const double           upper,
+             const std::string     &unit,
+             const bool             lower_open = false,
+             const bool             upper_open = false)
+  {
+    const auto number = e.number;
+    e.check           = [=](const Struct &s, const std::string &path)
+    {
+      input::require_range(
+        path, number(s), lower, upper, unit, lower_open, upper_open);
+    };
+    return e;
+  }
+
   /// Runs the checks of @p entries on @p s, naming each entry by its path
   /// @p path_prefix + subsection + name (InputError).
   template <typename Struct>
@@ -378,12 +418,16 @@ namespace permeate
           const bool         lower_open = false,
           const bool         upper_open = false)
     {
-      const auto number  = table.back().number;
-      table.back().check = [=](const Struct &s, const std::string &path)
-      {
-        input::require_range(
-          path, number(s), lower, upper, unit, lower_open, upper_open);
-      };
+      table.back()
+        = with_range(table.back(), lower, upper, unit, lower_open, upper_open);
+      return *this;
+    }
+
+    /// The entry added last is checked by @p check (given the entry's path).
+    ParameterTable &
+    checked_by(std::function<void(const Struct &, const std::string &)> check)
+    {
+      table.back().check = std::move(check);
       return *this;
     }
 
@@ -439,19 +483,10 @@ namespace permeate
         const std::string                                 &documentation,
         const EntryPattern                                &p,
         std::function<void(Struct &, const std::string &)> set,
-        std::function<std::string(const Struct &)>         get,
-        const bool in_parameter_file = true)
+        std::function<std::string(const Struct &)>         get)
     {
-      ParameterEntry<Struct> e;
-      e.subsection        = current;
-      e.name              = name;
-      e.documentation     = documentation;
-      e.in_parameter_file = in_parameter_file;
-      e.pattern           = p;
-      e.set               = std::move(set);
-      e.get               = std::move(get);
-      e.default_value     = e.get(Struct());
-      table.push_back(std::move(e));
+      table.push_back(make_entry<Struct>(
+        current, name, documentation, p, std::move(set), std::move(get)));
       return *this;
     }
 

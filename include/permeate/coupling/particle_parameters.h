@@ -26,7 +26,7 @@ namespace permeate
 
     // The cut-cell immersed boundary (fluid/immersed_assembly.cc).
     double nitsche_penalty        = 30;
-    double ghost_penalty_velocity = 0.3; // the declared defaults
+    double ghost_penalty_velocity = 0.3;
     double ghost_penalty_pressure = 0.3;
     double extension_factor       = 3;
     double ghost_penalty_band     = 0; ///< [cells] (CutCellGeometry)

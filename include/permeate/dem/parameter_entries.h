@@ -7,8 +7,10 @@
 // documentation string (unit, allowed range, source), the text pattern the
 // ParameterHandler checks, and a setter that parses a text value into
 // Parameters (throwing std::invalid_argument that names the entry when the
-// text is not a value of the right type). The range checks stay in
-// Parameters::validate() and in the scene's checks
+// text is not a value of the right type). A fixed range of an entry of the
+// file is on the entry (with_range, checked when the scene is read, naming
+// the entry); Parameters::validate() checks the DEM's own consistency, and
+// the ranges relative to the scene are the scene's
 // (source/simulator/parameter_checks.cc).
 //
 // The glue (coupling/particle_parameters.cc) declares and reads the entries

@@ -114,9 +114,11 @@ namespace permeate
     /// the ghost-penalty-stabilised space whatever the cut.
     double nitsche_penalty = 30;
     /// Ghost penalty of the velocity (gamma_u) and of the pressure
-    /// (gamma_p) on the faces of cut and extension cells.
-    double ghost_velocity = 0.1;
-    double ghost_pressure = 0.1;
+    /// (gamma_p) on the faces of cut and extension cells. The scene sets
+    /// all three from `Particles/Coupling' (ParticleParameters, whose
+    /// initialisers are the parameter file's defaults, repeated here).
+    double ghost_velocity = 0.3;
+    double ghost_pressure = 0.3;
   };
 
   /// A rigid-body velocity V + omega e_z x (x - X) (non-dimensional), the
@@ -199,7 +201,7 @@ namespace permeate
     /// the operator is rebuilt.
     void
     set_immersed_boundary(const ImmersedBoundary<dim> *ib,
-                          const ImmersedParameters    &parameters = {});
+                          const ImmersedParameters    &parameters);
 
     const ImmersedBoundary<dim> *
     get_immersed_boundary() const
