@@ -1,4 +1,4 @@
-// Declaration and parsing of the entries the flow solver reads; see
+// The table of the entries the flow solver reads; see
 // include/permeate/fluid/fluid_parameters.h.
 #include <permeate/core/parameter_handler.h>
 #include <permeate/fluid/fluid_parameters.h>

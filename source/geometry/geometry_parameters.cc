@@ -1,4 +1,4 @@
-// Declaration and parsing of `Geometry' and `Mesh'; see
+// The table of `Geometry' and `Mesh' and the pore layout; see
 // include/permeate/geometry/geometry_parameters.h.
 #include <permeate/core/input_error.h>
 #include <permeate/core/parameter_handler.h>

@@ -44,18 +44,17 @@ namespace permeate
 
   namespace internal
   {
-    /// Calls @p f(entry) for each entry of the parameter file (and, with
-    /// @p only, of the subsection @p only), inside the entry's subsection.
+    /// Calls @p f(entry) for each entry of the parameter file, inside the
+    /// entry's subsection.
     template <typename Struct, typename Function>
     void
     for_each_entry(dealii::ParameterHandler                  &prm,
                    const std::vector<ParameterEntry<Struct>> &entries,
-                   const Function                            &f,
-                   const std::string                         *only = nullptr)
+                   const Function                            &f)
     {
       for (const auto &e : entries)
       {
-        if (!e.in_parameter_file || (only != nullptr && e.subsection != *only))
+        if (!e.in_parameter_file)
           continue;
         unsigned int depth = 0;
         std::string  rest  = e.subsection;
@@ -73,25 +72,22 @@ namespace permeate
     }
   } // namespace internal
 
-  /// Declare the entries of @p entries (those of the parameter file; with
-  /// @p only, only those of that subsection) below the current subsection.
+  /// Declare the entries of @p entries that are in the parameter file,
+  /// below the current subsection.
   template <typename Struct>
   void
   declare_entries(dealii::ParameterHandler                  &prm,
-                  const std::vector<ParameterEntry<Struct>> &entries,
-                  const std::string                         *only = nullptr)
+                  const std::vector<ParameterEntry<Struct>> &entries)
   {
-    internal::for_each_entry(
-      prm,
-      entries,
-      [&](const ParameterEntry<Struct> &e)
-      {
-        prm.declare_entry(e.name,
-                          e.default_value,
-                          *make_pattern(e.pattern),
-                          e.documentation);
-      },
-      only);
+    internal::for_each_entry(prm,
+                             entries,
+                             [&](const ParameterEntry<Struct> &e)
+                             {
+                               prm.declare_entry(e.name,
+                                                 e.default_value,
+                                                 *make_pattern(e.pattern),
+                                                 e.documentation);
+                             });
   }
 
   /// Read what declare_entries() declared into @p s. A value the entry's
@@ -102,8 +98,7 @@ namespace permeate
   parse_entries(dealii::ParameterHandler                  &prm,
                 const std::vector<ParameterEntry<Struct>> &entries,
                 Struct                                    &s,
-                const std::string                         &path_prefix,
-                const std::string                         *only = nullptr)
+                const std::string                         &path_prefix)
   {
     internal::for_each_entry(
       prm,
@@ -126,14 +121,13 @@ namespace permeate
                            + (e.subsection.empty() ? "" : e.subsection + "/")
                            + e.name + "': " + what);
         }
-      },
-      only);
+      });
   }
 
   /// Declare every entry of @p table below the current subsection.
   template <typename Struct>
   void
-  declare_entries(dealii::ParameterHandler      &prm,
+  declare_entries(dealii::ParameterHandler     &prm,
                   const ParameterTable<Struct> &table)
   {
     declare_entries(prm, table.entries());
@@ -143,7 +137,7 @@ namespace permeate
   /// the current subsection.
   template <typename Struct>
   void
-  parse_entries(dealii::ParameterHandler      &prm,
+  parse_entries(dealii::ParameterHandler     &prm,
                 const ParameterTable<Struct> &table,
                 Struct                       &s)
   {

@@ -13,9 +13,8 @@
 // the ranges relative to the scene are the scene's
 // (source/simulator/parameter_checks.cc).
 //
-// The glue (coupling/particle_parameters.cc) declares and reads the entries
-// with in_parameter_file set through core/parameter_handler.h, inside
-// subsection `Particles' / e.subsection.
+// The particles' table (coupling/particle_parameters.cc) lifts the entries
+// with in_parameter_file set into subsection `Particles' / e.subsection.
 // Entries without in_parameter_file are not (yet) in the parameter file:
 // they keep the defaults of parameters.h in a run.
 #pragma once

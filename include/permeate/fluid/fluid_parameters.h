@@ -1,6 +1,7 @@
 // The entries the flow solver reads (SI units): subsections `Physical
 // properties', `Inflow', `Fluid solver', `Time stepping' and `Manufactured
-// solution'. Declared and parsed in source/fluid/fluid_parameters.cc.
+// solution'. Their table (core/parameter_table.h) is in
+// source/fluid/fluid_parameters.cc.
 #pragma once
 
 #include <permeate/core/clock.h>

@@ -1,6 +1,6 @@
 // The entries of the subsection `Output' and the output directory: what is
-// written, how often, and where. Declared and parsed in
-// source/io/output_parameters.cc.
+// written, how often, and where. Their table
+// (core/parameter_table.h) is in source/io/output_parameters.cc.
 #pragma once
 
 #include <permeate/core/parameter_table.h>
