@@ -49,8 +49,11 @@ namespace permeate
     void
     add_dem_entries(ParameterTable<P> &t, const std::string &subsection)
     {
+      // Built once for the three subsections that lift from it.
+      static const std::vector<dem::ParameterEntry> dem_entries
+        = dem::parameter_entries();
       t.in(subsection.empty() ? "Particles" : "Particles/" + subsection);
-      for (const auto &e : dem::parameter_entries())
+      for (const auto &e : dem_entries)
         if (e.in_parameter_file && e.subsection == subsection)
         {
           t.add(

@@ -1,8 +1,8 @@
 // The entries of the subsections `Geometry' and `Mesh' (SI units): the
 // fluid region and how its mesh is built and refined. Their table
-// (core/parameter_table.h) is in source/geometry/geometry_parameters.cc; checks that involve other
-// concerns (a pore narrower than a particle, ...) are the scene's
-// (simulator/parameters.h).
+// (core/parameter_table.h) is in source/geometry/geometry_parameters.cc; checks
+// that involve other concerns (a pore narrower than a particle, ...) are the
+// scene's (simulator/parameters.h).
 #pragma once
 
 #include <permeate/core/enum_names.h>
