@@ -19,7 +19,10 @@ add_library(permeate_lib STATIC
   fluid/solvers.cc
   fluid/integrals.cc
   fluid/immersed_assembly.cc
-  fluid/rigid_bodies.cc
+  fluid/block_schur_solver.cc
+  fluid/boundary_terms.cc
+  fluid/ghost_penalty.cc
+  fluid/rigid_unknowns.cc
   fluid/immersed_solver.cc
   fluid/patch_preconditioner.cc
   fluid/capacitance_preconditioner.cc

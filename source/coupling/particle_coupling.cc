@@ -304,8 +304,8 @@ namespace permeate
       // A free particle is free in the flow solve, also in contact: the
       // contacts it has at the end of the DEM's step constrain its normal
       // velocity relative to the partner to the DEM's (add_wall_contacts(),
-      // add_pair_contacts(); NavierStokesSolver::add_contact_constraints()
-      // in source/fluid/immersed_assembly.cc), and the other components of
+      // add_pair_contacts(); RigidUnknowns::add_contact_constraints()
+      // in source/fluid/rigid_unknowns.cc), and the other components of
       // its motion are solved for with the fluid. (Before, a particle that
       // touched anything during the step moved with the whole velocity the DEM
       // gave it -- explicit coupling, unstable once the fluid's resistance over

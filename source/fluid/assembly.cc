@@ -25,6 +25,7 @@
 #include <deal.II/numerics/error_estimator.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -36,11 +37,6 @@ namespace permeate
 
   namespace
   {
-    /// Penalty factor (times 1/h) of the pressure Laplacian's Dirichlet
-    /// condition at the outlet (preconditioner only: it does not change
-    /// the solution, only how well the Schur approximation fits).
-    constexpr double outlet_laplace_penalty = 10.;
-
     /// The coefficients of the cell Jacobian: grad-div gamma, viscosity nu,
     /// BDF a0/dt, and which terms it has.
     struct JacobianCoefficients
@@ -124,6 +120,33 @@ namespace permeate
 
   template <int dim>
   void
+  NavierStokesSolver<dim>::make_boundary_terms()
+  {
+    boundary_terms = fluid_internal::make_boundary_terms<dim>(
+      prm,
+      exact != nullptr,
+      stress_form(),
+      prm.inlet_pressure / domain.scaling().pressure());
+  }
+
+  template <int dim>
+  std::vector<std::string>
+  NavierStokesSolver<dim>::term_names() const
+  {
+    std::vector<std::string> names{"Navier-Stokes cells"};
+    for (const auto &term : boundary_terms)
+      names.push_back(term->name());
+    if (immersed)
+      names.insert(names.end(),
+                   {"Nitsche surface",
+                    ghost_penalty ? "ghost penalty" : "",
+                    "rigid-body rows"});
+    names.erase(std::remove(names.begin(), names.end(), ""), names.end());
+    return names;
+  }
+
+  template <int dim>
+  void
   NavierStokesSolver<dim>::local_assemble(
     const typename DoFHandler<dim>::active_cell_iterator &cell,
     ScratchData                                          &s,
@@ -162,53 +185,23 @@ namespace permeate
         fluid_part, s, local_matrix, local_mass, local_laplace, local_rhs);
     }
     // Extension and inactive cells: no fluid, no volume terms.
-    if (cell->at_boundary())
+    if (cell->at_boundary() && !boundary_terms.empty())
     {
-      assemble_outlet_terms(cell, s, local_matrix, local_laplace, local_rhs);
-      assemble_outlet_backflow(cell, s, local_matrix, local_rhs);
-      assemble_inlet_traction(cell, s, local_rhs);
+      const fluid_internal::TermInput<dim> in{nu,
+                                              time,
+                                              time_derivative(),
+                                              {extrapolation[0],
+                                               extrapolation[1]},
+                                              effective_convection(),
+                                              stress_form(),
+                                              exact.get(),
+                                              solution,
+                                              old_solution,
+                                              history_level()};
+      fluid_internal::LocalSystem local{local_matrix, local_laplace, local_rhs};
+      for (const auto &term : boundary_terms)
+        term->assemble(cell, in, s, local);
     }
-  }
-
-  template <int dim>
-  void
-  NavierStokesSolver<dim>::assemble_inlet_traction(
-    const typename DoFHandler<dim>::active_cell_iterator &cell,
-    ScratchData                                          &s,
-    Vector<double>                                       &local_rhs) const
-  {
-    // Constant-pressure filtration (Inflow/Driving = pressure): the inlet
-    // carries the traction (nu grad u - p I) n = -p_in n (the stress form
-    // alike), so that integrating the viscous and pressure terms by parts
-    // leaves -int_in (-p_in n).v ds on the left, i.e. the residual gets
-    // +p_in int_in n.v ds and the right-hand side -p_in int_in n.v ds
-    // (n = -e_x: the pressure pushes the fluid in). With the do-nothing
-    // outlet (traction 0) the pressure drop across the domain is p_in for
-    // any flow that is parallel at both ends; the flux follows. p_in is in
-    // units of rho U^2 (Scaling::pressure). The term does not depend on
-    // the solution: no matrix entries.
-    if (!prm.pressure_driven || exact)
-      return;
-    const double       p_in = prm.inlet_pressure / domain.scaling().pressure();
-    const unsigned int nd   = s.fe_values.dofs_per_cell;
-    for (const unsigned int f : cell->face_indices())
-      if (cell->face(f)->at_boundary()
-          && cell->face(f)->boundary_id() == BoundaryIds::inlet)
-      {
-        auto &ff = s.fe_face_values;
-        ff.reinit(cell, f);
-        for (unsigned int q = 0; q < ff.n_quadrature_points; ++q)
-        {
-          const Tensor<1, dim> &n   = ff.normal_vector(q);
-          const double          JxW = ff.JxW(q);
-          for (unsigned int i = 0; i < nd; ++i)
-          {
-            const unsigned int ci = s.component[i];
-            if (ci < dim)
-              local_rhs(i) -= p_in * n[ci] * ff.shape_value(i, q) * JxW;
-          }
-        }
-      }
   }
 
   template <int dim>
@@ -357,162 +350,6 @@ namespace permeate
 
   template <int dim>
   void
-  NavierStokesSolver<dim>::assemble_outlet_backflow(
-    const typename DoFHandler<dim>::active_cell_iterator &cell,
-    ScratchData                                          &s,
-    FullMatrix<double>                                   *local_matrix,
-    Vector<double>                                       &local_rhs) const
-  {
-    // Backflow stabilisation of the do-nothing outlet (the "directional
-    // do-nothing" condition of Braack & Mucha 2014, J. Comput. Math.
-    // 32:507; Bruneau & Fabrie 1996): on the outlet
-    //   nu du/dn - p n = 1/2 (u.n)_- u,   (u.n)_- = min(u.n, 0),
-    // i.e. the residual gets -1/2 int_out (u.n)_- u.v ds. Why: tested with
-    // v = u, the convection term contributes 1/2 int_out (u.n) |u|^2 ds to
-    // the energy balance; where fluid enters through the outlet (u.n < 0)
-    // that is energy flowing in without bound, and a jet whose
-    // recirculation reaches the outlet blows up (the pore scene at Re = 50
-    // on the coarse mesh: inflow of -160 m/s at the outlet and a diverging
-    // Newton iteration within 100 steps). With the term the outlet adds
-    // 1/2 int_out (u.n)_+ |u|^2 ds >= 0: energy only leaves. Where the
-    // flow leaves (u.n >= 0) the term is zero, and the condition is the
-    // do-nothing one as before (at Re = 1 nothing changes). The convecting
-    // velocity w in (w.n)_- follows the scene's convection treatment
-    // (Newton: u, linearised exactly; semi-implicit: u*; explicit: u* on
-    // the right-hand side with u*), so that the steady states of all
-    // treatments solve the same equations.
-    const ConvectionTreatment conv = effective_convection();
-    if (conv == ConvectionTreatment::off || exact
-        || !prm.outlet_backflow_stabilization)
-      return;
-    const FEValuesExtractors::Vector velocities(0);
-    const unsigned int               nd   = s.fe_values.dofs_per_cell;
-    const double                     beta = 0.5;
-    const double                     e0   = extrapolation[0];
-    const double                     e1   = extrapolation[1];
-    const bool extrapolate = !steady && conv != ConvectionTreatment::implicit;
-    for (const unsigned int f : cell->face_indices())
-      if (cell->face(f)->at_boundary()
-          && cell->face(f)->boundary_id() == BoundaryIds::outlet)
-      {
-        auto &ff = s.fe_face_values;
-        ff.reinit(cell, f);
-        const unsigned int          nq = ff.n_quadrature_points;
-        std::vector<Tensor<1, dim>> u(nq), u_old(nq), u_older(nq);
-        ff[velocities].get_function_values(solution, u);
-        if (extrapolate)
-        {
-          ff[velocities].get_function_values(old_solution, u_old);
-          ff[velocities].get_function_values(history_level(), u_older);
-        }
-        for (unsigned int q = 0; q < nq; ++q)
-        {
-          const Tensor<1, dim> &n = ff.normal_vector(q);
-          const Tensor<1, dim>  w
-            = extrapolate ? e0 * u_old[q] + e1 * u_older[q] : u[q];
-          const double wn = w * n;
-          if (wn >= 0)
-            continue;
-          // The stabilised velocity: u (implicit, semi-implicit) or u*.
-          const Tensor<1, dim> v
-            = conv == ConvectionTreatment::explicit_ && !steady ? w : u[q];
-          const double JxW = ff.JxW(q);
-          for (unsigned int i = 0; i < nd; ++i)
-          {
-            const unsigned int ci = s.component[i];
-            if (ci >= dim)
-              continue;
-            const double phi_i = ff.shape_value(i, q);
-            local_rhs(i) += beta * wn * v[ci] * phi_i * JxW;
-            if (!local_matrix || conv == ConvectionTreatment::explicit_)
-              continue;
-            for (unsigned int j = 0; j < nd; ++j)
-            {
-              const unsigned int cj = s.component[j];
-              if (cj >= dim)
-                continue;
-              const double phi_j = ff.shape_value(j, q);
-              // d/du_j of -beta (w.n) u.phi_i; for Newton also of w = u.
-              double a = ci == cj ? wn * phi_j : 0.;
-              if (conv == ConvectionTreatment::implicit)
-                a += phi_j * n[cj] * u[q][ci];
-              (*local_matrix)(i, j) -= beta * a * phi_i * JxW;
-            }
-          }
-        }
-      }
-  }
-
-  template <int dim>
-  void
-  NavierStokesSolver<dim>::assemble_outlet_terms(
-    const typename DoFHandler<dim>::active_cell_iterator &cell,
-    ScratchData                                          &s,
-    FullMatrix<double>                                   *local_matrix,
-    FullMatrix<double>                                   *local_laplace,
-    Vector<double>                                       &local_rhs) const
-  {
-    // Outlet faces: the traction of the manufactured solution; in the
-    // stress form the term -nu int (grad u)^T n . v, which makes the
-    // natural condition the gradient form's do-nothing condition
-    // nu du/dn - p n = 0 again (2 nu eps(u) n - nu (grad u)^T n = nu grad u
-    // n), so that both forms describe the same outflow; and the Dirichlet
-    // condition of the pressure Laplacian of the preconditioner (the
-    // do-nothing outlet fixes the pressure there), by a penalty.
-    const bool stress = stress_form();
-    if (!exact && !local_laplace && !stress)
-      return;
-    const FEValuesExtractors::Vector velocities(0);
-    const FEValuesExtractors::Scalar pressure(dim);
-    const unsigned int               nd = s.fe_values.dofs_per_cell;
-    for (const unsigned int f : cell->face_indices())
-      if (cell->face(f)->at_boundary()
-          && cell->face(f)->boundary_id() == BoundaryIds::outlet)
-      {
-        auto &ff = s.fe_face_values;
-        ff.reinit(cell, f);
-        if (stress)
-          ff[velocities].get_function_gradients(solution, s.face_grad_u);
-        const double penalty = outlet_laplace_penalty / cell->diameter();
-        for (unsigned int q = 0; q < ff.n_quadrature_points; ++q)
-        {
-          const Tensor<1, dim> &n = ff.normal_vector(q);
-          Tensor<1, dim>        traction;
-          if (exact)
-          {
-            const auto &x = ff.quadrature_point(q);
-            traction      = nu * (exact->velocity_gradient(x, time) * n)
-                       - exact->pressure(x, time) * n;
-          }
-          if (stress)
-            // -R gets + nu (grad u)^T n . v.
-            traction += nu * (transpose(s.face_grad_u[q]) * n);
-          for (unsigned int i = 0; i < nd; ++i)
-          {
-            const unsigned int ci = s.component[i];
-            if (ci < dim)
-            {
-              const double phi_i = ff.shape_value(i, q);
-              local_rhs(i) += traction[ci] * phi_i * ff.JxW(q);
-              if (stress && local_matrix)
-                for (unsigned int j = 0; j < nd; ++j)
-                  if (s.component[j] < dim)
-                    (*local_matrix)(i, j) -= nu * ff.shape_grad(j, q)[ci]
-                                             * n[s.component[j]] * phi_i
-                                             * ff.JxW(q);
-            }
-            if (local_laplace)
-              for (unsigned int j = 0; j < nd; ++j)
-                (*local_laplace)(i, j) += penalty * ff[pressure].value(i, q)
-                                          * ff[pressure].value(j, q)
-                                          * ff.JxW(q);
-          }
-        }
-      }
-  }
-
-  template <int dim>
-  void
   NavierStokesSolver<dim>::assemble(const bool with_matrix)
   {
     if (local_update_active())
@@ -643,23 +480,9 @@ namespace permeate
     FullMatrix<double> *local_laplace,
     Vector<double>     &local_rhs) const;
   template void
-  NavierStokesSolver<2>::assemble_inlet_traction(
-    const typename DoFHandler<2>::active_cell_iterator &,
-    ScratchData &,
-    Vector<double> &) const;
-  template void
-  NavierStokesSolver<2>::assemble_outlet_backflow(
-    const typename DoFHandler<2>::active_cell_iterator &cell,
-    ScratchData                                        &s,
-    FullMatrix<double>                                 *local_matrix,
-    Vector<double>                                     &local_rhs) const;
-  template void
-  NavierStokesSolver<2>::assemble_outlet_terms(
-    const typename DoFHandler<2>::active_cell_iterator &cell,
-    ScratchData                                        &s,
-    FullMatrix<double>                                 *local_matrix,
-    FullMatrix<double>                                 *local_laplace,
-    Vector<double>                                     &local_rhs) const;
+  NavierStokesSolver<2>::make_boundary_terms();
+  template std::vector<std::string>
+  NavierStokesSolver<2>::term_names() const;
   template void
   NavierStokesSolver<2>::assemble(const bool with_matrix);
 } // namespace permeate

@@ -30,22 +30,8 @@
 // body's velocity in the same solve. No sub-iteration between fluid and
 // particles: stable at any density ratio (the added mass is implicit).
 //
-// Ghost penalty on the set F_G of interior faces of cut and extension cells
-// (Burman 2010, C. R. Acad. Sci. 348:1217), with [.] the jump across the face
-// and d_n^j the j-th normal derivative, each face's terms times its weight
-// (1; with `Particles/Coupling/Ghost penalty band' also the faces of fluid
-// cells near a surface, with weights below 1: GhostFace::weight):
-//
-//   g_u(u, v) = gamma_u (nu + a0 h^2 / dt) sum_F sum_{j=1..k_u}
-//                 h^(2j-1) / (j!)^2 ([d_n^j u], [d_n^j v])_F
-//   g_p(p, q) = gamma_p / (nu + a0 h^2 / dt) sum_F sum_{j=1..k_p}
-//                 h^(2j+1) / (j!)^2 ([d_n^j p], [d_n^j q])_F
-//
-// It extends the control of the fluid cells to the cut ones, so that the
-// conditioning and the Nitsche coercivity do not depend on how a cell is
-// cut, and it defines the solution in the extension cells (fluid/
-// immersed_boundary.h). On quadrilaterals the jumps of the normal
-// derivatives up to the element degree control the whole polynomial jump.
+// The ghost penalty on the faces of cut and extension cells is defined in
+// source/fluid/ghost_penalty.cc.
 //
 // The rigid unknowns W (dim + 1 per free body in 2D) are eliminated by a
 // Schur complement with the factorised fluid operator K:
@@ -127,93 +113,47 @@ namespace permeate
       throw std::runtime_error(
         "immersed particles need `Fluid solver/Linear solver = direct' (the "
         "rigid-body unknowns are eliminated with the factorised operator)");
-    const bool form_changes = (ib != nullptr) != (immersed != nullptr);
-    immersed                = ib;
-    immersed_prm            = parameters;
-    matrix_valid            = false;
-    if (form_changes)
-      ghost_faces.clear();
+    immersed     = ib;
+    immersed_prm = parameters;
+    matrix_valid = false;
+    // The ghost penalty exists only with bodies; a new one has no faces.
+    if (!ib)
+      ghost_penalty.reset();
+    else if (!ghost_penalty)
+      ghost_penalty = std::make_unique<fluid_internal::GhostPenalty<dim>>();
+    // The viscous form follows the bodies (stress_form()).
+    make_boundary_terms();
   }
 
   template <int dim>
-  double
-  NavierStokesSolver<dim>::mesh_size(
-    const typename DoFHandler<dim>::active_cell_iterator &cell) const
+  TimeDerivative
+  NavierStokesSolver<dim>::time_derivative() const
   {
-    double h = cell->extent_in_direction(0);
-    for (unsigned int d = 1; d < dim; ++d)
-      h = std::min(h, cell->extent_in_direction(d));
-    return h;
+    TimeDerivative d;
+    d.steady = steady;
+    std::copy(bdf_a, bdf_a + 3, d.a);
+    d.dt = dt;
+    return d;
   }
 
   template <int dim>
-  bool
-  NavierStokesSolver<dim>::find_ghost_faces()
+  void
+  NavierStokesSolver<dim>::assemble_ghost_penalty(
+    TrilinosWrappers::SparseMatrix         *matrix,
+    fluid_internal::ReplicatedSparseMatrix *change)
   {
-    ghost_faces.clear();
-    std::vector<std::array<int, 3>> keys;
-    if (immersed)
-    {
-      const auto weight
-        = [&](const auto &c) { return immersed->ghost_weight(c); };
-      const auto active = [&](const auto &c)
-      { return immersed->location(c) != CellLocation::inactive; };
-      for (const auto &cell : dof_handler.active_cell_iterators())
-      {
-        if (!cell->is_locally_owned() || !active(cell))
-          continue;
-        for (const unsigned int f : cell->face_indices())
-        {
-          // Across a periodic side the neighbour is the periodic one (a
-          // particle may straddle the side).
-          const bool periodic = cell->at_boundary(f);
-          if (periodic && !cell->has_periodic_neighbor(f))
-            continue;
-          const auto neighbor
-            = periodic ? cell->periodic_neighbor(f) : cell->neighbor(f);
-          if (neighbor->has_children())
-            continue; // the finer side handles the face
-          if (!active(neighbor))
-            continue;
-          const double w = std::max(weight(cell), weight(neighbor));
-          if (!(w > 0))
-            continue;
-          GhostFace g;
-          g.weight           = w;
-          g.cell             = cell;
-          g.face             = f;
-          g.subface          = numbers::invalid_unsigned_int;
-          g.neighbor         = neighbor;
-          const bool coarser = periodic ? cell->periodic_neighbor_is_coarser(f)
-                                        : cell->neighbor_is_coarser(f);
-          if (coarser)
-          {
-            const auto nf
-              = periodic
-                  ? cell->periodic_neighbor_of_coarser_periodic_neighbor(f)
-                  : cell->neighbor_of_coarser_neighbor(f);
-            g.neighbor_face    = nf.first;
-            g.neighbor_subface = nf.second;
-          }
-          else
-          {
-            // Same level: once, from the lower index or the lower rank.
-            if (neighbor->is_locally_owned()
-                  ? neighbor->index() < cell->index()
-                  : neighbor->subdomain_id() < cell->subdomain_id())
-              continue;
-            g.neighbor_face    = periodic ? cell->periodic_neighbor_face_no(f)
-                                          : cell->neighbor_of_neighbor(f);
-            g.neighbor_subface = numbers::invalid_unsigned_int;
-          }
-          ghost_faces.push_back(g);
-          keys.push_back({{cell->level(), cell->index(), int(f)}});
-        }
-      }
-    }
-    const bool changed = keys != pattern_faces;
-    pattern_faces      = std::move(keys);
-    return Utilities::MPI::logical_or(changed, comm);
+    const typename fluid_internal::GhostPenalty<dim>::Input in{
+      *mapping,
+      *fe,
+      zero_constraints,
+      nu,
+      immersed_prm.ghost_velocity,
+      immersed_prm.ghost_pressure,
+      time_derivative(),
+      solution,
+      old_solution,
+      history_level()};
+    ghost_penalty->assemble(in, matrix, change, system_rhs);
   }
 
   template <int dim>
@@ -222,7 +162,7 @@ namespace permeate
   {
     // The factorisation refers to the old matrix: release it first.
     direct_solver.reset();
-    rigid_schur_valid   = false;
+    rigid.invalidate_schur();
     const auto coupling = fluid_internal::flow_coupling<dim>();
     monolithic_pattern  = std::make_unique<TrilinosWrappers::SparsityPattern>(
       locally_owned_dofs, locally_owned_dofs, locally_relevant_dofs, comm);
@@ -232,18 +172,10 @@ namespace permeate
                                     zero_constraints,
                                     false,
                                     Utilities::MPI::this_mpi_process(comm));
-    std::vector<types::global_dof_index> a(fe->n_dofs_per_cell()),
-      b(fe->n_dofs_per_cell());
-    for (const auto &g : ghost_faces)
-    {
-      g.cell->get_dof_indices(a);
-      g.neighbor->get_dof_indices(b);
-      std::vector<types::global_dof_index> both = a;
-      both.insert(both.end(), b.begin(), b.end());
-      zero_constraints.add_entries_local_to_global(both,
-                                                   *monolithic_pattern,
-                                                   false);
-    }
+    if (ghost_penalty)
+      ghost_penalty->add_to_pattern(zero_constraints,
+                                    *monolithic_pattern,
+                                    fe->n_dofs_per_cell());
     // Identity rows of the inactive DoFs.
     for (const auto i : inactive_dofs)
       monolithic_pattern->add(i, i);
@@ -325,10 +257,7 @@ namespace permeate
         for (const auto &[b, centre] : disks)
           if (x.distance(centre) <= bodies[b].radius)
           {
-            const auto [v, spin]
-              = fluid_internal::body_motion<dim>(bodies[b],
-                                                 rigid_index[b],
-                                                 rigid_solution);
+            const auto [v, spin] = rigid.motion(bodies[b], b);
             value = v[c] + spin * rigid_mode<dim>(dim, x - centre)[c];
             break;
           }
@@ -341,47 +270,33 @@ namespace permeate
 
   template <int dim>
   void
-  NavierStokesSolver<dim>::init_rigid_unknowns()
+  NavierStokesSolver<dim>::start_rigid_assembly(const bool with_matrix)
   {
-    // The free bodies' unknowns start from the velocities the coupling
-    // gives (the last step's, or a prediction).
-    const auto &bodies = immersed->bodies();
-    rigid_index.assign(bodies.size(), -1);
-    rigid_solution.clear();
-    rigid_update.clear();
-    for (unsigned int b = 0; b < bodies.size(); ++b)
-      if (bodies[b].free)
-      {
-        rigid_index[b] = rigid_solution.size();
-        for (unsigned int d = 0; d < dim; ++d)
-          rigid_solution.push_back(bodies[b].velocity[d]);
-        rigid_solution.push_back(bodies[b].spin);
-      }
+    // The refactorising path accumulates the coupling columns in
+    // RigidUnknowns, the local update in its own sparse columns.
+    const bool local = local_update_active();
+    rigid.start_assembly(with_matrix, !local, owned_partitioning, comm);
+    if (with_matrix && local)
+    {
+      patch->rigid_columns.resize(rigid.size());
+      for (auto &c : patch->rigid_columns)
+        c.reinit(dof_handler.n_dofs());
+    }
   }
 
   template <int dim>
   void
-  NavierStokesSolver<dim>::start_rigid_assembly(const bool with_matrix)
+  NavierStokesSolver<dim>::finish_rigid_rows(const bool with_matrix)
   {
-    const unsigned int n = rigid_solution.size();
-    rigid_residual.assign(n, 0.);
-    if (with_matrix && local_update_active())
-    {
-      rigid_block.reinit(n, n);
-      patch->rigid_columns.resize(n);
-      for (auto &c : patch->rigid_columns)
-        c.reinit(dof_handler.n_dofs());
-    }
-    else if (with_matrix)
-    {
-      rigid_block.reinit(n, n);
-      rigid_column_assembly.resize(n);
-      for (auto &c : rigid_column_assembly)
-      {
-        c.reinit(owned_partitioning, comm);
-        c = 0;
-      }
-    }
+    if (rigid.empty())
+      return;
+    rigid.finish_rows(immersed->bodies(), time_derivative(), with_matrix, comm);
+    if (with_matrix && !local_update_active())
+      rigid.finish_columns([this](const BlockVector             &v,
+                                  TrilinosWrappers::MPI::Vector &x)
+                           { to_monolithic(v, x); },
+                           locally_owned_dofs,
+                           comm);
   }
 
   template <int dim>
@@ -394,8 +309,9 @@ namespace permeate
     Vector<double>                                       &local_rhs)
   {
     const unsigned int nd = fe->n_dofs_per_cell();
-    const double penalty  = immersed_prm.nitsche_penalty * nu / mesh_size(cell);
-    const auto  &bodies   = immersed->bodies();
+    const double       penalty
+      = immersed_prm.nitsche_penalty * nu / fluid_internal::mesh_size(cell);
+    const auto               &bodies = immersed->bodies();
     std::vector<unsigned int> component(nd);
     for (unsigned int i = 0; i < nd; ++i)
       component[i] = fe->system_to_component_index(i).first;
@@ -408,11 +324,8 @@ namespace permeate
       const auto &fs             = surface.fe_values;
       const auto &[u, grad_u, p] = surface.values;
 
-      const int first = rigid_index[piece.body];
-      const auto [V, spin]
-        = fluid_internal::body_motion<dim>(bodies[piece.body],
-                                           first,
-                                           rigid_solution);
+      const int first      = rigid.first(piece.body);
+      const auto [V, spin] = rigid.motion(bodies[piece.body], piece.body);
       std::array<Vector<double>, rigid_modes> columns;
       for (auto &c : columns)
         c.reinit(nd);
@@ -465,11 +378,11 @@ namespace permeate
           for (unsigned int l = 0; l < rigid_modes; ++l)
           {
             // -R_Y: the hydrodynamic force (torque) on the body.
-            rigid_residual[first + l]
+            rigid.residual()[first + l]
               -= (sigma_n * zeta[l] - penalty * (diff * zeta[l])) * JxW;
             if (local_matrix)
               for (unsigned int k = 0; k < rigid_modes; ++k)
-                rigid_block(first + l, first + k)
+                rigid.block()(first + l, first + k)
                   += penalty * (zeta[l] * zeta[k]) * JxW;
           }
       }
@@ -514,7 +427,7 @@ namespace permeate
     {
       zero_constraints.distribute_local_to_global(local_column,
                                                   indices,
-                                                  rigid_column_assembly[k]);
+                                                  rigid.column_assembly(k));
       return;
     }
     // The local update's sparse column, condensed like a vector.
@@ -532,124 +445,15 @@ namespace permeate
     }
   }
 
-  template <int dim>
-  void
-  NavierStokesSolver<dim>::assemble_ghost_penalty(
-    TrilinosWrappers::SparseMatrix         *matrix,
-    fluid_internal::ReplicatedSparseMatrix *change)
-  {
-    if (ghost_faces.empty())
-      return;
-    const QGauss<dim - 1>  quadrature(fe->degree + 1);
-    FEInterfaceValues<dim> fiv(*mapping,
-                               *fe,
-                               quadrature,
-                               update_gradients | update_hessians
-                                 | update_3rd_derivatives | update_JxW_values
-                                 | update_normal_vectors);
-    const unsigned int     ku = fe->degree, kp = fe->degree - 1;
-    const double           a0 = steady ? 0. : bdf_a[0] / dt;
-    // A: the parts acting on the new solution (velocity and pressure), M:
-    // the velocity part that acts on the BDF time derivative, so that a
-    // steady state does not depend on the time step.
-    FullMatrix<double> A, M;
-    Vector<double>     local_rhs, local_u, local_dudt, tmp;
-    // Normal derivatives of order 1..3 of each component of shape i.
-    std::vector<std::array<std::array<double, 3>, dim + 1>> d;
-    for (const auto &g : ghost_faces)
-    {
-      fiv.reinit(g.cell,
-                 g.face,
-                 g.subface,
-                 g.neighbor,
-                 g.neighbor_face,
-                 g.neighbor_subface);
-      const unsigned int n_if    = fiv.n_current_interface_dofs();
-      const auto         indices = fiv.get_interface_dof_indices();
-      A.reinit(n_if, n_if);
-      M.reinit(n_if, n_if);
-      local_rhs.reinit(n_if);
-      local_u.reinit(n_if);
-      local_dudt.reinit(n_if);
-      tmp.reinit(n_if);
-      d.resize(n_if);
-      // Scales (non-dimensional, U = 1): the viscous and convective
-      // velocity scale nu + h, the mass scale h^2 (times a0/dt), and the
-      // pressure 1/(nu + h).
-      const double h  = std::min(mesh_size(g.cell), mesh_size(g.neighbor));
-      const double sv = g.weight * immersed_prm.ghost_velocity * (nu + h);
-      const double sm = g.weight * immersed_prm.ghost_velocity * h * h;
-      const double sp = g.weight * immersed_prm.ghost_pressure / (nu + h);
-      for (unsigned int q = 0; q < fiv.n_quadrature_points; ++q)
-      {
-        const Tensor<1, dim> n   = fiv.normal(q);
-        const double         JxW = fiv.JxW(q);
-        for (unsigned int i = 0; i < n_if; ++i)
-          for (unsigned int c = 0; c <= dim; ++c)
-          {
-            d[i][c][0]             = fiv.jump_in_shape_gradients(i, q, c) * n;
-            const Tensor<2, dim> H = fiv.jump_in_shape_hessians(i, q, c);
-            d[i][c][1]             = n * (H * n);
-            const Tensor<3, dim> T = fiv.jump_in_shape_3rd_derivatives(i, q, c);
-            double               t = 0;
-            for (unsigned int a = 0; a < dim; ++a)
-              for (unsigned int b = 0; b < dim; ++b)
-                for (unsigned int e = 0; e < dim; ++e)
-                  t += T[a][b][e] * n[a] * n[b] * n[e];
-            d[i][c][2] = t;
-          }
-        // h^(2j-1)/(j!)^2 for the velocity, h^(2j+1)/(j!)^2 the pressure.
-        const double wu[3] = {h, h * h * h / 4, std::pow(h, 5) / 36};
-        const double wp[3]
-          = {h * h * h, std::pow(h, 5) / 4, std::pow(h, 7) / 36};
-        for (unsigned int i = 0; i < n_if; ++i)
-          for (unsigned int j = 0; j < n_if; ++j)
-          {
-            double u = 0, p = 0;
-            for (unsigned int c = 0; c < dim; ++c)
-              for (unsigned int o = 0; o < ku && o < 3; ++o)
-                u += wu[o] * d[i][c][o] * d[j][c][o];
-            for (unsigned int o = 0; o < kp && o < 3; ++o)
-              p += wp[o] * d[i][dim][o] * d[j][dim][o];
-            A(i, j) += (sv * u - sp * p) * JxW;
-            M(i, j) += sm * u * JxW;
-          }
-      }
-      for (unsigned int i = 0; i < n_if; ++i)
-      {
-        local_u(i) = solution(indices[i]);
-        if (!steady)
-          local_dudt(i) = (bdf_a[0] * solution(indices[i])
-                           + bdf_a[1] * old_solution(indices[i])
-                           + bdf_a[2] * history_level()(indices[i]))
-                          / dt;
-      }
-      A.vmult(local_rhs, local_u);
-      if (!steady)
-      {
-        M.vmult(tmp, local_dudt);
-        local_rhs += tmp;
-        A.add(a0, M);
-      }
-      local_rhs *= -1.;
-      if (matrix)
-        zero_constraints.distribute_local_to_global(A, indices, *matrix);
-      if (change)
-        zero_constraints.distribute_local_to_global(A, indices, *change);
-      zero_constraints.distribute_local_to_global(local_rhs,
-                                                  indices,
-                                                  system_rhs);
-    }
-  }
-
   template void
   NavierStokesSolver<2>::set_immersed_boundary(const ImmersedBoundary<2> *,
                                                const ImmersedParameters &);
-  template double
-  NavierStokesSolver<2>::mesh_size(
-    const DoFHandler<2>::active_cell_iterator &) const;
-  template bool
-  NavierStokesSolver<2>::find_ghost_faces();
+  template TimeDerivative
+  NavierStokesSolver<2>::time_derivative() const;
+  template void
+  NavierStokesSolver<2>::assemble_ghost_penalty(
+    TrilinosWrappers::SparseMatrix *,
+    fluid_internal::ReplicatedSparseMatrix *);
   template void
   NavierStokesSolver<2>::make_monolithic_pattern();
   template void
@@ -657,9 +461,9 @@ namespace permeate
   template void
   NavierStokesSolver<2>::set_inactive_dofs_to_rigid_motion();
   template void
-  NavierStokesSolver<2>::init_rigid_unknowns();
-  template void
   NavierStokesSolver<2>::start_rigid_assembly(bool);
+  template void
+  NavierStokesSolver<2>::finish_rigid_rows(bool);
   template void
   NavierStokesSolver<2>::assemble_immersed_surface(
     const DoFHandler<2>::active_cell_iterator &,
@@ -682,8 +486,4 @@ namespace permeate
     unsigned int,
     const Vector<double> &,
     const std::vector<types::global_dof_index> &);
-  template void
-  NavierStokesSolver<2>::assemble_ghost_penalty(
-    TrilinosWrappers::SparseMatrix *,
-    fluid_internal::ReplicatedSparseMatrix *);
 } // namespace permeate

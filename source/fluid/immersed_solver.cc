@@ -214,7 +214,14 @@ namespace permeate
       for (auto &c : ps.rigid_columns)
         c.compress(comm);
       ++stats.matrix_assemblies;
-      build_patch();
+      ps.build(
+        rigid.block(),
+        use_capacitance(),
+        prm.particle_preconditioner == "auto",
+        [this] { return patch_dofs(); },
+        locally_owned_dofs,
+        comm,
+        timer);
     }
   }
 
@@ -246,93 +253,11 @@ namespace permeate
     // geometry says (the masters of hanging nodes, the ghost faces'
     // neighbours).
     auto       dofs    = gather(local_dofs, comm);
-    const auto changed = change_dofs();
+    const auto changed = patch->change_dofs();
     dofs.insert(dofs.end(), changed.begin(), changed.end());
     std::sort(dofs.begin(), dofs.end());
     dofs.erase(std::unique(dofs.begin(), dofs.end()), dofs.end());
     return dofs;
-  }
-
-  template <int dim>
-  void
-  NavierStokesSolver<dim>::set_patch_dofs(
-    std::vector<types::global_dof_index> dofs)
-  {
-    PatchSolver       &ps = *patch;
-    const unsigned int m  = rigid_solution.size();
-    ps.dofs               = std::move(dofs);
-    ps.patch_indices.reinit(ps.dofs, locally_owned_dofs, comm);
-    // The change and the coupling columns in patch positions.
-    ps.change_row_in_patch.resize(ps.change.rows.size());
-    for (unsigned int r = 0; r < ps.change.rows.size(); ++r)
-      ps.change_row_in_patch[r] = position_in(ps.dofs, ps.change.rows[r]);
-    ps.change_column_in_patch.resize(ps.change.column_position.size());
-    for (unsigned int e = 0; e < ps.change.column_position.size(); ++e)
-      ps.change_column_in_patch[e]
-        = position_in(ps.dofs,
-                      ps.change.column_set[ps.change.column_position[e]]);
-    ps.rigid_rows_in_patch.resize(m);
-    for (unsigned int k = 0; k < m; ++k)
-    {
-      const auto &c = ps.rigid_columns[k];
-      ps.rigid_rows_in_patch[k].resize(c.rows.size());
-      for (unsigned int r = 0; r < c.rows.size(); ++r)
-        ps.rigid_rows_in_patch[k][r] = position_in(ps.dofs, c.rows[r]);
-    }
-  }
-
-  template <int dim>
-  std::vector<types::global_dof_index>
-  NavierStokesSolver<dim>::change_dofs() const
-  {
-    const PatchSolver                   &ps   = *patch;
-    std::vector<types::global_dof_index> dofs = ps.change.rows;
-    dofs.insert(dofs.end(),
-                ps.change.column_set.begin(),
-                ps.change.column_set.end());
-    for (const auto &c : ps.rigid_columns)
-      dofs.insert(dofs.end(), c.rows.begin(), c.rows.end());
-    std::sort(dofs.begin(), dofs.end());
-    dofs.erase(std::unique(dofs.begin(), dofs.end()), dofs.end());
-    return dofs;
-  }
-
-  template <int dim>
-  void
-  NavierStokesSolver<dim>::build_patch()
-  {
-    TimerOutput::Scope t(timer, "particle patch");
-    PatchSolver       &ps = *patch;
-    const unsigned int m  = rigid_solution.size();
-    ps.rigid_block_inverse.reinit(m, m);
-    if (m > 0)
-      ps.rigid_block_inverse.invert(rigid_block);
-
-    // The capacitance preconditioner works on the DoFs of the change
-    // itself, the patch one on a patch around them.
-    ps.capacitance_now = false;
-    if (use_capacitance())
-    {
-      set_patch_dofs(change_dofs());
-      if (!ps.dofs.empty()
-          && fluid_internal::capacitance::build(
-            ps, prm.particle_preconditioner == "auto", timer))
-      {
-        ps.capacitance_now = true;
-        ps.solver.clear();
-        return;
-      }
-    }
-    set_patch_dofs(patch_dofs());
-    if (ps.dofs.empty())
-    {
-      ps.solver.clear();
-      return; // no bodies: A = A0, no patch
-    }
-    fluid_internal::patch_step::factorize(ps,
-                                          rigid_block,
-                                          locally_owned_dofs,
-                                          comm);
   }
 
   namespace fluid_internal
@@ -378,131 +303,225 @@ namespace permeate
         s += c.values[c.row_start[r]] * x_P[rigid_rows_in_patch[k][r]];
       return s;
     }
-  } // namespace fluid_internal
 
-  template <int dim>
-  void
-  NavierStokesSolver<dim>::apply_reduced_operator(TrilinosVector       &y,
-                                                  const TrilinosVector &x) const
-  {
-    // y = (A0 + dA - B D^-1 B^T) x.
-    const PatchSolver &ps = *patch;
-    auto              &w  = ps.work;
-    ps.base->matrix.vmult(y, x);
-    ps.patch_indices.gather(x, w.x_P);
-    std::fill(w.y_P.begin(), w.y_P.end(), 0.);
-    ps.apply_change(w.x_P, w.y_P, 1.);
-    ps.patch_indices.add_to(y, w.y_P);
-  }
+    void
+    PatchSolver::set_dofs(std::vector<types::global_dof_index> patch_dofs,
+                          const IndexSet                      &owned,
+                          const MPI_Comm                       comm)
+    {
+      PatchSolver       &ps = *this;
+      const unsigned int m  = n_rigid();
+      ps.dofs               = std::move(patch_dofs);
+      ps.patch_indices.reinit(ps.dofs, owned, comm);
+      // The change and the coupling columns in patch positions.
+      ps.change_row_in_patch.resize(ps.change.rows.size());
+      for (unsigned int r = 0; r < ps.change.rows.size(); ++r)
+        ps.change_row_in_patch[r] = position_in(ps.dofs, ps.change.rows[r]);
+      ps.change_column_in_patch.resize(ps.change.column_position.size());
+      for (unsigned int e = 0; e < ps.change.column_position.size(); ++e)
+        ps.change_column_in_patch[e]
+          = position_in(ps.dofs,
+                        ps.change.column_set[ps.change.column_position[e]]);
+      ps.rigid_rows_in_patch.resize(m);
+      for (unsigned int k = 0; k < m; ++k)
+      {
+        const auto &c = ps.rigid_columns[k];
+        ps.rigid_rows_in_patch[k].resize(c.rows.size());
+        for (unsigned int r = 0; r < c.rows.size(); ++r)
+          ps.rigid_rows_in_patch[k][r] = position_in(ps.dofs, c.rows[r]);
+      }
+    }
+
+    std::vector<types::global_dof_index>
+    PatchSolver::change_dofs() const
+    {
+      const PatchSolver                   &ps   = *this;
+      std::vector<types::global_dof_index> dofs = ps.change.rows;
+      dofs.insert(dofs.end(),
+                  ps.change.column_set.begin(),
+                  ps.change.column_set.end());
+      for (const auto &c : ps.rigid_columns)
+        dofs.insert(dofs.end(), c.rows.begin(), c.rows.end());
+      std::sort(dofs.begin(), dofs.end());
+      dofs.erase(std::unique(dofs.begin(), dofs.end()), dofs.end());
+      return dofs;
+    }
+
+    void
+    PatchSolver::build(
+      const FullMatrix<double> &rigid_block,
+      const bool                with_capacitance,
+      const bool                automatic,
+      const std::function<std::vector<types::global_dof_index>()> &patch_dofs,
+      const IndexSet                                              &owned,
+      const MPI_Comm                                               comm,
+      TimerOutput                                                 &timer)
+    {
+      TimerOutput::Scope t(timer, "particle patch");
+      PatchSolver       &ps = *this;
+      const unsigned int m  = n_rigid();
+      ps.rigid_block_inverse.reinit(m, m);
+      if (m > 0)
+        ps.rigid_block_inverse.invert(rigid_block);
+
+      // The capacitance preconditioner works on the DoFs of the change
+      // itself, the patch one on a patch around them.
+      ps.capacitance_now = false;
+      if (with_capacitance)
+      {
+        set_dofs(change_dofs(), owned, comm);
+        if (!ps.dofs.empty() && capacitance::build(ps, automatic, timer))
+        {
+          ps.capacitance_now = true;
+          ps.solver.clear();
+          return;
+        }
+      }
+      set_dofs(patch_dofs(), owned, comm);
+      if (ps.dofs.empty())
+      {
+        ps.solver.clear();
+        return; // no bodies: A = A0, no patch
+      }
+      patch_step::factorize(ps, rigid_block, owned, comm);
+    }
+
+    void
+    PatchSolver::apply_reduced_operator(TrilinosVector       &y,
+                                        const TrilinosVector &x) const
+    {
+      // y = (A0 + dA - B D^-1 B^T) x.
+      const PatchSolver &ps = *this;
+      auto              &w  = ps.work;
+      ps.base->matrix.vmult(y, x);
+      ps.patch_indices.gather(x, w.x_P);
+      std::fill(w.y_P.begin(), w.y_P.end(), 0.);
+      ps.apply_change(w.x_P, w.y_P, 1.);
+      ps.patch_indices.add_to(y, w.y_P);
+    }
+
+    unsigned int
+    PatchSolver::solve(TrilinosVector            &x,
+                       TrilinosVector            &b,
+                       const std::vector<double> &rigid_residual,
+                       std::vector<double>       &rigid_update,
+                       const unsigned int         max_iterations,
+                       const double               tolerance,
+                       const IndexSet            &owned,
+                       const MPI_Comm             comm)
+    {
+      PatchSolver       &ps = *this;
+      const unsigned int m  = rigid_residual.size();
+      const unsigned int n  = ps.dofs.size();
+      auto              &w  = ps.work;
+      w.resize(n, owned, comm);
+
+      struct Operator
+      {
+        std::function<void(TrilinosVector &, const TrilinosVector &)> apply;
+        void
+        vmult(TrilinosVector &y, const TrilinosVector &x) const
+        {
+          apply(y, x);
+        }
+      };
+      Operator op, pre;
+      op.apply = [&](TrilinosVector &y, const TrilinosVector &v)
+      { apply_reduced_operator(y, v); };
+      pre.apply = [&](TrilinosVector &z, const TrilinosVector &r)
+      {
+        if (ps.capacitance_now)
+          capacitance::apply(ps, z, r);
+        else
+          patch_step::apply(ps, z, r);
+      };
+
+      // Right-hand side f - B D^-1 g (b is f on entry).
+      Vector<double> g(m), Dg(m);
+      for (unsigned int k = 0; k < m; ++k)
+        g(k) = rigid_residual[k];
+      ps.rigid_block_inverse.vmult(Dg, g);
+      if (m > 0)
+      {
+        std::fill(w.y_P.begin(), w.y_P.end(), 0.);
+        for (unsigned int k = 0; k < m; ++k)
+        {
+          const auto &c = ps.rigid_columns[k];
+          for (unsigned int r = 0; r < c.rows.size(); ++r)
+            w.y_P[ps.rigid_rows_in_patch[k][r]]
+              -= Dg(k) * c.values[c.row_start[r]];
+        }
+        ps.patch_indices.add_to(b, w.y_P);
+      }
+
+      const double                 norm = b.l2_norm();
+      SolverControl                control(max_iterations,
+                            std::max(tolerance * norm, 1e-300),
+                            false,
+                            false);
+      SolverFGMRES<TrilinosVector> fgmres(
+        control,
+        SolverFGMRES<TrilinosVector>::AdditionalData(local_update_restart));
+      x = 0;
+      try
+      {
+        if (norm > 0)
+          fgmres.solve(op, x, b, pre);
+      }
+      catch (const SolverControl::NoConvergence &e)
+      {
+        std::ostringstream s;
+        s << "FGMRES with the "
+          << (ps.capacitance_now ? "capacitance" : "patch")
+          << " preconditioner did not converge in " << e.last_step
+          << " iterations (residual " << e.last_residual << " against "
+          << control.tolerance() << ")";
+        throw LocalUpdateFailure(s.str());
+      }
+      ps.iterations = control.last_step();
+
+      // W = D^-1 (g - B^T x).
+      Vector<double> c(m), dW(m);
+      if (m > 0)
+      {
+        ps.patch_indices.gather(x, w.x_P);
+        for (unsigned int k = 0; k < m; ++k)
+          c(k) = g(k) - ps.rigid_column_dot(k, w.x_P);
+        ps.rigid_block_inverse.vmult(dW, c);
+      }
+      rigid_update.assign(dW.begin(), dW.end());
+      return control.last_step();
+    }
+  } // namespace fluid_internal
 
   template <int dim>
   unsigned int
   NavierStokesSolver<dim>::solve_with_local_update()
   {
-    PatchSolver       &ps = *patch;
-    const unsigned int m  = rigid_solution.size();
-    const unsigned int n  = ps.dofs.size();
-    auto              &w  = ps.work;
-    w.resize(n, locally_owned_dofs, comm);
-
-    struct Operator
-    {
-      std::function<void(TrilinosVector &, const TrilinosVector &)> apply;
-      void
-      vmult(TrilinosVector &y, const TrilinosVector &x) const
-      {
-        apply(y, x);
-      }
-    };
-    Operator op, pre;
-    op.apply = [&](TrilinosVector &y, const TrilinosVector &x)
-    { apply_reduced_operator(y, x); };
-    pre.apply = [&](TrilinosVector &z, const TrilinosVector &r)
-    {
-      if (ps.capacitance_now)
-        fluid_internal::capacitance::apply(ps, z, r);
-      else
-        fluid_internal::patch_step::apply(ps, z, r);
-    };
-
-    // Right-hand side f - B D^-1 g, in the direct solver's numbering.
     TrilinosVector b(locally_owned_dofs, comm), x(locally_owned_dofs, comm);
     to_monolithic(system_rhs, b);
-    Vector<double> g(m), Dg(m);
-    for (unsigned int k = 0; k < m; ++k)
-      g(k) = rigid_residual[k];
-    ps.rigid_block_inverse.vmult(Dg, g);
-    if (m > 0)
-    {
-      std::fill(w.y_P.begin(), w.y_P.end(), 0.);
-      for (unsigned int k = 0; k < m; ++k)
-      {
-        const auto &c = ps.rigid_columns[k];
-        for (unsigned int r = 0; r < c.rows.size(); ++r)
-          w.y_P[ps.rigid_rows_in_patch[k][r]]
-            -= Dg(k) * c.values[c.row_start[r]];
-      }
-      ps.patch_indices.add_to(b, w.y_P);
-    }
-
-    const double                 norm = b.l2_norm();
-    SolverControl                control(prm.linear_max_iterations,
-                          std::max(prm.linear_tolerance * norm, 1e-300),
-                          false,
-                          false);
-    SolverFGMRES<TrilinosVector> fgmres(
-      control,
-      SolverFGMRES<TrilinosVector>::AdditionalData(local_update_restart));
-    x = 0;
-    try
-    {
-      if (norm > 0)
-        fgmres.solve(op, x, b, pre);
-    }
-    catch (const SolverControl::NoConvergence &e)
-    {
-      std::ostringstream s;
-      s << "FGMRES with the " << (ps.capacitance_now ? "capacitance" : "patch")
-        << " preconditioner did not converge in " << e.last_step
-        << " iterations (residual " << e.last_residual << " against "
-        << control.tolerance() << ")";
-      throw fluid_internal::LocalUpdateFailure(s.str());
-    }
-    ps.iterations = control.last_step();
-    stats.linear_iterations += control.last_step();
-
-    // W = D^-1 (g - B^T x).
-    Vector<double> c(m), dW(m);
-    if (m > 0)
-    {
-      ps.patch_indices.gather(x, w.x_P);
-      for (unsigned int k = 0; k < m; ++k)
-        c(k) = g(k) - ps.rigid_column_dot(k, w.x_P);
-      ps.rigid_block_inverse.vmult(dW, c);
-    }
-    rigid_update.assign(dW.begin(), dW.end());
-    project_onto_allowed_motions(rigid_update); // contact constraints
-
+    const unsigned int iterations = patch->solve(x,
+                                                 b,
+                                                 rigid.residual(),
+                                                 rigid.update(),
+                                                 prm.linear_max_iterations,
+                                                 prm.linear_tolerance,
+                                                 locally_owned_dofs,
+                                                 comm);
+    stats.linear_iterations += iterations;
+    rigid.project_onto_allowed_motions(immersed->bodies(),
+                                       rigid.update()); // contact constraints
     from_monolithic(x, newton_update);
     zero_constraints.distribute(newton_update);
-    return control.last_step();
+    return iterations;
   }
 
   template void
   NavierStokesSolver<2>::assemble_base_operator();
+  template unsigned int
+  NavierStokesSolver<2>::solve_with_local_update();
   template void
   NavierStokesSolver<2>::assemble_with_local_update(bool);
   template std::vector<types::global_dof_index>
   NavierStokesSolver<2>::patch_dofs() const;
-  template std::vector<types::global_dof_index>
-  NavierStokesSolver<2>::change_dofs() const;
-  template void
-    NavierStokesSolver<2>::set_patch_dofs(std::vector<types::global_dof_index>);
-  template void
-  NavierStokesSolver<2>::build_patch();
-  template void
-  NavierStokesSolver<2>::apply_reduced_operator(TrilinosVector &,
-                                                const TrilinosVector &) const;
-  template unsigned int
-  NavierStokesSolver<2>::solve_with_local_update();
 } // namespace permeate

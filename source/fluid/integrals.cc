@@ -1,6 +1,7 @@
 // The flow solver's integrals of the solution: boundary forces, the rigid
-// motion functional, the manufactured-solution errors and the energy
-// budget; see include/permeate/fluid/navier_stokes.h.
+// motion functional, the immersed bodies' forces and torques, the
+// manufactured-solution errors and the energy budget; see
+// include/permeate/fluid/navier_stokes.h.
 #include <permeate/fluid/navier_stokes.h>
 
 #include "solver_internals.h"
@@ -33,6 +34,7 @@
 namespace permeate
 {
   using namespace dealii;
+  using fluid_internal::rigid_mode;
 
   namespace
   {
@@ -245,14 +247,15 @@ namespace permeate
         zero_constraints.distribute_local_to_global(local_m, indices, m);
       }
     // ... and so do those of the ghost-penalty faces' cells.
-    for (const auto &g : ghost_faces)
-      for (const auto &c : {g.cell, g.neighbor})
-      {
-        c->get_dof_indices(indices);
-        for (const auto i : indices)
-          if (locally_owned_dofs.is_element(i))
-            near_body(i) = 1;
-      }
+    if (ghost_penalty)
+      for (const auto &g : ghost_penalty->faces())
+        for (const auto &c : {g.cell, g.neighbor})
+        {
+          c->get_dof_indices(indices);
+          for (const auto i : indices)
+            if (locally_owned_dofs.is_element(i))
+              near_body(i) = 1;
+        }
     r.compress(VectorOperation::add);
     m.compress(VectorOperation::add);
     near_body.compress(VectorOperation::insert);
@@ -269,10 +272,65 @@ namespace permeate
     return e;
   }
 
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::compute_body_states()
+  {
+    body_states.clear();
+    if (!immersed)
+      return;
+    const auto        &bodies = immersed->bodies();
+    const unsigned int nb     = bodies.size();
+    // Per body: F (dim), T.
+    std::vector<double> sums(nb * (dim + 1), 0.);
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned()
+          && immersed->location(cell) == CellLocation::cut)
+      {
+        const double penalty
+          = immersed_prm.nitsche_penalty * nu / fluid_internal::mesh_size(cell);
+        for (const auto &piece : immersed->cut_cell(cell).surface)
+        {
+          const unsigned int nq = piece.quadrature.size();
+          const fluid_internal::SurfaceEvaluation<dim> surface(
+            *mapping, *fe, piece.quadrature, cell, solution);
+          const auto &fs             = surface.fe_values;
+          const auto &[u, grad_u, p] = surface.values;
+          const auto [V, spin] = rigid.motion(bodies[piece.body], piece.body);
+          double *s            = &sums[piece.body * (dim + 1)];
+          for (unsigned int q = 0; q < nq; ++q)
+          {
+            const Tensor<1, dim> &n = piece.normals[q];
+            const Tensor<1, dim>  r = fs.quadrature_point(q) - piece.centre;
+            const Tensor<1, dim>  w = V + spin * rigid_mode<dim>(dim, r);
+            const Tensor<1, dim>  f
+              = -(nu * ((grad_u[q] + transpose(grad_u[q])) * n) - p[q] * n)
+                + penalty * (u[q] - w);
+            const double JxW = piece.quadrature.weight(q);
+            for (unsigned int d = 0; d < dim; ++d)
+              s[d] += f[d] * JxW;
+            s[dim] += (r[0] * f[1] - r[1] * f[0]) * JxW;
+          }
+        }
+      }
+    Utilities::MPI::sum(sums, comm, sums);
+    body_states.resize(nb);
+    for (unsigned int b = 0; b < nb; ++b)
+    {
+      auto &st                       = body_states[b];
+      std::tie(st.velocity, st.spin) = rigid.motion(bodies[b], b);
+      for (unsigned int d = 0; d < dim; ++d)
+        st.force[d] = sums[b * (dim + 1) + d];
+      st.torque = sums[b * (dim + 1) + dim];
+    }
+  }
+
   // The members defined here (the class is instantiated in
   // navier_stokes.cc).
   template Tensor<1, 2>
   NavierStokesSolver<2>::boundary_force(const types::boundary_id id) const;
+  template void
+  NavierStokesSolver<2>::compute_body_states();
   template double
   NavierStokesSolver<2>::rigid_motion_functional(
     const types::boundary_id id,

@@ -160,6 +160,7 @@ namespace permeate
   void
   NavierStokesSolver<dim>::setup_dofs()
   {
+    make_boundary_terms();
     dof_handler.distribute_dofs(*fe);
     DoFRenumbering::Cuthill_McKee(dof_handler);
     std::vector<unsigned int> block_component(dim + 1, 0);
@@ -195,8 +196,8 @@ namespace permeate
     pressure_laplace_matrix.clear();
     // A new mesh: no ghost faces and no inactive DoFs until the immersed
     // boundary marks them.
-    ghost_faces.clear();
-    pattern_faces.clear();
+    if (ghost_penalty)
+      ghost_penalty->clear();
     inactive_dofs.clear();
     if (prm.linear_solver == LinearSolverType::direct)
       make_monolithic_pattern();
@@ -236,12 +237,13 @@ namespace permeate
 
     matrix_valid = false;
     direct_solver.reset();
-    velocity_block_preconditioner.reset();
+    if (iterative_solver)
+      iterative_solver->reset();
     // A new mesh: the immersed operator's DoF data start afresh.
     patch.reset();
     matrix_generation = std::numeric_limits<unsigned long>::max();
     support_points.clear();
-    rigid_schur_valid = false;
+    rigid.invalidate_schur();
   }
 
   template <int dim>
@@ -276,7 +278,8 @@ namespace permeate
 
     if (prm.pressure_driven && !exact)
       // Constant pressure: only the parallel-inflow condition v_y = 0 is
-      // essential; the traction -p_in n is natural (assemble_inlet_traction).
+      // essential; the traction -p_in n is natural (InletPressure,
+      // source/fluid/boundary_terms.cc).
       VectorTools::interpolate_boundary_values(
         *mapping,
         dof_handler,

@@ -26,6 +26,10 @@
 
 #include <permeate/fluid/direct_factorization.h>
 
+#include "block_schur_solver.h"
+#include "boundary_terms.h"
+#include "cell_scratch.h"
+#include "ghost_penalty.h"
 #include "replicated_sparse.h"
 #include "sparse_lu.h"
 
@@ -33,6 +37,7 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <functional>
 #include <list>
 #include <vector>
 
@@ -135,23 +140,6 @@ namespace permeate
       return coupling;
     }
 
-    /// The rigid velocity and spin of @p body: the unknowns of its rigid
-    /// rows when it moves freely (@p first >= 0, the index of its first
-    /// unknown in @p rigid_solution), else its prescribed motion.
-    template <int dim, typename Body>
-    std::pair<dealii::Tensor<1, dim>, double>
-    body_motion(const Body                &body,
-                const int                  first,
-                const std::vector<double> &rigid_solution)
-    {
-      if (first < 0)
-        return {body.velocity, body.spin};
-      dealii::Tensor<1, dim> velocity;
-      for (unsigned int d = 0; d < dim; ++d)
-        velocity[d] = rigid_solution[first + d];
-      return {velocity, rigid_solution[first + dim]};
-    }
-
     /// Values, gradients and points on one surface piece of a cut cell,
     /// and the solution there (u, grad u, p).
     template <int dim>
@@ -176,25 +164,6 @@ namespace permeate
       SurfaceSolution<dim>  values;
     };
 
-    /// zeta_c(x): the rigid motion of unknown c of a body with centre X in
-    /// 2D: translation e_0, e_1 and rotation e_z x (x - X).
-    template <int dim>
-    dealii::Tensor<1, dim>
-    rigid_mode(const unsigned int c, const dealii::Tensor<1, dim> &r)
-    {
-      static_assert(dim == 2, "rigid modes: 2D");
-      dealii::Tensor<1, dim> z;
-      if (c < dim)
-        z[c] = 1;
-      else
-      {
-        z[0] = -r[1];
-        z[1] = r[0];
-      }
-      return z;
-    }
-
-    constexpr unsigned int rigid_modes = 3; // 2D: V_x, V_y, omega
 
     /// V + omega e_z x (x - X) as a (dim+1)-component function (2D).
     template <int dim>
@@ -220,62 +189,6 @@ namespace permeate
     };
   } // namespace fluid_internal
 
-  template <int dim>
-  struct NavierStokesSolver<dim>::ScratchData
-  {
-    ScratchData(const dealii::Mapping<dim>  &mapping,
-                const dealii::FESystem<dim> &fe)
-        : fe_values(mapping,
-                    fe,
-                    dealii::QGauss<dim>(fe.degree + 2),
-                    dealii::update_values | dealii::update_gradients
-                      | dealii::update_quadrature_points
-                      | dealii::update_JxW_values)
-        , fe_face_values(mapping,
-                         fe,
-                         dealii::QGauss<dim - 1>(fe.degree + 2),
-                         dealii::update_values | dealii::update_gradients
-                           | dealii::update_quadrature_points
-                           | dealii::update_normal_vectors
-                           | dealii::update_JxW_values)
-    {
-      const unsigned int nd = fe.n_dofs_per_cell();
-      resize(fe_values.n_quadrature_points);
-      face_grad_u.resize(fe_face_values.n_quadrature_points);
-      phi.resize(nd);
-      grad_phi.resize(nd);
-      component.resize(nd);
-      for (unsigned int i = 0; i < nd; ++i)
-        component[i] = fe.system_to_component_index(i).first;
-    }
-    /// Size the per-point arrays for a quadrature of @p nq points (cut
-    /// cells have their own).
-    void
-    resize(const unsigned int nq)
-    {
-      if (u.size() == nq)
-        return;
-      u.resize(nq);
-      u_old.resize(nq);
-      u_older.resize(nq);
-      grad_u.resize(nq);
-      grad_u_old.resize(nq);
-      grad_u_older.resize(nq);
-      div_u.resize(nq);
-      p.resize(nq);
-    }
-    ScratchData(const ScratchData &) = delete;
-
-    dealii::FEValues<dim>               fe_values;
-    dealii::FEFaceValues<dim>           fe_face_values;
-    std::vector<dealii::Tensor<1, dim>> u, u_old, u_older;
-    std::vector<dealii::Tensor<2, dim>> grad_u, grad_u_old, grad_u_older;
-    std::vector<double>                 div_u, p;
-    std::vector<dealii::Tensor<2, dim>> face_grad_u;
-    std::vector<double>                 phi;
-    std::vector<dealii::Tensor<1, dim>> grad_phi;
-    std::vector<unsigned int>           component;
-  };
 
   namespace fluid_internal
   {
@@ -366,6 +279,52 @@ namespace permeate
       {
         return rigid_columns.size();
       }
+
+      /// The DoFs the operator change and the coupling columns reach
+      /// (sorted).
+      std::vector<dealii::types::global_dof_index>
+      change_dofs() const;
+      /// The patch's DoFs (sorted, the same on every process) and the
+      /// change's and coupling columns' positions in it.
+      void
+      set_dofs(std::vector<dealii::types::global_dof_index> patch_dofs,
+               const dealii::IndexSet                      &owned,
+               MPI_Comm                                     comm);
+      /// After the change and the columns are assembled and merged: D^-1
+      /// from @p rigid_block, and the preconditioner: with @p with_capacitance
+      /// the capacitance one on the change's own DoFs (with @p automatic
+      /// only when the change is one small block), else the patch step on
+      /// the DoFs @p patch_dofs gives (none: A = A0).
+      void
+      build(const dealii::FullMatrix<double> &rigid_block,
+            bool                              with_capacitance,
+            bool                              automatic,
+            const std::function<std::vector<dealii::types::global_dof_index>()>
+                                   &patch_dofs,
+            const dealii::IndexSet &owned,
+            MPI_Comm                comm,
+            dealii::TimerOutput    &timer);
+      /// y = A_r x = (A0 + dA - B D^-1 B^T) x.
+      void
+      apply_reduced_operator(
+        dealii::TrilinosWrappers::MPI::Vector       &y,
+        const dealii::TrilinosWrappers::MPI::Vector &x) const;
+      /// FGMRES on the bordered system with the rigid unknowns eliminated
+      /// by D^-1, preconditioned by the capacitance or the patch step: on
+      /// entry @p b is the fluid residual f (the direct solver's
+      /// numbering), @p rigid_residual g; on exit @p x and @p rigid_update
+      /// the fluid and rigid updates. Throws LocalUpdateFailure when
+      /// FGMRES does not reach @p tolerance (relative) in
+      /// @p max_iterations. Returns the iterations.
+      unsigned int
+      solve(dealii::TrilinosWrappers::MPI::Vector &x,
+            dealii::TrilinosWrappers::MPI::Vector &b,
+            const std::vector<double>             &rigid_residual,
+            std::vector<double>                   &rigid_update,
+            unsigned int                           max_iterations,
+            double                                 tolerance,
+            const dealii::IndexSet                &owned,
+            MPI_Comm                               comm);
 
       /// y_P += factor (dA - B D^-1 B^T) x_P on the patch.
       void

@@ -36,71 +36,11 @@ namespace permeate
 
   namespace
   {
-    /// ML's aggregation threshold of the velocity AMG: drop weaker
-    /// couplings; 0.02 is the value of deal.II's step-31/32 for
-    /// higher-order elements.
-    constexpr double amg_aggregation_threshold = 0.02;
-    /// FGMRES restart length: the Schur preconditioner keeps the iteration
-    /// counts far below it (doc/fluid.md), so restarts are rare.
-    constexpr unsigned int fgmres_restart = 100;
     /// Newton with a reused Jacobian: refresh it when a step reduces the
     /// residual by less than this factor (a contraction rate of 1/4 keeps
     /// the reused iteration cheaper than a new factorisation).
     constexpr double jacobian_refresh_rate = 0.25;
 
-    /// Upper block-triangular preconditioner for the Jacobian
-    ///   [ A  B^T ]        P = [ A  B^T ]
-    ///   [ B   0  ],           [ 0   S  ],  S = -B A^-1 B^T.
-    /// A^-1 is one AMG V-cycle. S^-1 is the Cahouet-Chabard approximation
-    ///   S^-1 ~ -(nu + gamma) M_p^-1 - (a0/dt) L_p^-1,
-    /// with M_p the pressure mass matrix and L_p the pressure Laplacian
-    /// (Dirichlet at the outlet); the second term is absent in steady runs.
-    /// Used inside FGMRES, so the inexact inner solves are allowed.
-    class BlockSchurPreconditioner : public Subscriptor
-    {
-    public:
-      BlockSchurPreconditioner(
-        const TrilinosWrappers::BlockSparseMatrix &jacobian,
-        const TrilinosWrappers::PreconditionBase &velocity_block_preconditioner,
-        const TrilinosWrappers::PreconditionILU  &mass_ilu,
-        const TrilinosWrappers::PreconditionAMG  *laplace_amg,
-        const double                              viscous_coefficient,
-        const double                              time_coefficient)
-          : jacobian(jacobian)
-          , velocity_block_preconditioner(velocity_block_preconditioner)
-          , mass_ilu(mass_ilu)
-          , laplace_amg(laplace_amg)
-          , viscous_coefficient(viscous_coefficient)
-          , time_coefficient(time_coefficient)
-      {
-      }
-
-      void
-      vmult(BlockVector &dst, const BlockVector &src) const
-      {
-        mass_ilu.vmult(dst.block(1), src.block(1));
-        dst.block(1) *= -viscous_coefficient;
-        if (laplace_amg)
-        {
-          pressure_tmp.reinit(src.block(1), true);
-          laplace_amg->vmult(pressure_tmp, src.block(1));
-          dst.block(1).add(-time_coefficient, pressure_tmp);
-        }
-        velocity_tmp.reinit(src.block(0), true);
-        jacobian.block(0, 1).vmult(velocity_tmp, dst.block(1));
-        velocity_tmp.sadd(-1., src.block(0));
-        velocity_block_preconditioner.vmult(dst.block(0), velocity_tmp);
-      }
-
-    private:
-      const TrilinosWrappers::BlockSparseMatrix &jacobian;
-      const TrilinosWrappers::PreconditionBase  &velocity_block_preconditioner;
-      const TrilinosWrappers::PreconditionILU   &mass_ilu;
-      const TrilinosWrappers::PreconditionAMG   *laplace_amg;
-      const double                               viscous_coefficient;
-      const double                               time_coefficient;
-      mutable TrilinosWrappers::MPI::Vector      velocity_tmp, pressure_tmp;
-    };
   } // namespace
 
   template <int dim>
@@ -114,7 +54,8 @@ namespace permeate
     TimerOutput::Scope t(timer, "immersed geometry");
     const auto         old_inactive = inactive_dofs;
     mark_inactive_dofs();
-    const bool faces_changed = find_ghost_faces();
+    const bool faces_changed
+      = ghost_penalty->find_faces(dof_handler, *immersed, comm);
     const bool dofs_changed
       = Utilities::MPI::logical_or(old_inactive != inactive_dofs, comm);
     // The local-update solver keeps the particle-free pattern of A0.
@@ -163,7 +104,7 @@ namespace permeate
                                 prm.direct_solver_package,
                                 prm.serial_direct_solver);
       ++stats.preconditioner_builds;
-      rigid_schur_valid = false;
+      rigid.invalidate_schur();
     }
     // The direct solver sees one vector in the numbering of the DoF
     // handler: block 0 is [0, n_u), block 1 is [n_u, n_u + n_p).
@@ -171,65 +112,11 @@ namespace permeate
       x(locally_owned_dofs, comm);
     to_monolithic(system_rhs, b);
     direct_solver->solve(x, b);
-    if (!rigid_solution.empty())
-      eliminate_rigid_unknowns(x);
+    if (!rigid.empty())
+      rigid.eliminate(
+        x, *direct_solver, immersed->bodies(), locally_owned_dofs, comm, timer);
     from_monolithic(x, newton_update);
     zero_constraints.distribute(newton_update);
-  }
-
-  template <int dim>
-  void
-  NavierStokesSolver<dim>::build_block_preconditioner()
-  {
-    factorization_current = true;
-    TimerOutput::Scope             t2(timer, "preconditioner setup");
-    std::vector<std::vector<bool>> constant_modes;
-    DoFTools::extract_constant_modes(dof_handler,
-                                     fe->component_mask(
-                                       FEValuesExtractors::Vector(0)),
-                                     constant_modes);
-    TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
-    amg_data.constant_modes        = constant_modes;
-    amg_data.elliptic              = jacobian_is_constant();
-    amg_data.higher_order_elements = true;
-    amg_data.smoother_sweeps       = 2;
-    amg_data.aggregation_threshold = amg_aggregation_threshold;
-    // AMG suits the (symmetric, elliptic) velocity block of Stokes or
-    // explicit convection; the non-symmetric Newton/Oseen block, in
-    // particular with grad-div, defeats ML's smoothers (measured: see
-    // doc/fluid.md), and an incomplete LU factorisation is the robust
-    // choice there for 2D problems.
-    const bool use_ilu
-      = prm.velocity_preconditioner == "ILU"
-        || (prm.velocity_preconditioner == "auto" && !jacobian_is_constant());
-    if (use_ilu)
-    {
-      auto ilu = std::make_unique<TrilinosWrappers::PreconditionILU>();
-      ilu->initialize(block_matrix.block(0, 0),
-                      TrilinosWrappers::PreconditionILU::AdditionalData(
-                        prm.ilu_fill));
-      velocity_block_preconditioner = std::move(ilu);
-    }
-    else
-    {
-      auto amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
-      amg->initialize(block_matrix.block(0, 0), amg_data);
-      velocity_block_preconditioner = std::move(amg);
-    }
-    pressure_mass_ilu = std::make_unique<TrilinosWrappers::PreconditionILU>();
-    pressure_mass_ilu->initialize(pressure_mass_matrix.block(1, 1));
-    if (!steady)
-    {
-      TrilinosWrappers::PreconditionAMG::AdditionalData lp_data;
-      lp_data.elliptic = true;
-      pressure_laplace_amg
-        = std::make_unique<TrilinosWrappers::PreconditionAMG>();
-      pressure_laplace_amg->initialize(pressure_laplace_matrix.block(1, 1),
-                                       lp_data);
-    }
-    else
-      pressure_laplace_amg.reset();
-    ++stats.preconditioner_builds;
   }
 
   template <int dim>
@@ -277,38 +164,39 @@ namespace permeate
       return 0;
     }
 
-    if (rebuild || !velocity_block_preconditioner || !factorization_current)
-      build_block_preconditioner();
-    const BlockSchurPreconditioner preconditioner(
-      block_matrix,
-      *velocity_block_preconditioner,
-      *pressure_mass_ilu,
-      pressure_laplace_amg.get(),
-      nu + prm.grad_div,
-      steady ? 0. : bdf_a[0] / dt);
-    SolverControl             control(prm.linear_max_iterations,
-                          prm.linear_tolerance * system_rhs.l2_norm(),
-                          false,
-                          false);
-    SolverFGMRES<BlockVector> solver(
-      control, SolverFGMRES<BlockVector>::AdditionalData(fgmres_restart));
+    if (!iterative_solver)
+    {
+      fluid_internal::BlockSchurSolver::Settings settings;
+      settings.velocity_preconditioner = prm.velocity_preconditioner;
+      settings.ilu_fill                = prm.ilu_fill;
+      settings.max_iterations          = prm.linear_max_iterations;
+      settings.tolerance               = prm.linear_tolerance;
+      iterative_solver
+        = std::make_unique<fluid_internal::BlockSchurSolver>(settings);
+    }
+    if (rebuild || !iterative_solver->built() || !factorization_current)
+    {
+      TimerOutput::Scope t2(timer, "preconditioner setup");
+      factorization_current = true;
+      iterative_solver->build(block_matrix,
+                              pressure_mass_matrix,
+                              pressure_laplace_matrix,
+                              dof_handler,
+                              *fe,
+                              jacobian_is_constant(),
+                              steady);
+      ++stats.preconditioner_builds;
+    }
     newton_update = 0;
-    try
-    {
-      solver.solve(block_matrix, newton_update, system_rhs, preconditioner);
-    }
-    catch (const SolverControl::NoConvergence &e)
-    {
-      std::ostringstream s;
-      s << "the linear solver (FGMRES) did not converge in " << e.last_step
-        << " iterations (residual " << e.last_residual
-        << "); raise `Fluid solver/Linear max iterations' or use "
-           "`Linear solver = direct'";
-      throw std::runtime_error(s.str());
-    }
+    const unsigned int iterations
+      = iterative_solver->solve(block_matrix,
+                                newton_update,
+                                system_rhs,
+                                nu + prm.grad_div,
+                                steady ? 0. : bdf_a[0] / dt);
     zero_constraints.distribute(newton_update);
-    stats.linear_iterations += control.last_step();
-    return control.last_step();
+    stats.linear_iterations += iterations;
+    return iterations;
   }
 
   template <int dim>
@@ -324,7 +212,7 @@ namespace permeate
     if (immersed)
     {
       update_immersed_operator();
-      init_rigid_unknowns();
+      rigid.reset(immersed->bodies());
       set_inactive_dofs_to_rigid_motion();
     }
   }
@@ -373,7 +261,7 @@ namespace permeate
         matrix_time_coeff = time_coefficient;
       }
       residual = system_rhs.l2_norm();
-      for (const double r : rigid_residual)
+      for (const double r : rigid.residual())
         residual = std::sqrt(residual * residual + r * r);
       if (it == 0)
         first = residual;
@@ -410,9 +298,9 @@ namespace permeate
         // Re = 10 diverged from 0.06 to 1e12 otherwise, doc/fluid.md).
         if (residual > first)
         {
-          solution       = last_iterate.solution;
-          rigid_solution = last_iterate.rigid;
-          residual       = previous;
+          solution = last_iterate.solution;
+          rigid.set_values(last_iterate.rigid);
+          residual = previous;
           ++stats.newton_backtracks;
         }
         jacobian_stale = true;
@@ -421,14 +309,13 @@ namespace permeate
       }
       previous = residual;
       if (may_reuse)
-        last_iterate = {solution, rigid_solution};
+        last_iterate = {solution, rigid.values()};
       solve_linear_system(rebuild);
       BlockVector owned(owned_partitioning, comm);
       owned = solution;
       owned.add(1., newton_update);
       solution = owned;
-      for (unsigned int k = 0; k < rigid_update.size(); ++k)
-        rigid_solution[k] += rigid_update[k];
+      rigid.apply_update();
       if (!nonlinear)
       {
         stats.nonlinear_iterations += 1;
@@ -459,12 +346,12 @@ namespace permeate
     // the last solution): enough at the low Reynolds numbers of
     // microfiltration. When it does not converge, the continuation below.
     const BlockVector         start       = solution;
-    const std::vector<double> rigid_start = rigid_solution;
+    const std::vector<double> rigid_start = rigid.values();
     const unsigned int        it          = newton(false);
     if (it != numbers::invalid_unsigned_int)
       return it;
-    solution       = start;
-    rigid_solution = rigid_start;
+    solution = start;
+    rigid.set_values(rigid_start);
     return solve_steady_by_continuation();
   }
 
@@ -510,7 +397,7 @@ namespace permeate
     while (re < re_scene)
     {
       const BlockVector         last       = solution;
-      const std::vector<double> rigid_last = rigid_solution;
+      const std::vector<double> rigid_last = rigid.values();
 
       nu                    = 1. / next;
       matrix_valid          = false; // the Jacobian depends on nu
@@ -528,8 +415,8 @@ namespace permeate
       }
       // No convergence: back to the last solution, a smaller step.
       log << ", " << next << " (no convergence)";
-      solution       = last;
-      rigid_solution = rigid_last;
+      solution = last;
+      rigid.set_values(rigid_last);
       nu             = nu_scene;
       matrix_valid   = false;
       jacobian_stale = true;
@@ -775,8 +662,6 @@ namespace permeate
                                          BlockVector &) const;
   template void
   NavierStokesSolver<2>::solve_direct(const bool rebuild);
-  template void
-  NavierStokesSolver<2>::build_block_preconditioner();
   template unsigned int
   NavierStokesSolver<2>::solve_linear_system(const bool rebuild);
   template unsigned int

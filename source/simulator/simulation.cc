@@ -238,9 +238,10 @@ namespace permeate
       return s.str();
     }
 
-    /// " a, b" (or " none").
+    /// " a, b" (or " none"): the names of the flow terms or the
+    /// postprocessors built.
     std::string
-    postprocessor_list(const std::vector<std::string> &names)
+    name_list(const std::vector<std::string> &names)
     {
       std::string list;
       for (const auto &n : names)
@@ -279,8 +280,10 @@ namespace permeate
                              : std::string())
         << "\n"
         << "  manufactured solution: " << prm.manufactured_solution << "\n"
-        << particle_summary(run) << "  postprocessors:"
-        << postprocessor_list(run.diagnostics.postprocessor_names()) << "\n"
+        << particle_summary(run) << "  flow terms:"
+        << name_list(run.solver.term_names()) << "\n"
+        << "  postprocessors:"
+        << name_list(run.diagnostics.postprocessor_names()) << "\n"
         << "mesh and solver:  " << run.solver.description() << "\n"
         << time_summary(run) << "work:             " << st.nonlinear_solves
         << " nonlinear solves, " << st.nonlinear_iterations

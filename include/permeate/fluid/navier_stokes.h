@@ -30,6 +30,8 @@
 #include <permeate/fluid/fluid_parameters.h>
 #include <permeate/fluid/immersed_boundary.h>
 #include <permeate/fluid/manufactured_solution.h>
+#include <permeate/fluid/rigid_unknowns.h>
+#include <permeate/fluid/time_derivative.h>
 #include <permeate/geometry/domain.h>
 
 #include <deal.II/base/bounding_box.h>
@@ -70,6 +72,13 @@ namespace permeate
   {
     class ReplicatedSparseMatrix;
     struct PatchSolver;
+    template <int dim>
+    class GhostPenalty;
+    template <int dim>
+    struct CellScratch;
+    template <int dim>
+    class BoundaryTerm;
+    class BlockSchurSolver;
   } // namespace fluid_internal
 
   /// Counters of the work done, for the run summary and the benchmarks.
@@ -217,12 +226,6 @@ namespace permeate
       return body_states;
     }
 
-    double
-    get_time_step() const
-    {
-      return dt;
-    }
-
     /// Adaptive refinement by the Kelly indicator of the velocity; the
     /// solution is transferred to the new mesh (steady runs).
     /// Checkpoint (source/fluid/checkpoint.cc): the mesh with the solution
@@ -326,6 +329,11 @@ namespace permeate
     }
     std::string
     description() const;
+    /// The terms this solver assembles, by name, in assembly order (the
+    /// run summary lists them): the cell terms, the boundary terms the
+    /// scene needs and, with immersed bodies, theirs.
+    std::vector<std::string>
+    term_names() const;
 
     /// Whether the viscous term is in the stress form 2 nu eps(u) : eps(v)
     /// (with a particle, immersed or body-fitted: the torque on a rotating
@@ -361,10 +369,6 @@ namespace permeate
     /// the rigid unknowns eliminated).
     void
     solve_direct(bool rebuild);
-    /// The block preconditioner of the iterative solve: velocity AMG or
-    /// ILU, pressure mass ILU, pressure Laplace AMG (unsteady).
-    void
-    build_block_preconditioner();
     /// @p v in the direct solver's numbering (that of the DoF handler):
     /// block 0 is [0, n_u), block 1 is [n_u, n_u + n_p).
     void
@@ -405,7 +409,7 @@ namespace permeate
     /// matrices of the preconditioner. Shared by the assembly and the force
     /// functional, so that both see the same discrete equations. On a cut
     /// cell only its fluid part is integrated.
-    struct ScratchData;
+    using ScratchData = fluid_internal::CellScratch<dim>;
     void
     local_assemble(
       const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
@@ -442,30 +446,10 @@ namespace permeate
                           dealii::FullMatrix<double>  *local_pressure_mass,
                           dealii::FullMatrix<double>  *local_pressure_laplace,
                           dealii::Vector<double>      &local_rhs) const;
-    /// Outlet faces where the flow enters the domain: the backflow
-    /// stabilisation -1/2 ((w.n)_-) (u, v) of the do-nothing condition
-    /// (see its definition).
+    /// The boundary terms the scene needs (fluid_internal::
+    /// make_boundary_terms()), again when the viscous form may change.
     void
-    assemble_outlet_backflow(
-      const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
-      ScratchData                                                  &scratch,
-      dealii::FullMatrix<double> *local_matrix,
-      dealii::Vector<double>     &local_rhs) const;
-    /// Inlet faces with `Inflow/Driving = pressure': the traction -p_in n.
-    void
-    assemble_inlet_traction(
-      const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
-      ScratchData                                                  &scratch,
-      dealii::Vector<double> &local_rhs) const;
-    /// Outlet faces: the manufactured traction, the stress form's outlet
-    /// term, the pressure Laplacian's Dirichlet penalty.
-    void
-    assemble_outlet_terms(
-      const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
-      ScratchData                                                  &scratch,
-      dealii::FullMatrix<double> *local_matrix,
-      dealii::FullMatrix<double> *local_pressure_laplace,
-      dealii::Vector<double>     &local_rhs) const;
+    make_boundary_terms();
 
     // The immersed boundary (source/fluid/immersed_assembly.cc).
     /// Nitsche terms of the surface pieces of a cut cell: into the cell
@@ -479,12 +463,6 @@ namespace permeate
       const std::vector<dealii::types::global_dof_index>           &indices,
       dealii::FullMatrix<double> *local_matrix,
       dealii::Vector<double>     &local_rhs);
-    /// The faces that carry the ghost penalty: interior faces between two
-    /// active cells (not inactive), at least one of them cut or extension;
-    /// each face once over all ranks (from the finer side, else from the
-    /// lower index or rank). Returns whether the set changed.
-    bool
-    find_ghost_faces();
     /// The operator's sparsity: cell couplings plus those of the ghost
     /// faces.
     void
@@ -493,13 +471,6 @@ namespace permeate
     /// the sparsity pattern; marks the operator for rebuilding.
     void
     update_immersed_operator();
-    /// The free bodies' unknowns and their initial values.
-    void
-    init_rigid_unknowns();
-    /// Before an assembly with immersed bodies: size and zero the rigid
-    /// accumulators.
-    void
-    start_rigid_assembly(bool with_matrix);
     /// A cut cell's coupling column of rigid unknown @p k into B_k (the
     /// refactorising path's vector, or the local update's sparse column).
     void
@@ -507,32 +478,22 @@ namespace permeate
       unsigned int                                        k,
       const dealii::Vector<double>                       &local_column,
       const std::vector<dealii::types::global_dof_index> &indices);
-    /// Ghost penalty on the faces of cut and extension cells, into the
-    /// residual and the global matrix (if @p matrix) or the local update's
-    /// operator change (if @p change).
+    /// The ghost penalty (fluid_internal::GhostPenalty) at the current
+    /// iterate, into the residual and the global matrix (if @p matrix) or
+    /// the local update's operator change (if @p change).
     void
     assemble_ghost_penalty(dealii::TrilinosWrappers::SparseMatrix *matrix,
                            fluid_internal::ReplicatedSparseMatrix *change
                            = nullptr);
-    /// On entry x = K^-1 f; on exit the fluid part of the solution of the
-    /// bordered system, with the rigid part in rigid_update.
+    /// Before an assembly with immersed bodies: the rigid rows' and
+    /// columns' accumulators (RigidUnknowns, or the local update's sparse
+    /// columns) sized and zeroed.
     void
-    eliminate_rigid_unknowns(dealii::TrilinosWrappers::MPI::Vector &x);
-    /// The rigid-body rows: inertia, external force; MPI reduction.
+    start_rigid_assembly(bool with_matrix);
+    /// After it: the rigid rows completed (RigidUnknowns::finish_rows())
+    /// and, on the refactorising path, the columns.
     void
     finish_rigid_rows(bool with_matrix);
-    /// The contact constraints of free bodies (ImmersedBody::contacts) on
-    /// the rigid rows: projected residual, penalised Jacobian.
-    void
-    add_contact_constraints(bool with_matrix);
-    /// Orthonormal rows of the contact constraints over the rigid
-    /// unknowns (empty: none).
-    std::vector<dealii::Vector<double>>
-    contact_constraint_basis() const;
-    /// @p v (over the rigid unknowns) without its components along the
-    /// constrained normals.
-    void
-    project_onto_allowed_motions(std::vector<double> &v) const;
     /// Mark the degrees of freedom no equation reaches (inactive cells
     /// only): they get identity rows and the body's rigid velocity.
     void
@@ -546,24 +507,14 @@ namespace permeate
     assemble_base_operator();
     /// The assembly pass of the local-update solver: the residual and
     /// rigid rows everywhere and, with @p with_matrix, the change
-    /// dA = A - A0 on the cells the bodies modify and the patch solve.
+    /// dA = A - A0 on the cells the bodies modify and the preconditioner
+    /// (PatchSolver::build()).
     void
     assemble_with_local_update(bool with_matrix);
-    /// The patch of cells around the bodies, its DoFs, and the exact
-    /// factorisation of (A0 + dA - B D^-1 B^T) restricted to them.
-    void
-    build_patch();
     /// The patch's DoFs (sorted, the same on every process): the cells near
     /// the bodies' surfaces and every DoF the operator change reaches.
     std::vector<dealii::types::global_dof_index>
     patch_dofs() const;
-    /// The DoFs the operator change and the coupling columns reach.
-    std::vector<dealii::types::global_dof_index>
-    change_dofs() const;
-    /// The patch's DoFs (sorted) and the change's and coupling columns'
-    /// positions in it.
-    void
-    set_patch_dofs(std::vector<dealii::types::global_dof_index> dofs);
     /// Whether the local update uses the capacitance preconditioner
     /// (`Particle preconditioner = capacitance', MUMPS).
     bool
@@ -579,24 +530,18 @@ namespace permeate
     {
       return immersed && prm.particle_operator_update && !force_refactorise;
     }
-    /// FGMRES on the bordered system with the rigid unknowns eliminated by
-    /// D^-1, preconditioned by the capacitance or the patch step.
+    /// The local update's solve (PatchSolver::solve()) of the current
+    /// residual into newton_update and the rigid update.
     unsigned int
     solve_with_local_update();
-    /// y = A_r x = (A0 + dA - B D^-1 B^T) x.
-    void
-    apply_reduced_operator(
-      dealii::TrilinosWrappers::MPI::Vector       &y,
-      const dealii::TrilinosWrappers::MPI::Vector &x) const;
     /// Hydrodynamic force, torque (and velocities) of the bodies from the
     /// current solution.
     void
     compute_body_states();
-    /// The cell size h of the Nitsche and ghost penalties: the shortest
-    /// edge.
-    double
-    mesh_size(
-      const typename dealii::DoFHandler<dim>::active_cell_iterator &cell) const;
+    /// The time derivative of the step being solved, for the terms that
+    /// have one (rigid inertia, the ghost penalty's mass part).
+    TimeDerivative
+    time_derivative() const;
 
     const FluidParameters      &prm;
     const Domain<dim>          &domain;
@@ -651,12 +596,9 @@ namespace permeate
     std::unique_ptr<dealii::TrilinosWrappers::SparsityPattern>
                                          monolithic_pattern;
     std::unique_ptr<DirectFactorization> direct_solver;
-    std::unique_ptr<dealii::TrilinosWrappers::PreconditionBase>
-      velocity_block_preconditioner;
-    std::unique_ptr<dealii::TrilinosWrappers::PreconditionILU>
-      pressure_mass_ilu;
-    std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG>
-      pressure_laplace_amg;
+    /// The iterative solver (`Linear solver = iterative'), built on first
+    /// use.
+    std::unique_ptr<fluid_internal::BlockSchurSolver> iterative_solver;
 
     // Time discretisation: du/dt ~ (a0 u + a1 u_old + a2 u_older) / dt.
     bool         steady        = true;
@@ -681,28 +623,15 @@ namespace permeate
     const ImmersedBoundary<dim> *immersed = nullptr;
     ImmersedParameters           immersed_prm;
     unsigned long                matrix_generation = 0;
-    /// Free bodies' unknowns: for body b, the first index (dim + 1 in 2D:
-    /// velocity, spin) into rigid_solution, or -1 (prescribed motion).
-    std::vector<int>    rigid_index;
-    std::vector<double> rigid_solution, rigid_residual, rigid_update;
-    /// The Jacobian's rigid columns B_k (= rows, by symmetry), in the
-    /// numbering of the direct solver, its rigid block D, and the Schur
-    /// complement (D - B^T K^-1 B)^-1 with K^-1 B_k, built with each
-    /// factorisation.
-    std::vector<BlockVector>                           rigid_column_assembly;
-    std::vector<dealii::TrilinosWrappers::MPI::Vector> rigid_columns,
-      rigid_k_inverse_columns;
-    dealii::FullMatrix<double> rigid_block, rigid_schur_inverse;
-    bool                       rigid_schur_valid = false;
-    struct GhostFace
-    {
-      typename dealii::DoFHandler<dim>::active_cell_iterator cell, neighbor;
-      unsigned int face, subface, neighbor_face, neighbor_subface;
-      double       weight = 1; ///< of the penalty (ImmersedBoundary)
-    };
-    std::vector<GhostFace> ghost_faces;
-    /// (level, index, face) of the ghost faces in the current pattern.
-    std::vector<std::array<int, 3>> pattern_faces;
+    /// The free bodies' rigid unknowns, their rows and columns of the
+    /// bordered system (empty without free bodies).
+    RigidUnknowns<dim> rigid;
+    /// The boundary terms, in assembly order.
+    std::vector<std::unique_ptr<fluid_internal::BoundaryTerm<dim>>>
+      boundary_terms;
+    /// The ghost penalty's faces and terms; built with the immersed
+    /// bodies (set_immersed_boundary()), none without.
+    std::unique_ptr<fluid_internal::GhostPenalty<dim>> ghost_penalty;
     /// Support points and components of the locally relevant DoFs (for the
     /// rigid fill of inactive DoFs); built on first use after setup_dofs().
     std::map<dealii::types::global_dof_index, dealii::Point<dim>>
