@@ -22,6 +22,8 @@ add_library(permeate_lib STATIC
   fluid/block_schur_solver.cc
   fluid/boundary_terms.cc
   fluid/ghost_penalty.cc
+  fluid/inactive_dofs.cc
+  fluid/nitsche_surface.cc
   fluid/rigid_unknowns.cc
   fluid/immersed_solver.cc
   fluid/patch_preconditioner.cc

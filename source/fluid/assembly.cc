@@ -431,7 +431,7 @@ namespace permeate
       assemble_ghost_penalty(with_matrix ? &monolithic_matrix : nullptr);
       // DoFs no equation reaches: identity rows (their residual is zero).
       if (with_matrix)
-        for (const auto i : inactive_dofs)
+        for (const auto i : inactive_dofs->dofs())
           monolithic_matrix.add(i, i, 1.);
     }
     system_rhs.compress(VectorOperation::add);

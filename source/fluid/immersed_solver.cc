@@ -203,7 +203,7 @@ namespace permeate
     // Inactive DoFs: A has the identity row e_i; the cells above removed
     // A0's row (all cells around an inactive DoF are inactive).
     if (with_matrix)
-      for (const auto i : inactive_dofs)
+      for (const auto i : inactive_dofs->dofs())
         ps.change.add(i, i, 1.);
     system_rhs.compress(VectorOperation::add);
     finish_rigid_rows(with_matrix);

@@ -34,7 +34,6 @@
 namespace permeate
 {
   using namespace dealii;
-  using fluid_internal::rigid_mode;
 
   namespace
   {
@@ -282,37 +281,11 @@ namespace permeate
     const auto        &bodies = immersed->bodies();
     const unsigned int nb     = bodies.size();
     // Per body: F (dim), T.
-    std::vector<double> sums(nb * (dim + 1), 0.);
-    for (const auto &cell : dof_handler.active_cell_iterators())
-      if (cell->is_locally_owned()
-          && immersed->location(cell) == CellLocation::cut)
-      {
-        const double penalty
-          = immersed_prm.nitsche_penalty * nu / fluid_internal::mesh_size(cell);
-        for (const auto &piece : immersed->cut_cell(cell).surface)
-        {
-          const unsigned int nq = piece.quadrature.size();
-          const fluid_internal::SurfaceEvaluation<dim> surface(
-            *mapping, *fe, piece.quadrature, cell, solution);
-          const auto &fs             = surface.fe_values;
-          const auto &[u, grad_u, p] = surface.values;
-          const auto [V, spin] = rigid.motion(bodies[piece.body], piece.body);
-          double *s            = &sums[piece.body * (dim + 1)];
-          for (unsigned int q = 0; q < nq; ++q)
-          {
-            const Tensor<1, dim> &n = piece.normals[q];
-            const Tensor<1, dim>  r = fs.quadrature_point(q) - piece.centre;
-            const Tensor<1, dim>  w = V + spin * rigid_mode<dim>(dim, r);
-            const Tensor<1, dim>  f
-              = -(nu * ((grad_u[q] + transpose(grad_u[q])) * n) - p[q] * n)
-                + penalty * (u[q] - w);
-            const double JxW = piece.quadrature.weight(q);
-            for (unsigned int d = 0; d < dim; ++d)
-              s[d] += f[d] * JxW;
-            s[dim] += (r[0] * f[1] - r[1] * f[0]) * JxW;
-          }
-        }
-      }
+    std::vector<double> sums = fluid_internal::NitscheSurface<dim>::forces(
+      {*mapping, *fe, nu, immersed_prm.nitsche_penalty, solution, bodies},
+      dof_handler,
+      *immersed,
+      rigid);
     Utilities::MPI::sum(sums, comm, sums);
     body_states.resize(nb);
     for (unsigned int b = 0; b < nb; ++b)

@@ -198,7 +198,8 @@ namespace permeate
     // boundary marks them.
     if (ghost_penalty)
       ghost_penalty->clear();
-    inactive_dofs.clear();
+    if (inactive_dofs)
+      inactive_dofs->clear();
     if (prm.linear_solver == LinearSolverType::direct)
       make_monolithic_pattern();
     else
@@ -242,7 +243,6 @@ namespace permeate
     // A new mesh: the immersed operator's DoF data start afresh.
     patch.reset();
     matrix_generation = std::numeric_limits<unsigned long>::max();
-    support_points.clear();
     rigid.invalidate_schur();
   }
 

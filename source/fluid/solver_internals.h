@@ -30,6 +30,8 @@
 #include "boundary_terms.h"
 #include "cell_scratch.h"
 #include "ghost_penalty.h"
+#include "inactive_dofs.h"
+#include "nitsche_surface.h"
 #include "replicated_sparse.h"
 #include "sparse_lu.h"
 
@@ -101,31 +103,6 @@ namespace permeate
       factorize();
     };
 
-    /// The solution's velocity, velocity gradient and pressure at the
-    /// points of @p fs (reinit'ed on a cut cell's surface piece): what the
-    /// Nitsche terms and the surface forces read.
-    template <int dim>
-    struct SurfaceSolution
-    {
-      template <typename VectorType>
-      SurfaceSolution(const dealii::FEValues<dim> &fs,
-                      const VectorType            &solution)
-          : u(fs.n_quadrature_points)
-          , grad_u(fs.n_quadrature_points)
-          , p(fs.n_quadrature_points)
-      {
-        const dealii::FEValuesExtractors::Vector velocities(0);
-        const dealii::FEValuesExtractors::Scalar pressure(dim);
-        fs[velocities].get_function_values(solution, u);
-        fs[velocities].get_function_gradients(solution, grad_u);
-        fs[pressure].get_function_values(solution, p);
-      }
-
-      std::vector<dealii::Tensor<1, dim>> u;
-      std::vector<dealii::Tensor<2, dim>> grad_u;
-      std::vector<double>                 p;
-    };
-
     /// The couplings of the flow operator: every block but the
     /// pressure-pressure one (Taylor-Hood, no pressure stabilisation).
     template <int dim>
@@ -139,31 +116,6 @@ namespace permeate
                                                   : dealii::DoFTools::always;
       return coupling;
     }
-
-    /// Values, gradients and points on one surface piece of a cut cell,
-    /// and the solution there (u, grad u, p).
-    template <int dim>
-    struct SurfaceEvaluation
-    {
-      template <typename CellIterator, typename VectorType>
-      SurfaceEvaluation(const dealii::Mapping<dim>       &mapping,
-                        const dealii::FiniteElement<dim> &fe,
-                        const dealii::Quadrature<dim>    &quadrature,
-                        const CellIterator               &cell,
-                        const VectorType                 &solution)
-          : fe_values(mapping,
-                      fe,
-                      quadrature,
-                      dealii::update_values | dealii::update_gradients
-                        | dealii::update_quadrature_points)
-          , values((fe_values.reinit(cell), fe_values), solution)
-      {
-      }
-
-      dealii::FEValues<dim> fe_values;
-      SurfaceSolution<dim>  values;
-    };
-
 
     /// V + omega e_z x (x - X) as a (dim+1)-component function (2D).
     template <int dim>

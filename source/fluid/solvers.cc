@@ -52,12 +52,14 @@ namespace permeate
     if (!immersed || immersed->generation() == matrix_generation)
       return;
     TimerOutput::Scope t(timer, "immersed geometry");
-    const auto         old_inactive = inactive_dofs;
-    mark_inactive_dofs();
-    const bool faces_changed
+    const bool         dofs_changed = inactive_dofs->mark(dof_handler,
+                                                  *immersed,
+                                                  zero_constraints,
+                                                  locally_owned_dofs,
+                                                  locally_relevant_dofs,
+                                                  comm);
+    const bool         faces_changed
       = ghost_penalty->find_faces(dof_handler, *immersed, comm);
-    const bool dofs_changed
-      = Utilities::MPI::logical_or(old_inactive != inactive_dofs, comm);
     // The local-update solver keeps the particle-free pattern of A0.
     if (!prm.particle_operator_update
         && (faces_changed || dofs_changed || !monolithic_pattern))
@@ -213,7 +215,14 @@ namespace permeate
     {
       update_immersed_operator();
       rigid.reset(immersed->bodies());
-      set_inactive_dofs_to_rigid_motion();
+      inactive_dofs->set_to_rigid_motion(*mapping,
+                                         dof_handler,
+                                         *immersed,
+                                         rigid,
+                                         locally_relevant_dofs,
+                                         owned_partitioning,
+                                         solution,
+                                         comm);
     }
   }
 

@@ -22,6 +22,19 @@
 // that follows curved manifolds, parallel::distributed::Triangulation,
 // Trilinos block vectors; a distributed direct solver (MUMPS via Amesos) or
 // FGMRES with a block-triangular Schur complement preconditioner.
+//
+// This class owns the space, the time levels, Newton and the assembly
+// loops; the terms and solvers that a scene may or may not need are
+// objects of their own, built only when it needs them (run_summary.txt,
+// `flow terms:', lists them):
+//   boundary terms      fluid_internal::BoundaryTerm (boundary_terms.cc)
+//   immersed bodies     fluid_internal::NitscheSurface (surface terms and
+//                       forces), fluid_internal::GhostPenalty,
+//                       fluid_internal::InactiveDofs, RigidUnknowns
+//                       (rigid_unknowns.h: rows, contacts, elimination)
+//   linear solvers      DirectFactorization, fluid_internal::
+//                       BlockSchurSolver (iterative), fluid_internal::
+//                       PatchSolver (the local update with particles)
 #pragma once
 
 #include <permeate/core/binary_stream.h>
@@ -74,6 +87,8 @@ namespace permeate
     struct PatchSolver;
     template <int dim>
     class GhostPenalty;
+    template <int dim>
+    class InactiveDofs;
     template <int dim>
     struct CellScratch;
     template <int dim>
@@ -452,17 +467,6 @@ namespace permeate
     make_boundary_terms();
 
     // The immersed boundary (source/fluid/immersed_assembly.cc).
-    /// Nitsche terms of the surface pieces of a cut cell: into the cell
-    /// matrix and residual; the couplings to the free bodies' rigid
-    /// unknowns (columns B_k, equal to the rows by symmetry, the rigid
-    /// block and residual) are accumulated here directly.
-    void
-    assemble_immersed_surface(
-      const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
-      const CutCell<dim>                                           &cut,
-      const std::vector<dealii::types::global_dof_index>           &indices,
-      dealii::FullMatrix<double> *local_matrix,
-      dealii::Vector<double>     &local_rhs);
     /// The operator's sparsity: cell couplings plus those of the ghost
     /// faces.
     void
@@ -494,12 +498,6 @@ namespace permeate
     /// and, on the refactorising path, the columns.
     void
     finish_rigid_rows(bool with_matrix);
-    /// Mark the degrees of freedom no equation reaches (inactive cells
-    /// only): they get identity rows and the body's rigid velocity.
-    void
-    mark_inactive_dofs();
-    void
-    set_inactive_dofs_to_rigid_motion();
     // The local-update solver (source/fluid/immersed_solver.cc).
     /// The particle-free operator A0 on the whole mesh (same form and time
     /// coefficient), assembled and factorised when it is out of date.
@@ -632,11 +630,6 @@ namespace permeate
     /// The ghost penalty's faces and terms; built with the immersed
     /// bodies (set_immersed_boundary()), none without.
     std::unique_ptr<fluid_internal::GhostPenalty<dim>> ghost_penalty;
-    /// Support points and components of the locally relevant DoFs (for the
-    /// rigid fill of inactive DoFs); built on first use after setup_dofs().
-    std::map<dealii::types::global_dof_index, dealii::Point<dim>>
-                              support_points;
-    std::vector<unsigned int> relevant_component; // by relevant index
     /// Newton wants a fresh Jacobian (the local-update solver's A0).
     bool jacobian_stale = false;
     /// The local update failed on this solve: it is redone with the whole
@@ -645,9 +638,10 @@ namespace permeate
     // Local-update solver state (source/fluid/solver_internals.h).
     using PatchSolver = fluid_internal::PatchSolver;
     std::unique_ptr<PatchSolver> patch;
-    /// Locally owned DoFs with no equation (inside the bodies).
-    std::vector<dealii::types::global_dof_index> inactive_dofs;
-    std::vector<ImmersedBodyState<dim>>          body_states;
+    /// The DoFs no equation reaches (inside the bodies); with the bodies
+    /// only.
+    std::unique_ptr<fluid_internal::InactiveDofs<dim>> inactive_dofs;
+    std::vector<ImmersedBodyState<dim>>                body_states;
     RigidMotion<dim> particle_motion; ///< on BoundaryIds::particle
   };
 } // namespace permeate
