@@ -13,7 +13,16 @@ Functions are free functions, member functions (defined in or out of the
 class body), constructors/destructors, operators and templates.  Lambdas
 are part of their enclosing function and are not counted separately.
 
+It also reports the classes with the most member functions (issue 17's
+limit is 30): every function a class or struct declares in its body in
+include/permeate/**/*.h and source/**/*.h (constructors, destructor and
+operators included, deleted ones not; overloads of one name count once;
+the members of a nested class count for the nested class). The limit
+--max-members (default 30) is reported, not enforced: the exit code
+depends on the two limits above only.
+
 Usage: code_measures.py [ROOT] [--max-function N] [--max-file N]
+                        [--max-members N]
 
 ROOT defaults to the repository root (the parent of scripts/).  Prints the
 ten longest functions, every violation and a summary line; exits 1 if there
@@ -441,6 +450,64 @@ def find_functions(text):
     return funcs
 
 
+_CLASS_HEAD = re.compile(r"\b(class|struct)\s+([A-Za-z_]\w*)\s*(final\s*)?(:[^{;]*)?$")
+
+
+def class_members(text):
+    """Return [(class name, line, sorted member function names)] for the
+    classes and structs defined in text (nested ones separately)."""
+    c = clean(text)
+    newlines = [m.start() for m in re.finditer("\n", c)]
+    out = []
+
+    def scan(start, end, depth_name):
+        """Walk c[start:end]; collect the function names declared at this
+        scope if depth_name (a class), recurse into nested classes."""
+        names = set()
+        seg_start = start
+        i = start
+        while i < end:
+            ch = c[i]
+            if ch in ";}":
+                seg = c[seg_start:i]
+                if depth_name:
+                    _add_declaration(seg, names)
+                seg_start = i + 1
+            elif ch == "{":
+                seg = c[seg_start:i]
+                j = _match_brace(c, i)
+                m = _CLASS_HEAD.search(seg.strip())
+                if m and "(" not in seg:
+                    line = bisect.bisect_left(newlines, i) + 1
+                    nested = scan(i + 1, j, m.group(2))
+                    out.append((m.group(2), line, sorted(nested)))
+                elif "namespace" in seg.split() or 'extern "' in seg:
+                    scan(i + 1, j, None)
+                elif depth_name:
+                    _add_declaration(seg, names)  # an inline definition
+                i = j + 1
+                seg_start = i
+                continue
+            i += 1
+        return names
+
+    scan(0, len(c), None)
+    return out
+
+
+def _add_declaration(seg, names):
+    """The function a member declaration segment declares, into names."""
+    seg = re.sub(r"\b(public|private|protected)\s*:", " ", seg)
+    if "(" not in seg or "= delete" in seg or "=delete" in seg:
+        return
+    head = seg[:seg.index("(")]
+    if "=" in head or re.search(r"\b(using|typedef|friend|return)\b", head):
+        return
+    m = re.search(r"(operator\s*\S+|~?[A-Za-z_]\w*)\s*$", head)
+    if m:
+        names.add(re.sub(r"\s+", "", m.group(1)))
+
+
 # --------------------------------------------------------------------------
 # Driver.
 # --------------------------------------------------------------------------
@@ -470,6 +537,8 @@ def main(argv):
                     help="maximum file length in lines (default 800)")
     ap.add_argument("--top", type=int, default=10, metavar="N",
                     help="how many of the longest functions to list")
+    ap.add_argument("--max-members", type=int, default=30, metavar="N",
+                    help="member functions per class reported above (30)")
     ap.add_argument("--list", action="store_true",
                     help="also list every function found (parser check)")
     args = ap.parse_args(argv)
@@ -483,6 +552,7 @@ def main(argv):
 
     file_lengths = []
     functions = []  # (length, rel, line, name)
+    classes = []  # (members, rel, line, name)
     for path in files:
         rel = os.path.relpath(path, root)
         with open(path, encoding="utf-8", errors="replace") as fh:
@@ -490,6 +560,9 @@ def main(argv):
         file_lengths.append((text.count("\n"), rel))
         for name, start, end in find_functions(text):
             functions.append((end - start + 1, rel, start, name))
+        if path.endswith(".h"):
+            for name, line, members in class_members(text):
+                classes.append((len(members), rel, line, name))
 
     if args.list:
         for length, rel, line, name in sorted(functions,
@@ -508,6 +581,17 @@ def main(argv):
     print("  %6s  %-*s  %s" % ("lines", w, "location", "function"))
     for length, rel, line, name in functions[:args.top]:
         print("  %6d  %-*s  %s" % (length, w, loc(rel, line), name))
+    print()
+
+    classes.sort(key=lambda t: (-t[0], t[1], t[2]))
+    print("Classes with the most member functions (%d classes):"
+          % len(classes))
+    for members, rel, line, name in classes[:args.top]:
+        print("  %6d  %-*s  %s" % (members, w, loc(rel, line), name))
+    over = [k for k in classes if k[0] > args.max_members]
+    print("  classes over %d member functions: %d%s"
+          % (args.max_members, len(over),
+             "" if not over else " (" + ", ".join(k[3] for k in over) + ")"))
     print()
 
     bad_files = [f for f in file_lengths if f[0] > args.max_file]

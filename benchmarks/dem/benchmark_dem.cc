@@ -64,7 +64,7 @@ namespace
     const std::size_t n = system.particles().size();
     const double      h = system.update_substep_info().contact_substep;
     system.substeps(h, 5); // warm-up: lists, buffers
-    const std::uint64_t rebuilds0 = system.n_rebuilds();
+    const std::uint64_t rebuilds0 = system.contact_statistics().rebuilds;
     const std::uint64_t k
       = std::max<std::uint64_t>(20, static_cast<std::uint64_t>(4e6 / n));
     // CPU time of this thread (insensitive to other processes sharing the
@@ -84,8 +84,10 @@ namespace
     return {n,
             cpu,
             wall,
-            system.n_listed_pairs(),
-            static_cast<double>(system.n_rebuilds() - rebuilds0) / k};
+            system.contact_statistics().listed_pairs,
+            static_cast<double>(system.contact_statistics().rebuilds
+                                - rebuilds0)
+              / k};
   }
 } // namespace
 

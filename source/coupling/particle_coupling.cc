@@ -498,11 +498,13 @@ namespace permeate
           p.velocity(i) = s.velocity[i] * sc.velocity;
         p.angular_velocity(0) = s.spin / sc.time();
       }
-      h.velocity_old = p.velocity;
-      h.spin_old     = p.angular_velocity;
-      history[p.id]  = h;
-      system->set_hydrodynamics(k, force, torque);
-      budget[0].second = std::max(budget[0].second, force.norm());
+      h.velocity_old               = p.velocity;
+      h.spin_old                   = p.angular_velocity;
+      history[p.id]                = h;
+      auto &particle               = system->mutable_particles()[k];
+      particle.hydrodynamic_force  = force;
+      particle.hydrodynamic_torque = torque;
+      budget[0].second             = std::max(budget[0].second, force.norm());
     }
     // Forget the particles that left.
     for (auto it = history.begin(); it != history.end();)

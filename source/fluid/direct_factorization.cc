@@ -161,8 +161,6 @@ namespace permeate
     // Any other Amesos package.
     std::unique_ptr<Epetra_LinearProblem> problem;
     std::unique_ptr<Amesos_BaseSolver>    amesos;
-
-    unsigned int factorizations = 0, analyses = 0;
   };
 
   void
@@ -271,7 +269,6 @@ namespace permeate
       }
       check("analysis");
       analysed = true;
-      ++analyses;
     }
     // The factorisation, with more workspace when MUMPS asks for it
     // (delayed pivots of the saddle-point matrix can exceed its estimate).
@@ -292,7 +289,6 @@ namespace permeate
       check("factorisation");
       break;
     }
-    ++factorizations;
   }
 
   void
@@ -498,8 +494,6 @@ namespace permeate
                 ExcMessage(package + ": symbolic factorisation failed"));
     AssertThrow(impl->amesos->NumericFactorization() == 0,
                 ExcMessage(package + ": numeric factorisation failed"));
-    ++impl->analyses;
-    ++impl->factorizations;
   }
 
   void
@@ -512,12 +506,6 @@ namespace permeate
     impl->problem.reset();
     impl->use_mumps = true;
     impl->factorize_mumps(A.trilinos_matrix(), serial, true);
-  }
-
-  bool
-  DirectFactorization::is_mumps() const
-  {
-    return impl->use_mumps;
   }
 
   void
@@ -581,17 +569,5 @@ namespace permeate
     impl->amesos.reset();
     impl->problem.reset();
     impl->use_mumps = false;
-  }
-
-  unsigned int
-  DirectFactorization::n_factorizations() const
-  {
-    return impl->factorizations;
-  }
-
-  unsigned int
-  DirectFactorization::n_analyses() const
-  {
-    return impl->analyses;
   }
 } // namespace permeate

@@ -184,22 +184,6 @@ namespace permeate
     }
 
     void
-    ReplicatedSparseMatrix::vmult_add(std::vector<double>       &y,
-                                      const std::vector<double> &x,
-                                      const double               factor) const
-    {
-      AssertDimension(y.size(), rows.size());
-      AssertDimension(x.size(), column_set.size());
-      for (std::size_t r = 0; r < rows.size(); ++r)
-      {
-        double s = 0;
-        for (unsigned int e = row_start[r]; e < row_start[r + 1]; ++e)
-          s += values[e] * x[column_position[e]];
-        y[r] += factor * s;
-      }
-    }
-
-    void
     ReplicatedIndices::reinit(const std::vector<size_type> &indices,
                               const IndexSet               &owned,
                               const MPI_Comm                c)

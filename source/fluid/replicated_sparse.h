@@ -69,14 +69,6 @@ namespace permeate
       void
       compress(MPI_Comm comm);
 
-      /// y(rows[r]) += factor sum_e values[e] x(cols[e]) for the entries of
-      /// row r, with x given at column_set() (x_at_columns[k] = x(column_
-      /// set()[k])) and y at rows (y_at_rows[r]).
-      void
-      vmult_add(std::vector<double>       &y_at_rows,
-                const std::vector<double> &x_at_columns,
-                double                     factor = 1.) const;
-
       /// After compress(): the rows with entries (sorted), their start into
       /// the entries, the entries' columns (positions in column_set()) and
       /// values.

@@ -55,16 +55,6 @@ namespace permeate
   }
 
   template <int dim>
-  double
-  RigidUnknowns<dim>::residual_norm_square() const
-  {
-    double s = 0;
-    for (const double r : residual_)
-      s += r * r;
-    return s;
-  }
-
-  template <int dim>
   void
   RigidUnknowns<dim>::start_assembly(
     const bool                   with_matrix,

@@ -72,7 +72,6 @@ namespace permeate
                                   control,
                                   nullptr),
               "its symbolic analysis");
-        ++symbolic_count;
       }
       ax = value;
       check(umfpack_dl_numeric(ap.data(),
@@ -185,15 +184,6 @@ namespace permeate
     {
       blocks.clear();
       members.clear();
-    }
-
-    std::size_t
-    BlockSparseLU::largest_block() const
-    {
-      std::size_t m = 0;
-      for (const auto &b : members)
-        m = std::max(m, b.size());
-      return m;
     }
   } // namespace fluid_internal
 } // namespace permeate

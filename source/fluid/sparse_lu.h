@@ -39,19 +39,12 @@ namespace permeate
       void
       clear();
 
-      unsigned int
-      n_symbolic() const
-      {
-        return symbolic_count;
-      }
-
     private:
       std::vector<long>   ap, ai; // the pattern, as UMFPACK's columns of A^T
       std::vector<double> ax;
       void               *symbolic = nullptr, *numeric = nullptr;
       mutable std::vector<double> rhs, work;
       mutable std::vector<long>   iwork;
-      unsigned int                symbolic_count = 0;
     };
 
     /// The same for a matrix made of independent blocks (the patches of
@@ -79,8 +72,6 @@ namespace permeate
       {
         return members.size();
       }
-      std::size_t
-      largest_block() const;
 
     private:
       std::vector<std::vector<long>> members; ///< global rows of each block

@@ -191,7 +191,7 @@ namespace permeate
       s << "\n  DEM sub-steps: " << sub.justification << "\n";
       // The largest overlap of any contact at any DEM sub-step (the
       // particles.csv rows only sample the ends of the fluid steps).
-      s << "  DEM max overlap: " << ps.max_overlap_fraction()
+      s << "  DEM max overlap: " << ps.contact_statistics().max_overlap_fraction
         << " of the radius (largest over every DEM sub-step of the run)\n";
       if (run.band)
         s << "  mesh: moving refinement band (" << run.prm.particle_refinements
@@ -280,8 +280,8 @@ namespace permeate
                              : std::string())
         << "\n"
         << "  manufactured solution: " << prm.manufactured_solution << "\n"
-        << particle_summary(run) << "  flow terms:"
-        << name_list(run.solver.term_names()) << "\n"
+        << particle_summary(run)
+        << "  flow terms:" << name_list(run.solver.term_names()) << "\n"
         << "  postprocessors:"
         << name_list(run.diagnostics.postprocessor_names()) << "\n"
         << "mesh and solver:  " << run.solver.description() << "\n"

@@ -144,7 +144,9 @@ namespace
       const auto &p = system.particles()[0];
       Vector<2>   f = -drag * p.velocity;
       f(0) += push;
-      system.set_hydrodynamics(0, f, AngularVector<2>::Zero());
+      system.mutable_particles()[0].hydrodynamic_force = f;
+      system.mutable_particles()[0].hydrodynamic_torque
+        = AngularVector<2>::Zero();
       system.advance(dt);
       o.min_gap
         = std::min(o.min_gap, x0 - system.particles()[0].position(0) - r);

@@ -75,7 +75,7 @@ namespace
     }
     return {drift,
             last,
-            static_cast<double>(system.n_contact_onsets()),
+            static_cast<double>(system.contact_statistics().contact_onsets),
             system.substep_info().contact_substep};
   }
 } // namespace

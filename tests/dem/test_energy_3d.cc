@@ -60,7 +60,7 @@ namespace
                                 + system.potential_energy() - E0)
                          / E0);
     }
-    contacts = static_cast<double>(system.n_contact_onsets());
+    contacts = static_cast<double>(system.contact_statistics().contact_onsets);
     return drift;
   }
 } // namespace

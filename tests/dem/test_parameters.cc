@@ -236,7 +236,9 @@ main()
     for (const auto &q : s.particles())
       finite = finite && q.position.allFinite() && q.velocity.allFinite();
     check.truth("3D run finite", finite);
-    check.less("3D run: max overlap / r", s.max_overlap_fraction(), 0.01);
+    check.less("3D run: max overlap / r",
+               s.contact_statistics().max_overlap_fraction,
+               0.01);
   }
   // Parameter entries: unique names, defaults round-trip, text parsing
   // errors name the entry, range errors come from validate().

@@ -98,7 +98,7 @@ namespace
     else
       result.restitution = (P[1].velocity(0) - P[0].velocity(0)) / (2 * v);
     result.duration    = t_end - t_start;
-    result.max_overlap = system.max_overlap_fraction();
+    result.max_overlap = system.contact_statistics().max_overlap_fraction;
     return result;
   }
 } // namespace

@@ -71,16 +71,17 @@ main()
   {
     for (std::size_t k = 0; k < system.particles().size(); ++k)
     {
-      const Particle<2> &q = system.particles()[k];
-      system.set_hydrodynamics(k,
-                               q.mass * (Vector<2>(U, 0) - q.velocity) / tau,
-                               AngularVector<2>::Zero());
+      const Particle<2> &q  = system.particles()[k];
+      auto              &p  = system.mutable_particles()[k];
+      p.hydrodynamic_force  = q.mass * (Vector<2>(U, 0) - q.velocity) / tau;
+      p.hydrodynamic_torque = AngularVector<2>::Zero();
     }
     system.advance(dt);
     substeps += system.substep_info().n_substeps;
     if (step < 10)
       max_fast_overlap
-        = std::max(max_fast_overlap, system.max_overlap_fraction());
+        = std::max(max_fast_overlap,
+                   system.contact_statistics().max_overlap_fraction);
     const auto &P = system.particles();
     for (std::size_t a = 0; a < P.size(); ++a)
     {
@@ -112,7 +113,7 @@ main()
   check.truth("state finite", finite);
   check.truth("no particle centre inside the solid", !tunnelled);
   check.less("max overlap / r over the run",
-             system.max_overlap_fraction(),
+             system.contact_statistics().max_overlap_fraction,
              0.01);
   check.less("max overlap / r of the 10 m/s impact", max_fast_overlap, 0.02);
   check.less("1 - min centre distance / 2r", 1 - min_pair, 0.01);
@@ -153,14 +154,14 @@ main()
     const auto &P = pair.particles();
     std::printf("100 m/s impact: max overlap %.4f r, rebound velocity %.3f "
                 "m/s, max force on the fixed particle %.3g N/m\n",
-                pair.max_overlap_fraction(),
+                pair.contact_statistics().max_overlap_fraction,
                 P[1].velocity(0),
                 max_fixed_force);
     check.truth(
       "100 m/s impact: stopped on the near side (zeta = 1), not tunnelled",
       P[1].position(0) < P[0].position(0) && P[1].velocity(0) < 0);
     check.less("100 m/s impact: max overlap / r",
-               pair.max_overlap_fraction(),
+               pair.contact_statistics().max_overlap_fraction,
                0.1);
     check.truth("fixed particle held", P[0].position == Vector<2>(3e-6, 3e-6));
     check.truth("fixed particle reports the contact force",
@@ -191,12 +192,14 @@ main()
     std::printf("100 m/s at the face, h_c = t_c/2: %llu displacement-limited "
                 "sub-steps, max overlap %.4f r, final x %.4g um\n",
                 static_cast<unsigned long long>(limited),
-                one.max_overlap_fraction(),
+                one.contact_statistics().max_overlap_fraction,
                 one.particles()[0].position(0) * 1e6);
     check.truth("displacement limit shortened sub-steps", limited > 0);
     check.truth("stopped at the membrane face, centre never in the solid",
                 !inside && one.particles()[0].position(0) < 5.5e-6 - 0.9 * r);
-    check.less("max overlap / r", one.max_overlap_fraction(), 0.1);
+    check.less("max overlap / r",
+               one.contact_statistics().max_overlap_fraction,
+               0.1);
   }
   return check.result();
 }

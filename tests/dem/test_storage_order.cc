@@ -76,9 +76,10 @@ namespace
       {
         const Particle<2> &q = system.particles()[k];
         AngularVector<2>   torque;
-        torque(0) = -1e-3 * q.inertia * q.angular_velocity(0) / tau;
-        system.set_hydrodynamics(
-          k, q.mass * (Vector<2>(1.0, 0) - q.velocity) / tau, torque);
+        torque(0)             = -1e-3 * q.inertia * q.angular_velocity(0) / tau;
+        auto &p               = system.mutable_particles()[k];
+        p.hydrodynamic_force  = q.mass * (Vector<2>(1.0, 0) - q.velocity) / tau;
+        p.hydrodynamic_torque = torque;
       }
       system.advance(1.88e-8);
     }
@@ -89,7 +90,7 @@ namespace
                 order,
                 by_id.size(),
                 static_cast<unsigned long long>(system.feed_statistics().n_fed),
-                system.max_overlap_fraction());
+                system.contact_statistics().max_overlap_fraction);
     return by_id;
   }
 } // namespace

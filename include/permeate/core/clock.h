@@ -113,12 +113,6 @@ namespace permeate
     {
       return t;
     }
-    /// t^{n+1} of the step begun.
-    double
-    new_time() const
-    {
-      return t + h;
-    }
     /// h, the size of the step begun.
     double
     step_size() const

@@ -84,14 +84,6 @@ namespace permeate
         return false;
       }
 
-      /// Whether the model needs the accumulated tangential spring of a
-      /// contact (contact history).
-      virtual bool
-      needs_history() const
-      {
-        return false;
-      }
-
       /// Largest surface separation [m] at which the pair force is non-zero
       /// (0 for contact).
       virtual double

@@ -48,12 +48,6 @@ namespace permeate
         return true;
       }
 
-      bool
-      needs_history() const override
-      {
-        return true;
-      }
-
       void
       pair_force(const Interaction<dim> &interaction,
                  Vector<dim>            &spring,

@@ -73,6 +73,20 @@ namespace permeate
       double realised_fraction = 0.0;
     };
 
+    /// Counters of the contact and neighbour work, for tests, benchmarks
+    /// and the run summary.
+    struct ContactStatistics
+    {
+      /// Largest overlap / min(r_i, r_j) seen so far.
+      double max_overlap_fraction = 0.0;
+      /// Pairs in the current neighbour list.
+      std::size_t listed_pairs = 0;
+      /// Contacts (particle-particle and particle-wall) that began so far.
+      std::uint64_t contact_onsets = 0;
+      /// Neighbour-list rebuilds so far.
+      std::uint64_t rebuilds = 0;
+    };
+
     template <int dim>
     class ParticleSystem
     {
@@ -98,15 +112,6 @@ namespace permeate
       mutable_particles()
       {
         return particle_list;
-      }
-
-      void
-      set_hydrodynamics(std::size_t               index,
-                        const Vector<dim>        &force,
-                        const AngularVector<dim> &torque)
-      {
-        particle_list[index].hydrodynamic_force  = force;
-        particle_list[index].hydrodynamic_torque = torque;
       }
 
       /// Advances all particles over one fluid step dt, then removes the
@@ -137,19 +142,6 @@ namespace permeate
       /// Energy stored in the active pair models (contact springs, DLVO).
       double
       potential_energy() const;
-
-      /// Largest overlap / min(r_i, r_j) seen since the last reset.
-      double
-      max_overlap_fraction() const
-      {
-        return max_overlap;
-      }
-
-      void
-      reset_max_overlap()
-      {
-        max_overlap = 0.0;
-      }
 
       const SubstepInfo &
       substep_info() const
@@ -183,25 +175,10 @@ namespace permeate
         return period;
       }
 
-      /// Number of pairs in the current neighbour list.
-      std::size_t
-      n_listed_pairs() const
+      ContactStatistics
+      contact_statistics() const
       {
-        return pairs.size();
-      }
-
-      /// Contacts (particle-particle and particle-wall) that began so far.
-      std::uint64_t
-      n_contact_onsets() const
-      {
-        return contact_onsets;
-      }
-
-      /// Neighbour-list rebuilds so far.
-      std::uint64_t
-      n_rebuilds() const
-      {
-        return rebuild_count;
+        return {max_overlap, pairs.size(), contact_onsets, rebuild_count};
       }
 
       /// Text for the run summary: active models, their constants, the

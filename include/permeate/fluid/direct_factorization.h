@@ -81,11 +81,6 @@ namespace permeate
     inverse_entries(const std::vector<unsigned int> &rows,
                     const std::vector<unsigned int> &columns) const;
 
-    /// Whether the factorisation is MUMPS's (inverse_entries() and the
-    /// transpose need it).
-    bool
-    is_mumps() const;
-
     /// Whether initialize() has been called (and release() not since).
     bool
     initialized() const;
@@ -93,12 +88,6 @@ namespace permeate
     /// Free the factors.
     void
     release();
-
-    /// Number of numeric factorisations and of symbolic analyses so far.
-    unsigned int
-    n_factorizations() const;
-    unsigned int
-    n_analyses() const;
 
   private:
     struct Implementation;

@@ -109,9 +109,6 @@ namespace permeate
     /// W += dW, the update of the last solve.
     void
     apply_update();
-    /// sum g_k^2 over the unknowns (the rigid part of the Newton residual).
-    double
-    residual_norm_square() const;
 
     /// Before an assembly: g = 0; with @p with_matrix D = 0, and with
     /// @p with_columns the columns B (on @p owned_partitioning) too.
