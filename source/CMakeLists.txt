@@ -21,6 +21,7 @@ add_library(permeate_lib STATIC
   fluid/immersed_assembly.cc
   fluid/block_schur_solver.cc
   fluid/boundary_terms.cc
+  fluid/cell_terms.cc
   fluid/ghost_penalty.cc
   fluid/inactive_dofs.cc
   fluid/nitsche_surface.cc

@@ -1,5 +1,5 @@
-// The flow solver's assembly: the cell terms (momentum, continuity,
-// grad-div, BDF time derivative), the outlet terms and the global loop;
+// The flow solver's assembly loops: a cell's terms (source/fluid/
+// cell_terms.cc, boundary_terms.cc, nitsche_surface.cc) and the global loop;
 // see include/permeate/fluid/navier_stokes.h.
 #include <permeate/fluid/navier_stokes.h>
 
@@ -35,66 +35,6 @@ namespace permeate
 {
   using namespace dealii;
 
-  namespace
-  {
-    /// The coefficients of the cell Jacobian: grad-div gamma, viscosity nu,
-    /// BDF a0/dt, and which terms it has.
-    struct JacobianCoefficients
-    {
-      double gamma, nu, a0;
-      bool   stress, advective, implicit;
-    };
-
-    /// Row @p i of the cell Jacobian at one quadrature point, for the
-    /// primitive Taylor-Hood shape functions of @p s (s.component[i], their
-    /// values s.phi and gradients s.grad_phi): momentum (mass, viscous in
-    /// gradient or stress form, grad-div, linearised advection with the
-    /// convecting velocity @p w and the Newton term grad u) and continuity.
-    template <int dim, typename Scratch>
-    void
-    add_jacobian_row(const Scratch              &s,
-                     const unsigned int          i,
-                     const unsigned int          nd,
-                     const Tensor<1, dim>       &w,
-                     const Tensor<2, dim>       &grad_u,
-                     const JacobianCoefficients &k,
-                     const double                JxW,
-                     FullMatrix<double>         &matrix)
-    {
-      const std::vector<unsigned int> &component = s.component;
-      const unsigned int               ci        = component[i];
-      for (unsigned int j = 0; j < nd; ++j)
-      {
-        const unsigned int cj = component[j];
-        double             a  = 0;
-        if (ci < dim)
-        {
-          if (cj < dim)
-          {
-            a = k.gamma * s.grad_phi[i][ci] * s.grad_phi[j][cj];
-            if (k.stress)
-              a += k.nu * s.grad_phi[j][ci] * s.grad_phi[i][cj];
-            if (ci == cj)
-            {
-              a += k.nu * (s.grad_phi[i] * s.grad_phi[j])
-                   + k.a0 * s.phi[i] * s.phi[j];
-              if (k.advective)
-                a += s.phi[i] * (w * s.grad_phi[j]);
-            }
-            if (k.implicit)
-              a += grad_u[ci][cj] * s.phi[j] * s.phi[i];
-          }
-          else
-            a = -s.grad_phi[i][ci] * s.phi[j];
-        }
-        else if (cj < dim)
-          a = -s.phi[i] * s.grad_phi[j][cj];
-        else
-          continue;
-        matrix(i, j) += a * JxW;
-      }
-    }
-  } // namespace
 
   template <int dim>
   ConvectionTreatment
@@ -164,14 +104,29 @@ namespace permeate
     if (local_laplace)
       *local_laplace = 0;
 
-    const CellLocation location = immersed && !ignore_bodies
-                                    ? immersed->location(cell)
-                                    : CellLocation::fluid;
+    const fluid_internal::TermInput<dim> in{nu,
+                                            time,
+                                            time_derivative(),
+                                            {extrapolation[0],
+                                             extrapolation[1]},
+                                            effective_convection(),
+                                            stress_form(),
+                                            prm.grad_div,
+                                            exact.get(),
+                                            solution,
+                                            old_solution,
+                                            history_level()};
+    fluid_internal::LocalSystem          local{local_matrix,
+                                      local_mass,
+                                      local_laplace,
+                                      local_rhs};
+    const CellLocation                   location = immersed && !ignore_bodies
+                                                      ? immersed->location(cell)
+                                                      : CellLocation::fluid;
     if (location == CellLocation::fluid)
     {
       s.fe_values.reinit(cell);
-      assemble_volume_terms(
-        s.fe_values, s, local_matrix, local_mass, local_laplace, local_rhs);
+      fluid_internal::CellTerms<dim>::assemble(in, s.fe_values, s, local);
     }
     else if (location == CellLocation::cut)
     {
@@ -181,171 +136,12 @@ namespace permeate
                                immersed->cut_cell(cell).fluid,
                                s.fe_values.get_update_flags());
       fluid_part.reinit(cell);
-      assemble_volume_terms(
-        fluid_part, s, local_matrix, local_mass, local_laplace, local_rhs);
+      fluid_internal::CellTerms<dim>::assemble(in, fluid_part, s, local);
     }
     // Extension and inactive cells: no fluid, no volume terms.
-    if (cell->at_boundary() && !boundary_terms.empty())
-    {
-      const fluid_internal::TermInput<dim> in{nu,
-                                              time,
-                                              time_derivative(),
-                                              {extrapolation[0],
-                                               extrapolation[1]},
-                                              effective_convection(),
-                                              stress_form(),
-                                              exact.get(),
-                                              solution,
-                                              old_solution,
-                                              history_level()};
-      fluid_internal::LocalSystem local{local_matrix, local_laplace, local_rhs};
+    if (cell->at_boundary())
       for (const auto &term : boundary_terms)
         term->assemble(cell, in, s, local);
-    }
-  }
-
-  template <int dim>
-  void
-  NavierStokesSolver<dim>::evaluate_solution(
-    const FEValues<dim>      &fv,
-    ScratchData              &s,
-    const ConvectionTreatment conv) const
-  {
-    const FEValuesExtractors::Vector velocities(0);
-    const FEValuesExtractors::Scalar pressure(dim);
-    fv[velocities].get_function_values(solution, s.u);
-    fv[velocities].get_function_gradients(solution, s.grad_u);
-    fv[velocities].get_function_divergences(solution, s.div_u);
-    fv[pressure].get_function_values(solution, s.p);
-    if (!steady)
-    {
-      fv[velocities].get_function_values(old_solution, s.u_old);
-      fv[velocities].get_function_values(history_level(), s.u_older);
-      if (conv == ConvectionTreatment::explicit_)
-      {
-        fv[velocities].get_function_gradients(old_solution, s.grad_u_old);
-        fv[velocities].get_function_gradients(history_level(), s.grad_u_older);
-      }
-    }
-  }
-
-  template <int dim>
-  void
-  NavierStokesSolver<dim>::assemble_volume_terms(
-    const FEValues<dim> &fv,
-    ScratchData         &s,
-    FullMatrix<double>  *local_matrix,
-    FullMatrix<double>  *local_mass,
-    FullMatrix<double>  *local_laplace,
-    Vector<double>      &local_rhs) const
-  {
-    const FEValuesExtractors::Vector velocities(0);
-    const FEValuesExtractors::Scalar pressure(dim);
-    const unsigned int               nq = fv.n_quadrature_points;
-    const unsigned int               nd = fv.dofs_per_cell;
-    s.resize(nq);
-
-    const ConvectionTreatment conv = effective_convection();
-    evaluate_solution(fv, s, conv);
-
-    // Extrapolation of the convecting velocity u* to the new time level:
-    // second order ((1 + w) u^n - w u^{n-1}, w the step ratio) for BDF2,
-    // first order (u^n) for BDF1 (include/permeate/core/clock.h).
-    const double e0 = extrapolation[0];
-    const double e1 = extrapolation[1];
-    const double a0 = steady ? 0. : bdf_a[0] / dt;
-
-    // The Taylor-Hood element is primitive: every shape function has one
-    // non-zero component, component[i], with scalar value phi[i] and
-    // gradient grad_phi[i]. Working with these skips the many zero
-    // products of the vector-valued form.
-    const std::vector<unsigned int> &component = s.component;
-    const bool implicit_jacobian = conv == ConvectionTreatment::implicit;
-    const bool advective_jacobian
-      = implicit_jacobian || conv == ConvectionTreatment::semi_implicit;
-    const double gamma  = prm.grad_div;
-    const bool   stress = stress_form();
-
-    for (unsigned int q = 0; q < nq; ++q)
-    {
-      const double JxW = fv.JxW(q);
-      for (unsigned int i = 0; i < nd; ++i)
-      {
-        s.phi[i]      = fv.shape_value(i, q);
-        s.grad_phi[i] = fv.shape_grad(i, q);
-      }
-
-      // Momentum residual terms tested with phi_u, apart from the
-      // viscous, pressure and grad-div terms.
-      Tensor<1, dim> r;
-      Tensor<1, dim> u_star;
-      if (!steady)
-      {
-        r += (bdf_a[0] * s.u[q] + bdf_a[1] * s.u_old[q]
-              + bdf_a[2] * s.u_older[q])
-             / dt;
-        u_star = e0 * s.u_old[q] + e1 * s.u_older[q];
-      }
-      // The convecting velocity of the (linearised) advection operator.
-      const Tensor<1, dim> w
-        = conv == ConvectionTreatment::semi_implicit && !steady ? u_star
-                                                                : s.u[q];
-      switch (conv)
-      {
-        case ConvectionTreatment::implicit:
-        case ConvectionTreatment::semi_implicit:
-          r += s.grad_u[q] * w;
-          break;
-        case ConvectionTreatment::explicit_:
-          r += (e0 * s.grad_u_old[q] + e1 * s.grad_u_older[q]) * u_star;
-          break;
-        case ConvectionTreatment::off:
-          break;
-      }
-      if (exact)
-        r -= exact->body_force(fv.quadrature_point(q),
-                               time,
-                               nu,
-                               conv != ConvectionTreatment::off);
-
-      // Viscous flux tested with grad phi_i: nu grad u (gradient form) or
-      // nu (grad u + grad u^T) (stress form, 2 nu eps(u) : eps(v)).
-      const Tensor<2, dim> viscous_flux
-        = stress ? nu * (s.grad_u[q] + transpose(s.grad_u[q]))
-                 : nu * s.grad_u[q];
-      const double gd = gamma * s.div_u[q] - s.p[q];
-      for (unsigned int i = 0; i < nd; ++i)
-      {
-        const unsigned int ci = component[i];
-        if (ci < dim)
-          local_rhs(i) -= (r[ci] * s.phi[i] + viscous_flux[ci] * s.grad_phi[i]
-                           + gd * s.grad_phi[i][ci])
-                          * JxW;
-        else
-          local_rhs(i) += s.phi[i] * s.div_u[q] * JxW;
-
-        if (local_matrix)
-          add_jacobian_row(
-            s,
-            i,
-            nd,
-            w,
-            s.grad_u[q],
-            JacobianCoefficients{
-              gamma, nu, a0, stress, advective_jacobian, implicit_jacobian},
-            JxW,
-            *local_matrix);
-        if (ci == dim && (local_mass || local_laplace))
-          for (unsigned int j = 0; j < nd; ++j)
-            if (component[j] == dim)
-            {
-              if (local_mass)
-                (*local_mass)(i, j) += s.phi[i] * s.phi[j] * JxW;
-              if (local_laplace)
-                (*local_laplace)(i, j) += s.grad_phi[i] * s.grad_phi[j] * JxW;
-            }
-      }
-    }
   }
 
   template <int dim>
@@ -467,18 +263,6 @@ namespace permeate
     FullMatrix<double>                                 *local_laplace,
     Vector<double>                                     &local_rhs,
     const bool                                          ignore_bodies) const;
-  template void
-  NavierStokesSolver<2>::evaluate_solution(const FEValues<2> &,
-                                           ScratchData &,
-                                           const ConvectionTreatment) const;
-  template void
-  NavierStokesSolver<2>::assemble_volume_terms(
-    const FEValues<2>  &fv,
-    ScratchData        &s,
-    FullMatrix<double> *local_matrix,
-    FullMatrix<double> *local_mass,
-    FullMatrix<double> *local_laplace,
-    Vector<double>     &local_rhs) const;
   template void
   NavierStokesSolver<2>::make_boundary_terms();
   template std::vector<std::string>

@@ -16,6 +16,7 @@
 #include <deal.II/lac/vector.h>
 
 #include "cell_scratch.h"
+#include "term_input.h"
 
 #include <memory>
 #include <string>
@@ -25,33 +26,6 @@ namespace permeate
 {
   namespace fluid_internal
   {
-    /// What a term reads of the step being solved (non-dimensional).
-    template <int dim>
-    struct TermInput
-    {
-      double         nu;
-      double         time;
-      TimeDerivative derivative;
-      /// u* = e[0] u^n + e[1] u~, the extrapolated convecting velocity.
-      double extrapolation[2];
-      /// The treatment of this solve (NavierStokesSolver::
-      /// effective_convection()).
-      ConvectionTreatment                               convection;
-      bool                                              stress_form;
-      const ManufacturedSolution<dim>                  *exact;
-      const dealii::TrilinosWrappers::MPI::BlockVector &solution, &old_solution,
-        &history;
-    };
-
-    /// The cell's share of the system: residual -R, and the Jacobian and
-    /// the preconditioner's pressure Laplacian when not null.
-    struct LocalSystem
-    {
-      dealii::FullMatrix<double> *matrix;
-      dealii::FullMatrix<double> *pressure_laplace;
-      dealii::Vector<double>     &rhs;
-    };
-
     template <int dim>
     class BoundaryTerm
     {

@@ -1,6 +1,8 @@
-// Internals of the flow solver shared by its translation units
-// (navier_stokes.cc, immersed_assembly.cc, immersed_solver.cc): the cell
-// scratch data of the assembly and the local-update solver's state.
+// Internals of the flow solver shared by its translation units: the headers
+// of its terms and solvers (cell_terms.h, boundary_terms.h,
+// nitsche_surface.h, ghost_penalty.h, inactive_dofs.h, block_schur_solver.h),
+// small helpers (gather(), the operator's couplings, the rigid velocity as
+// a function) and the local-update solver's state and solve (PatchSolver).
 #pragma once
 
 #include <permeate/fluid/navier_stokes.h>
@@ -29,6 +31,7 @@
 #include "block_schur_solver.h"
 #include "boundary_terms.h"
 #include "cell_scratch.h"
+#include "cell_terms.h"
 #include "ghost_penalty.h"
 #include "inactive_dofs.h"
 #include "nitsche_surface.h"

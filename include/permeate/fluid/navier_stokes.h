@@ -27,6 +27,7 @@
 // loops; the terms and solvers that a scene may or may not need are
 // objects of their own, built only when it needs them (run_summary.txt,
 // `flow terms:', lists them):
+//   cell terms          fluid_internal::CellTerms (cell_terms.cc; always)
 //   boundary terms      fluid_internal::BoundaryTerm (boundary_terms.cc)
 //   immersed bodies     fluid_internal::NitscheSurface (surface terms and
 //                       forces), fluid_internal::GhostPenalty,
@@ -434,12 +435,6 @@ namespace permeate
       dealii::FullMatrix<double> *local_pressure_laplace,
       dealii::Vector<double>     &local_rhs,
       bool                        ignore_bodies = false) const;
-    /// The solution's values and gradients at the cell's quadrature points
-    /// (and the older levels the convection treatment needs) into @p s.
-    void
-    evaluate_solution(const dealii::FEValues<dim> &fv,
-                      ScratchData                 &s,
-                      ConvectionTreatment          conv) const;
     /// local_assemble() on a fluid or cut cell, and on a cut cell the terms
     /// of its immersed surface; the cell's DoF indices into @p indices.
     void
@@ -452,15 +447,6 @@ namespace permeate
       dealii::FullMatrix<double>                   *local_pressure_laplace,
       dealii::Vector<double>                       &local_rhs,
       std::vector<dealii::types::global_dof_index> &indices);
-    /// The volume terms of local_assemble() on the quadrature of @p fv
-    /// (the cell's, or the fluid part of a cut cell), already reinit'ed.
-    void
-    assemble_volume_terms(const dealii::FEValues<dim> &fv,
-                          ScratchData                 &scratch,
-                          dealii::FullMatrix<double>  *local_matrix,
-                          dealii::FullMatrix<double>  *local_pressure_mass,
-                          dealii::FullMatrix<double>  *local_pressure_laplace,
-                          dealii::Vector<double>      &local_rhs) const;
     /// The boundary terms the scene needs (fluid_internal::
     /// make_boundary_terms()), again when the viscous form may change.
     void
