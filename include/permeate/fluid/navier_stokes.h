@@ -523,7 +523,7 @@ namespace permeate
     void
     compute_body_states();
     /// The time derivative of the step being solved, for the terms that
-    /// have one (rigid inertia, the ghost penalty's mass part).
+    /// have one (the cell terms, rigid inertia, the ghost penalty's mass part).
     TimeDerivative
     time_derivative() const;
 
