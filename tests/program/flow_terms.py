@@ -6,7 +6,7 @@ of run_summary.txt must be exactly the list expected from its entries:
 * tests/fluid/constant_pressure.prm (a channel driven by an inlet pressure,
   Stokes, gradient form, direct solver): the cell terms and the inlet
   pressure; no outlet term, no backflow stabilisation (no convection), and
-  nothing of the immersed boundary;
+  none of the terms of immersed bodies;
 * the same with `Inflow/Driving = flux' and implicit convection: the
   backflow term (`Fluid solver/Outlet backflow stabilization = auto': on
   unless the inflow is a shear profile) instead of the inlet pressure; with
