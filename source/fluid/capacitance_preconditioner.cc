@@ -47,6 +47,22 @@ namespace permeate
               double *,
               const int *,
               int *);
+      void
+      daxpy_(const int *,
+             const double *,
+             const double *,
+             const int *,
+             double *,
+             const int *);
+    }
+
+    /// y += a x for dense columns of length n (BLAS: vectorised, where the
+    /// loops below the compiler's -O2 are not).
+    void
+    add_column(const unsigned int n, const double a, const double *x, double *y)
+    {
+      const int size = n, one = 1;
+      daxpy_(&size, &a, x, &one, y, &one);
     }
 
     /// |a cap b| for sorted lists.
@@ -220,16 +236,13 @@ namespace permeate
       block.K.assign(std::size_t(nb) * nb, 0.);
       for (unsigned int i = 0; i < nb; ++i)
         block.K[std::size_t(i) * nb + i] = 1.;
-      // K(:, j) += G_b(:, k) dA(k, j).
+      // K(:, j) += G_b(:, k) dA(k, j): nb x nnz(dA_b) multiply-adds, the
+      // largest cost of the build beside the LU factorisation.
       for (unsigned int k = 0; k < nb; ++k)
       {
         const double *g = &Gb[std::size_t(k) * nb];
         for (const auto &[j, c] : block.rows[k])
-        {
-          double *kj = &block.K[std::size_t(j) * nb];
-          for (unsigned int i = 0; i < nb; ++i)
-            kj[i] += g[i] * c;
-        }
+          add_column(nb, c, g, &block.K[std::size_t(j) * nb]);
       }
       // The rigid part: the block's bodies, their columns B_b (local
       // positions) and D^-1 restricted to them.
@@ -253,21 +266,17 @@ namespace permeate
       std::vector<double> GB(std::size_t(nb) * nr, 0.), w(nb);
       for (unsigned int a = 0; a < nr; ++a)
         for (const auto &[k, v] : block.rigid_columns[a])
-          for (unsigned int i = 0; i < nb; ++i)
-            GB[std::size_t(a) * nb + i] += Gb[std::size_t(k) * nb + i] * v;
+          add_column(nb, v, &Gb[std::size_t(k) * nb], &GB[std::size_t(a) * nb]);
       for (unsigned int c = 0; c < nr; ++c)
       {
         std::fill(w.begin(), w.end(), 0.);
         for (unsigned int a = 0; a < nr; ++a)
-          for (unsigned int i = 0; i < nb; ++i)
-            w[i]
-              += GB[std::size_t(a) * nb + i] * block.rigid_inverse[a * nr + c];
+          add_column(nb,
+                     block.rigid_inverse[a * nr + c],
+                     &GB[std::size_t(a) * nb],
+                     w.data());
         for (const auto &[j, v] : block.rigid_columns[c])
-        {
-          double *kj = &block.K[std::size_t(j) * nb];
-          for (unsigned int i = 0; i < nb; ++i)
-            kj[i] -= w[i] * v;
-        }
+          add_column(nb, -v, w.data(), &block.K[std::size_t(j) * nb]);
       }
       block.factorize();
     }

@@ -462,11 +462,37 @@ namespace permeate
       SolverFGMRES<TrilinosVector> fgmres(
         control,
         SolverFGMRES<TrilinosVector>::AdditionalData(local_update_restart));
-      x = 0;
+      x                       = 0;
+      unsigned int iterations = 0;
       try
       {
-        if (norm > 0)
+        if (norm > 0 && ps.capacitance_now)
+        {
+          // The capacitance preconditioner is exact for one block: one
+          // application solves the system up to rounding. Its true residual
+          // is checked, and FGMRES runs on what is left only if that is not
+          // small enough. (deal.II 9.4's FGMRES tests convergence from its
+          // second iteration on, so it would always apply the
+          // preconditioner twice: two more solves with A0 per step.)
+          pre.vmult(x, b);
+          iterations = 1;
+          TrilinosVector r(b);
+          op.vmult(r, x);
+          r.sadd(-1., 1., b);
+          if (r.l2_norm() > control.tolerance())
+          {
+            TrilinosVector d(x);
+            d = 0;
+            fgmres.solve(op, d, r, pre);
+            x += d;
+            iterations += control.last_step();
+          }
+        }
+        else if (norm > 0)
+        {
           fgmres.solve(op, x, b, pre);
+          iterations = control.last_step();
+        }
       }
       catch (const SolverControl::NoConvergence &e)
       {
@@ -478,7 +504,7 @@ namespace permeate
           << control.tolerance() << ")";
         throw LocalUpdateFailure(s.str());
       }
-      ps.iterations = control.last_step();
+      ps.iterations = iterations;
 
       // W = D^-1 (g - B^T x).
       Vector<double> c(m), dW(m);
@@ -490,7 +516,7 @@ namespace permeate
         ps.rigid_block_inverse.vmult(dW, c);
       }
       rigid_update.assign(dW.begin(), dW.end());
-      return control.last_step();
+      return iterations;
     }
   } // namespace fluid_internal
 
