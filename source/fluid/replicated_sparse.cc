@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <numeric>
-#include <unordered_map>
 
 namespace permeate
 {
@@ -77,45 +76,60 @@ namespace permeate
             std::vector<size_type>       &cols,
             std::vector<double>          &vals)
       {
+        // Dense look-up tables over the index range (a few hundred
+        // thousand at most; cheaper than sorting and hashing the some 10^5
+        // triplets of a step, which come in runs of one row per cell).
+        size_type largest = 0;
+        for (std::size_t e = 0; e < tr.size(); ++e)
+          largest = std::max({largest, tr[e], tc[e]});
+        const std::size_t n_indices = tr.empty() ? 0 : largest + 1;
+
         // Distinct rows, sorted, and each triplet's row slot.
-        rows = tr;
-        std::sort(rows.begin(), rows.end());
-        rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
-        std::vector<unsigned int> slot(tr.size());
+        std::vector<int> row_slot(n_indices, -1);
+        for (const size_type r : tr)
+          row_slot[r] = 0;
+        rows.clear();
+        for (std::size_t i = 0; i < n_indices; ++i)
+          if (row_slot[i] == 0)
+          {
+            row_slot[i] = rows.size();
+            rows.push_back(i);
+          }
         std::vector<unsigned int> count(rows.size() + 1, 0);
         for (std::size_t e = 0; e < tr.size(); ++e)
-        {
-          slot[e]
-            = std::lower_bound(rows.begin(), rows.end(), tr[e]) - rows.begin();
-          ++count[slot[e] + 1];
-        }
+          ++count[row_slot[tr[e]] + 1];
         std::partial_sum(count.begin(), count.end(), count.begin());
         // A stable counting sort by row.
         std::vector<unsigned int> order(tr.size());
         {
           std::vector<unsigned int> next(count.begin(), count.end() - 1);
           for (std::size_t e = 0; e < tr.size(); ++e)
-            order[next[slot[e]]++] = e;
+            order[next[row_slot[tr[e]]]++] = e;
         }
         start.assign(1, 0);
         cols.clear();
         vals.clear();
-        std::unordered_map<size_type, unsigned int> position;
-        std::vector<std::pair<size_type, double>>   row_entries;
+        // Within a row: the first appearance of a column gets its slot,
+        // later ones add to it in input order.
+        std::vector<int>                          position(n_indices, -1);
+        std::vector<std::pair<size_type, double>> row_entries;
         for (std::size_t r = 0; r < rows.size(); ++r)
         {
-          position.clear();
           row_entries.clear();
           for (unsigned int k = count[r]; k < count[r + 1]; ++k)
           {
             const unsigned int e = order[k];
-            const auto [it, fresh]
-              = position.emplace(tc[e], row_entries.size());
-            if (fresh)
+            int               &p = position[tc[e]];
+            if (p < 0)
+            {
+              p = row_entries.size();
               row_entries.emplace_back(tc[e], tv[e]);
+            }
             else
-              row_entries[it->second].second += tv[e];
+              row_entries[p].second += tv[e];
           }
+          for (const auto &entry : row_entries)
+            position[entry.first] = -1;
           std::sort(row_entries.begin(),
                     row_entries.end(),
                     [](const auto &a, const auto &b)
