@@ -126,7 +126,7 @@ namespace permeate
     if (location == CellLocation::fluid)
     {
       s.fe_values.reinit(cell);
-      fluid_internal::CellTerms<dim>::assemble(in, s.fe_values, s, local);
+      fluid_internal::CellTerms<dim>::assemble(cell, in, s.fe_values, s, local);
     }
     else if (location == CellLocation::cut)
     {
@@ -136,7 +136,7 @@ namespace permeate
                                immersed->cut_cell(cell).fluid,
                                s.fe_values.get_update_flags());
       fluid_part.reinit(cell);
-      fluid_internal::CellTerms<dim>::assemble(in, fluid_part, s, local);
+      fluid_internal::CellTerms<dim>::assemble(cell, in, fluid_part, s, local);
     }
     // Extension and inactive cells: no fluid, no volume terms.
     if (cell->at_boundary())

@@ -68,7 +68,9 @@ namespace permeate
       std::vector<dealii::Tensor<2, dim>> grad_u, grad_u_old, grad_u_older;
       std::vector<double>                 div_u, p;
       std::vector<dealii::Tensor<2, dim>> face_grad_u;
-      std::vector<double>                 phi;
+      /// The cell's DoF values of the solution and its two older levels.
+      std::vector<double> dof_values, old_dof_values, older_dof_values;
+      std::vector<double> phi;
       std::vector<dealii::Tensor<1, dim>> grad_phi;
       std::vector<unsigned int>           component;
     };

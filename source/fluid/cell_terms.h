@@ -6,6 +6,8 @@
 // include/permeate/fluid/navier_stokes.h). Every scene has them.
 #pragma once
 
+#include <deal.II/dofs/dof_handler.h>
+
 #include <deal.II/fe/fe_values.h>
 
 #include "cell_scratch.h"
@@ -19,11 +21,15 @@ namespace permeate
     class CellTerms
     {
     public:
+      using CellIterator =
+        typename dealii::DoFHandler<dim>::active_cell_iterator;
+
       /// -R_K on the quadrature of @p fv (the cell's, or the fluid part of a
-      /// cut cell, already reinit'ed) into @p local, and the matrices
-      /// @p local asks for.
+      /// cut cell, already reinit'ed on @p cell) into @p local, and the
+      /// matrices @p local asks for.
       static void
-      assemble(const TermInput<dim>        &in,
+      assemble(const CellIterator          &cell,
+               const TermInput<dim>        &in,
                const dealii::FEValues<dim> &fv,
                CellScratch<dim>            &scratch,
                LocalSystem                 &local);
@@ -32,7 +38,8 @@ namespace permeate
       /// The solution's values and gradients at the quadrature points (and
       /// the older levels the convection treatment needs) into @p s.
       static void
-      evaluate_solution(const TermInput<dim>        &in,
+      evaluate_solution(const CellIterator          &cell,
+                        const TermInput<dim>        &in,
                         const dealii::FEValues<dim> &fv,
                         CellScratch<dim>            &s);
     };

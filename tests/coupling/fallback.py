@@ -10,8 +10,9 @@ DEM contact and DLVO, d/h = 4). Checked: the run completes; run_summary.txt
 counts the fallbacks (at least one per step: 12 or more); the first failure
 is reported on the terminal; and the time series and particle track agree
 with the reference path (`Particle operator = refactorise', a new
-factorisation every step) to 1e-9 of each column's scale -- the fallback
-solves the same system with the same direct solver. So do the local update's
+factorisation every step) to 1e-8 of each column's scale -- the fallback
+solves the same system with the same direct solver (the local update to the
+linear tolerance). So do the local update's
 own solves with either preconditioner (capacitance, patch), which must not
 fall back here."""
 import sys
@@ -49,6 +50,13 @@ for run_name, f in [(r, f) for r in ["forced", "capacitance", "patch"]
             d = abs(x[col] - y[col]) / scale
             if d > worst:
                 worst, where = d, col
-    check_true(f"{run_name} {f}: against refactorise within 1e-9 of each column's scale",
-               worst <= 1e-9, f"(largest {worst:.3g}, in {where})")
+    # 1e-8: the local update solves to the linear tolerance (relative
+    # residual 1e-10), not exactly. Since the capacitance preconditioner is
+    # applied once (2026-12-24; a residual of 1e-13 to 1e-12 of the
+    # right-hand side) instead of twice, omega differs from the reference
+    # path by 2.4e-9 of its scale (3.3e-8 rad/s of 13.5, three units of its
+    # tenth printed digit); it was within 1e-9 before. The fallback itself
+    # (forced) stays within 7.4e-11.
+    check_true(f"{run_name} {f}: against refactorise within 1e-8 of each column's scale",
+               worst <= 1e-8, f"(largest {worst:.3g}, in {where})")
 finish()
