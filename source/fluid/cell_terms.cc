@@ -68,6 +68,30 @@ namespace permeate
           matrix(i, j) += a * JxW;
         }
       }
+
+      /// Row @p i (a pressure shape function) of the preconditioner's
+      /// pressure mass matrix and Laplacian, those @p local asks for.
+      template <typename Scratch>
+      void
+      add_pressure_matrix_rows(const Scratch     &s,
+                               const unsigned int i,
+                               const unsigned int nd,
+                               const double       JxW,
+                               LocalSystem       &local)
+      {
+        if (!local.pressure_mass && !local.pressure_laplace)
+          return;
+        const unsigned int pressure = s.grad_phi[0].dimension;
+        for (unsigned int j = 0; j < nd; ++j)
+          if (s.component[j] == pressure)
+          {
+            if (local.pressure_mass)
+              (*local.pressure_mass)(i, j) += s.phi[i] * s.phi[j] * JxW;
+            if (local.pressure_laplace)
+              (*local.pressure_laplace)(i, j)
+                += s.grad_phi[i] * s.grad_phi[j] * JxW;
+          }
+      }
     } // namespace
 
     template <int dim>
@@ -259,16 +283,8 @@ namespace permeate
                 gamma, nu, a0, stress, advective_jacobian, implicit_jacobian},
               JxW,
               *local.matrix);
-          if (ci == dim && (local.pressure_mass || local.pressure_laplace))
-            for (unsigned int j = 0; j < nd; ++j)
-              if (component[j] == dim)
-              {
-                if (local.pressure_mass)
-                  (*local.pressure_mass)(i, j) += s.phi[i] * s.phi[j] * JxW;
-                if (local.pressure_laplace)
-                  (*local.pressure_laplace)(i, j)
-                    += s.grad_phi[i] * s.grad_phi[j] * JxW;
-              }
+          if (ci == dim)
+            add_pressure_matrix_rows(s, i, nd, JxW, local);
         }
       }
     }

@@ -126,37 +126,23 @@ namespace permeate
       }
     }
 
-    template <int dim>
-    void
-    GhostPenalty<dim>::assemble(const Input                    &in,
-                                TrilinosWrappers::SparseMatrix *matrix,
-                                ReplicatedSparseMatrix         *change,
-                                BlockVector                    &rhs) const
+    namespace
     {
-      if (faces_.empty())
-        return;
-      const auto            &fe       = in.fe;
-      const auto            &solution = in.solution;
-      const bool             steady   = in.time.steady;
-      const auto            &bdf_a    = in.time.a;
-      const double           nu       = in.nu;
-      const QGauss<dim - 1>  quadrature(fe.degree + 1);
-      FEInterfaceValues<dim> fiv(in.mapping,
-                                 fe,
-                                 quadrature,
-                                 update_gradients | update_hessians
-                                   | update_3rd_derivatives | update_JxW_values
-                                   | update_normal_vectors);
-      const unsigned int     ku = fe.degree, kp = fe.degree - 1;
-      const double           a0 = in.time.leading();
-      // A: the parts acting on the new solution (velocity and pressure), M:
-      // the velocity part that acts on the BDF time derivative, so that a
-      // steady state does not depend on the time step.
-      FullMatrix<double> A, M;
-      Vector<double>     local_rhs, local_u, local_dudt, tmp;
-      // Normal derivatives of order 1..3 of each component of shape i.
-      std::vector<std::array<std::array<double, 3>, dim + 1>> d;
-      for (const auto &g : faces_)
+      /// The penalty's matrices of face @p g with the scales @p sv, @p sm,
+      /// @p sp (GhostPenalty::assemble): A (velocity and pressure) and M
+      /// (the velocity part on the time derivative), with its DoFs.
+      template <int dim, typename FaceType, typename Matrices>
+      void
+      compute_face_matrices(
+        const FaceType                                          &g,
+        const double                                             sv,
+        const double                                             sm,
+        const double                                             sp,
+        FEInterfaceValues<dim>                                  &fiv,
+        const unsigned int                                       ku,
+        const unsigned int                                       kp,
+        std::vector<std::array<std::array<double, 3>, dim + 1>> &d,
+        Matrices                                                &fm)
       {
         fiv.reinit(g.cell,
                    g.face,
@@ -164,22 +150,17 @@ namespace permeate
                    g.neighbor,
                    g.neighbor_face,
                    g.neighbor_subface);
-        const unsigned int n_if    = fiv.n_current_interface_dofs();
-        const auto         indices = fiv.get_interface_dof_indices();
+        const unsigned int n_if = fiv.n_current_interface_dofs();
+        fm.indices              = fiv.get_interface_dof_indices();
+        fm.sv                   = sv;
+        fm.sm                   = sm;
+        fm.sp                   = sp;
+        FullMatrix<double> &A   = fm.A;
+        FullMatrix<double> &M   = fm.M;
         A.reinit(n_if, n_if);
         M.reinit(n_if, n_if);
-        local_rhs.reinit(n_if);
-        local_u.reinit(n_if);
-        local_dudt.reinit(n_if);
-        tmp.reinit(n_if);
         d.resize(n_if);
-        // Scales (non-dimensional, U = 1): the viscous and convective
-        // velocity scale nu + h, the mass scale h^2 (times a0/dt), and the
-        // pressure 1/(nu + h).
-        const double h  = std::min(mesh_size(g.cell), mesh_size(g.neighbor));
-        const double sv = g.weight * in.gamma_velocity * (nu + h);
-        const double sm = g.weight * in.gamma_velocity * h * h;
-        const double sp = g.weight * in.gamma_pressure / (nu + h);
+        const double h = std::min(mesh_size(g.cell), mesh_size(g.neighbor));
         for (unsigned int q = 0; q < fiv.n_quadrature_points; ++q)
         {
           const Tensor<1, dim> n   = fiv.normal(q);
@@ -216,6 +197,66 @@ namespace permeate
               M(i, j) += sm * u * JxW;
             }
         }
+      }
+    } // namespace
+
+    template <int dim>
+    void
+    GhostPenalty<dim>::assemble(const Input                    &in,
+                                TrilinosWrappers::SparseMatrix *matrix,
+                                ReplicatedSparseMatrix         *change,
+                                BlockVector                    &rhs) const
+    {
+      if (faces_.empty())
+        return;
+      const auto            &fe       = in.fe;
+      const auto            &solution = in.solution;
+      const bool             steady   = in.time.steady;
+      const auto            &bdf_a    = in.time.a;
+      const double           nu       = in.nu;
+      const QGauss<dim - 1>  quadrature(fe.degree + 1);
+      FEInterfaceValues<dim> fiv(in.mapping,
+                                 fe,
+                                 quadrature,
+                                 update_gradients | update_hessians
+                                   | update_3rd_derivatives | update_JxW_values
+                                   | update_normal_vectors);
+      const unsigned int     ku = fe.degree, kp = fe.degree - 1;
+      const double           a0 = in.time.leading();
+      // A: the parts acting on the new solution (velocity and pressure), M:
+      // the velocity part that acts on the BDF time derivative, so that a
+      // steady state does not depend on the time step.
+      FullMatrix<double> A;
+      Vector<double>     local_rhs, local_u, local_dudt, tmp;
+      // Normal derivatives of order 1..3 of each component of shape i.
+      std::vector<std::array<std::array<double, 3>, dim + 1>> d;
+      std::map<std::array<int, 4>, FaceMatrices>              kept;
+      for (const auto &g : faces_)
+      {
+        // Scales (non-dimensional, U = 1): the viscous and convective
+        // velocity scale nu + h, the mass scale h^2 (times a0/dt), and the
+        // pressure 1/(nu + h).
+        const double h  = std::min(mesh_size(g.cell), mesh_size(g.neighbor));
+        const double sv = g.weight * in.gamma_velocity * (nu + h);
+        const double sm = g.weight * in.gamma_velocity * h * h;
+        const double sp = g.weight * in.gamma_pressure / (nu + h);
+        const std::array<int, 4> key{
+          {g.cell->level(), g.cell->index(), int(g.face), int(g.subface)}};
+        FaceMatrices &fm  = kept[key];
+        const auto    old = face_matrices.find(key);
+        if (old != face_matrices.end() && old->second.sv == sv
+            && old->second.sm == sm && old->second.sp == sp)
+          fm = std::move(old->second);
+        else
+          compute_face_matrices(g, sv, sm, sp, fiv, ku, kp, d, fm);
+        const auto        &indices  = fm.indices;
+        const unsigned int n_if     = indices.size();
+        A                           = fm.A;
+        const FullMatrix<double> &M = fm.M;
+        local_rhs.reinit(n_if);
+        local_u.reinit(n_if);
+        local_dudt.reinit(n_if);
+        tmp.reinit(n_if);
         for (unsigned int i = 0; i < n_if; ++i)
         {
           local_u(i) = solution(indices[i]);
@@ -239,6 +280,7 @@ namespace permeate
           in.constraints.distribute_local_to_global(A, indices, *change);
         in.constraints.distribute_local_to_global(local_rhs, indices, rhs);
       }
+      face_matrices = std::move(kept);
     }
 
     template class GhostPenalty<2>;

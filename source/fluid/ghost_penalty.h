@@ -13,6 +13,7 @@
 #include <deal.II/fe/mapping.h>
 
 #include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
@@ -20,6 +21,7 @@
 #include "replicated_sparse.h"
 
 #include <array>
+#include <map>
 #include <vector>
 
 namespace permeate
@@ -85,6 +87,7 @@ namespace permeate
       {
         faces_.clear();
         keys.clear();
+        face_matrices.clear();
       }
       const std::vector<Face> &
       faces() const
@@ -110,6 +113,21 @@ namespace permeate
       std::vector<Face> faces_;
       /// (level, index, face) of the faces, to tell whether they changed.
       std::vector<std::array<int, 3>> keys;
+
+      /// The matrices of a face, which depend on its cells and the
+      /// coefficients only, not on where the surface cuts them: kept for
+      /// the faces of the last assembly, so that a body moving by a fraction
+      /// of a cell per step recomputes only the faces it newly reaches (the
+      /// third derivatives of the shape functions on both cells are the
+      /// cost).
+      struct FaceMatrices
+      {
+        double sv, sm, sp; ///< the scales they were computed with
+        std::vector<dealii::types::global_dof_index> indices;
+        dealii::FullMatrix<double>                   A, M;
+      };
+      /// Keyed by (level, index, face, subface) of the face's cell.
+      mutable std::map<std::array<int, 4>, FaceMatrices> face_matrices;
     };
   } // namespace fluid_internal
 } // namespace permeate

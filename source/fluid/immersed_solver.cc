@@ -317,11 +317,14 @@ namespace permeate
       ps.change_row_in_patch.resize(ps.change.rows.size());
       for (unsigned int r = 0; r < ps.change.rows.size(); ++r)
         ps.change_row_in_patch[r] = position_in(ps.dofs, ps.change.rows[r]);
+      // (Each distinct column looked up once, not once per entry.)
+      std::vector<unsigned int> column_in_patch(ps.change.column_set.size());
+      for (unsigned int c = 0; c < column_in_patch.size(); ++c)
+        column_in_patch[c] = position_in(ps.dofs, ps.change.column_set[c]);
       ps.change_column_in_patch.resize(ps.change.column_position.size());
       for (unsigned int e = 0; e < ps.change.column_position.size(); ++e)
         ps.change_column_in_patch[e]
-          = position_in(ps.dofs,
-                        ps.change.column_set[ps.change.column_position[e]]);
+          = column_in_patch[ps.change.column_position[e]];
       ps.rigid_rows_in_patch.resize(m);
       for (unsigned int k = 0; k < m; ++k)
       {

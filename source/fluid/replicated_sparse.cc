@@ -186,15 +186,24 @@ namespace permeate
         row_start = std::move(start);
         values    = std::move(v);
       }
-      column_set = c;
-      std::sort(column_set.begin(), column_set.end());
-      column_set.erase(std::unique(column_set.begin(), column_set.end()),
-                       column_set.end());
+      // The distinct columns, sorted, and each entry's position among them
+      // (a dense table over the column range, as in merge()).
+      size_type largest = 0;
+      for (const size_type col : c)
+        largest = std::max(largest, col);
+      std::vector<int> slot(c.empty() ? 0 : largest + 1, -1);
+      for (const size_type col : c)
+        slot[col] = 0;
+      column_set.clear();
+      for (std::size_t i = 0; i < slot.size(); ++i)
+        if (slot[i] == 0)
+        {
+          slot[i] = column_set.size();
+          column_set.push_back(i);
+        }
       column_position.resize(c.size());
       for (std::size_t e = 0; e < c.size(); ++e)
-        column_position[e]
-          = std::lower_bound(column_set.begin(), column_set.end(), c[e])
-            - column_set.begin();
+        column_position[e] = slot[c[e]];
     }
 
     void
