@@ -56,8 +56,7 @@ namespace permeate
              const int *);
     }
 
-    /// y += a x for dense columns of length n (BLAS: vectorised, where the
-    /// loops below the compiler's -O2 are not).
+    /// y += a x for dense columns of length n, with BLAS's daxpy.
     void
     add_column(const unsigned int n, const double a, const double *x, double *y)
     {
@@ -310,7 +309,12 @@ namespace permeate
                  missing.begin(),
                  missing.end(),
                  std::back_inserter(all));
-      // G(all, missing) from A0, and G(missing, old) = (A0^-T)(old, missing)^T.
+      // G(all, missing) from A0, and G(missing, old) = (A0^-T)(old, missing)^T
+      // from the factorisation of A0^T. (MUMPS 5.5 ignores ICNTL(9), the
+      // transposed solve, in the inverse-entries mode ICNTL(30): tried
+      // 2026-12-24, the entries came back untransposed, up to 19% off where
+      // A0^-1 is not symmetric, while those of A0^T agree with the direct
+      // entries to 1e-13.)
       const auto new_columns = ps.base->solver.inverse_entries(all, missing);
       const auto new_rows
         = ps.base->transpose.inverse_entries(cache.dofs, missing);

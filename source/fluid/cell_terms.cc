@@ -105,9 +105,10 @@ namespace permeate
       // of a Trilinos vector looks its index up in the vector's map), then
       // summed with the primitive shape functions: each has one non-zero
       // component. The sums run over the shape functions in their order, as
-      // FEValuesViews' do, so the values are the same to the last bit; this
-      // is 3-4 times faster on the cells of a step (every cell's right-hand
-      // side reads the solution).
+      // FEValuesViews' do, so the values are the same to the last bit.
+      // Every cell's right-hand side reads the solution: on the single
+      // passage this took 7.4 ms of a step with FEValuesViews, about 4 ms
+      // now (perf, 2026-12-24).
       const bool unsteady = !in.derivative.steady;
       const bool explicit_convection
         = unsteady && in.convection == ConvectionTreatment::explicit_;
