@@ -14,6 +14,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -222,6 +223,16 @@ namespace
 int
 main(int argc, char *argv[])
 {
+  // Open MPI 4.1's shared-file-pointer component `sm' (chosen by MPI-IO's
+  // ompio whenever a file is opened, as the checkpoint's mesh files are by
+  // Triangulation::save and load) keys a named POSIX semaphore on the file's
+  // base name (/dev/shm/sem.OMPIO_mesh_fixed.data): a run killed while it
+  // held it, or another run opening a file of the same name at the same
+  // time, left the next two-rank restart waiting in MPI_File_open for ever
+  // (seen 2026-12-24 in program.restart under ctest -j 2). permeate uses no
+  // shared file pointers; the component is excluded unless the user set
+  // the parameter. Read by MPI_Init, so set before it.
+  setenv("OMPI_MCA_sharedfp", "^sm", 0);
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const bool                               root
     = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
