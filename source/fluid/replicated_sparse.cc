@@ -63,6 +63,30 @@ namespace permeate
 
     namespace
     {
+      /// The distinct values of @p values, sorted, into @p distinct, and
+      /// the table value -> position in @p distinct (-1 where absent), dense
+      /// over [0, max value] (4 bytes per index, allocated per call): cheaper
+      /// than sorting and hashing the entries of a step (on
+      /// the single passage compress() took 3.4 ms of a step with sorting
+      /// and hashing, 0.6 ms with the tables; 2026-12-24).
+      std::vector<int>
+      distinct_sorted(const std::vector<size_type> &values,
+                      std::vector<size_type>       &distinct,
+                      const size_type               largest)
+      {
+        std::vector<int> slot(values.empty() ? 0 : largest + 1, -1);
+        for (const size_type v : values)
+          slot[v] = 0;
+        distinct.clear();
+        for (std::size_t i = 0; i < slot.size(); ++i)
+          if (slot[i] == 0)
+          {
+            slot[i] = distinct.size();
+            distinct.push_back(i);
+          }
+        return slot;
+      }
+
       /// Merge triplets into CSR rows: entries grouped by row (rows sorted),
       /// within a row by column (sorted); equal (row, column) summed in the
       /// order of the input, which makes the result depend only on that
@@ -76,26 +100,13 @@ namespace permeate
             std::vector<size_type>       &cols,
             std::vector<double>          &vals)
       {
-        // Dense look-up tables over the index range (4 bytes per index,
-        // allocated per call) instead of sorting and hashing the triplets:
-        // on the single passage compress() took 3.4 ms of a step with them,
-        // 0.6 ms with the tables (2026-12-24).
         size_type largest = 0;
         for (std::size_t e = 0; e < tr.size(); ++e)
           largest = std::max({largest, tr[e], tc[e]});
         const std::size_t n_indices = tr.empty() ? 0 : largest + 1;
 
         // Distinct rows, sorted, and each triplet's row slot.
-        std::vector<int> row_slot(n_indices, -1);
-        for (const size_type r : tr)
-          row_slot[r] = 0;
-        rows.clear();
-        for (std::size_t i = 0; i < n_indices; ++i)
-          if (row_slot[i] == 0)
-          {
-            row_slot[i] = rows.size();
-            rows.push_back(i);
-          }
+        const std::vector<int>    row_slot = distinct_sorted(tr, rows, largest);
         std::vector<unsigned int> count(rows.size() + 1, 0);
         for (std::size_t e = 0; e < tr.size(); ++e)
           ++count[row_slot[tr[e]] + 1];
@@ -187,21 +198,11 @@ namespace permeate
         row_start = std::move(start);
         values    = std::move(v);
       }
-      // The distinct columns, sorted, and each entry's position among them
-      // (a dense table over the column range, as in merge()).
+      // The distinct columns, sorted, and each entry's position among them.
       size_type largest = 0;
       for (const size_type col : c)
         largest = std::max(largest, col);
-      std::vector<int> slot(c.empty() ? 0 : largest + 1, -1);
-      for (const size_type col : c)
-        slot[col] = 0;
-      column_set.clear();
-      for (std::size_t i = 0; i < slot.size(); ++i)
-        if (slot[i] == 0)
-        {
-          slot[i] = column_set.size();
-          column_set.push_back(i);
-        }
+      const std::vector<int> slot = distinct_sorted(c, column_set, largest);
       column_position.resize(c.size());
       for (std::size_t e = 0; e < c.size(); ++e)
         column_position[e] = slot[c[e]];
