@@ -89,6 +89,16 @@ namespace permeate
         }
       }
     }
+    /// MUMPS's ordering, ICNTL(7): METIS nested dissection when MUMPS has
+    /// it. Debian's MUMPS 5.5 is built without METIS and SCOTCH, and then
+    /// takes PORD (INFOG(7) = 4, measured 2026-12-20 on the 33 111-DoF D = 5
+    /// um pore: 4.20e6 factor entries; AMD 4.26e6, QAMD 4.26e6, AMF 4.27e6,
+    /// METIS_NodeND called by us and given as PERM_IN 4.74e6, with equal or
+    /// slower solves). The earlier measurement "10% faster than AMD" was
+    /// therefore PORD's. PORD is also the slowest to compute (124 ms of
+    /// analysis on the 29 645-DoF pore mesh against 30 ms with AMD, AMF or
+    /// QAMD, 2026-12-24), which use_ordering_of() avoids.
+    constexpr int computed_ordering = 5;
   } // namespace
 
   struct DirectFactorization::Implementation
@@ -142,6 +152,9 @@ namespace permeate
     std::vector<int>       rows, cols;
     std::vector<double>    values;
     int                    n = 0;
+    /// The ordering (MUMPS's SYM_PERM, 1-based) of the last analysis, and
+    /// the one use_ordering_of() gave for the next (host only).
+    std::vector<int> ordering, given_ordering;
     // The right-hand side and solution on the host: the global indices of
     // every process's owned entries, in process order (host only).
     std::vector<int>            vector_indices, vector_counts, vector_offsets;
@@ -215,19 +228,12 @@ namespace permeate
         mumps.sym = 0; // unsymmetric
         mumps.job = job_init;
         dmumps_c(&mumps);
-        mumps_active    = true;
-        icntl(mumps, 1) = -1; // no messages
-        icntl(mumps, 2) = -1;
-        icntl(mumps, 3) = -1;
-        icntl(mumps, 4) = 0;
-        // METIS nested dissection when MUMPS has it. Debian's MUMPS 5.5 is
-        // built without METIS and SCOTCH, and then takes PORD (INFOG(7) =
-        // 4, measured 2026-12-20 on the 33 111-DoF D = 5 um pore: 4.20e6
-        // factor entries; AMD 4.26e6, QAMD 4.26e6, AMF 4.27e6, METIS_NodeND
-        // called by us and given as PERM_IN 4.74e6, with equal or slower
-        // solves). The earlier measurement "10% faster than AMD" was
-        // therefore PORD's.
-        icntl(mumps, 7)  = 5;
+        mumps_active     = true;
+        icntl(mumps, 1)  = -1; // no messages
+        icntl(mumps, 2)  = -1;
+        icntl(mumps, 3)  = -1;
+        icntl(mumps, 4)  = 0;
+        icntl(mumps, 7)  = computed_ordering;
         icntl(mumps, 18) = serial ? 0 : 3; // centralised / distributed
         mumps.n          = n;
       }
@@ -254,8 +260,16 @@ namespace permeate
     {
       if (on_mumps)
       {
-        mumps.job = job_analyse;
+        // A given ordering (use_ordering_of()) for a matrix of this size.
+        const bool given = rank == 0 && given_ordering.size() == std::size_t(n);
+        icntl(mumps, 7)  = given ? 1 : computed_ordering;
+        mumps.perm_in    = given ? given_ordering.data() : nullptr;
+        mumps.job        = job_analyse;
         dmumps_c(&mumps);
+        mumps.perm_in = nullptr;
+        given_ordering.clear();
+        if (rank == 0 && infog(mumps, 1) >= 0 && mumps.sym_perm != nullptr)
+          ordering.assign(mumps.sym_perm, mumps.sym_perm + n);
       }
       check("analysis");
       analysed = true;
@@ -484,6 +498,12 @@ namespace permeate
                 ExcMessage(package + ": symbolic factorisation failed"));
     AssertThrow(impl->amesos->NumericFactorization() == 0,
                 ExcMessage(package + ": numeric factorisation failed"));
+  }
+
+  void
+  DirectFactorization::use_ordering_of(const DirectFactorization &other)
+  {
+    impl->given_ordering = other.impl->ordering;
   }
 
   void

@@ -123,13 +123,20 @@ namespace permeate
                                                     base.matrix);
       }
     base.matrix.compress(VectorOperation::add);
+    // Every A0 of this patch solver has the mesh's pattern: a new one (a
+    // new time coefficient) and A0^T take the ordering of the last.
+    if (!ps.base_stash.empty())
+      base.solver.use_ordering_of(ps.base_stash.front()->solver);
     base.solver.initialize(base.matrix,
                            prm.direct_solver_package,
                            prm.serial_direct_solver);
     base.caches.clear(); // inverse entries of the old A0
     if (use_capacitance())
+    {
+      base.transpose.use_ordering_of(base.solver);
       base.transpose.initialize_transpose(base.matrix,
                                           prm.serial_direct_solver);
+    }
     ++stats.preconditioner_builds;
     base.time_coeff = a0;
     ps.base_block_dofs.clear(); // the patch's rows of A0 are out of date
