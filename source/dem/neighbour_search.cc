@@ -233,23 +233,18 @@ namespace permeate
                 });
     }
 
-    template class CellList<2>;
-    template class CellList<3>;
-    template void
-    find_pairs_brute_force<2>(const std::vector<Particle<2>> &,
-                              const Periodicity<2> &,
-                              double,
-                              std::vector<NeighbourPair> &);
-    template void
-    find_pairs_brute_force<3>(const std::vector<Particle<3>> &,
-                              const Periodicity<3> &,
-                              double,
-                              std::vector<NeighbourPair> &);
-    template void
-    sort_pairs<2>(const std::vector<Particle<2>> &,
-                  std::vector<NeighbourPair> &);
-    template void
-    sort_pairs<3>(const std::vector<Particle<3>> &,
-                  std::vector<NeighbourPair> &);
+#define PERMEATE_DEM_INSTANTIATE(dim)                               \
+  template class CellList<dim>;                                     \
+  template void find_pairs_brute_force<dim>(                        \
+    const std::vector<Particle<dim>> &,                             \
+    const Periodicity<dim> &,                                       \
+    double,                                                         \
+    std::vector<NeighbourPair> &);                                  \
+  template void sort_pairs<dim>(const std::vector<Particle<dim>> &, \
+                                std::vector<NeighbourPair> &);
+
+    PERMEATE_DEM_INSTANTIATE(2)
+    PERMEATE_DEM_INSTANTIATE(3)
+#undef PERMEATE_DEM_INSTANTIATE
   } // namespace dem
 } // namespace permeate

@@ -164,21 +164,15 @@ namespace permeate
       return s;
     }
 
-    template double
-    ParticleSystem<2>::uniform01();
-    template bool
-    ParticleSystem<2>::position_is_free(const Vector<2> &, double) const;
-    template void
-    ParticleSystem<2>::remove_and_feed(double);
-    template FeedStatistics
-    ParticleSystem<2>::feed_statistics() const;
-    template double
-    ParticleSystem<3>::uniform01();
-    template bool
-    ParticleSystem<3>::position_is_free(const Vector<3> &, double) const;
-    template void
-    ParticleSystem<3>::remove_and_feed(double);
-    template FeedStatistics
-    ParticleSystem<3>::feed_statistics() const;
+#define PERMEATE_DEM_INSTANTIATE(dim)                                        \
+  template double ParticleSystem<dim>::uniform01();                          \
+  template bool   ParticleSystem<dim>::position_is_free(const Vector<dim> &, \
+                                                      double) const;       \
+  template void   ParticleSystem<dim>::remove_and_feed(double);              \
+  template FeedStatistics ParticleSystem<dim>::feed_statistics() const;
+
+    PERMEATE_DEM_INSTANTIATE(2)
+    PERMEATE_DEM_INSTANTIATE(3)
+#undef PERMEATE_DEM_INSTANTIATE
   } // namespace dem
 } // namespace permeate

@@ -253,41 +253,18 @@ namespace permeate
       forces_valid = true;
     }
 
-    template void
-    ParticleSystem<2>::rebuild_neighbours();
-    template void
-    ParticleSystem<2>::compute_forces(double, bool);
-    template void
-    ParticleSystem<2>::compute_body_forces(bool);
-    template void
-    ParticleSystem<2>::compute_pair_forces(double,
-                                           bool,
-                                           Interaction<2> &,
-                                           InteractionForce<2> &);
-    template void
-    ParticleSystem<2>::compute_wall_forces(double,
-                                           bool,
-                                           Interaction<2> &,
-                                           InteractionForce<2> &);
-    template void
-    ParticleSystem<2>::evaluate_forces();
-    template void
-    ParticleSystem<3>::rebuild_neighbours();
-    template void
-    ParticleSystem<3>::compute_forces(double, bool);
-    template void
-    ParticleSystem<3>::compute_body_forces(bool);
-    template void
-    ParticleSystem<3>::compute_pair_forces(double,
-                                           bool,
-                                           Interaction<3> &,
-                                           InteractionForce<3> &);
-    template void
-    ParticleSystem<3>::compute_wall_forces(double,
-                                           bool,
-                                           Interaction<3> &,
-                                           InteractionForce<3> &);
-    template void
-    ParticleSystem<3>::evaluate_forces();
+#define PERMEATE_DEM_INSTANTIATE(dim)                              \
+  template void ParticleSystem<dim>::rebuild_neighbours();         \
+  template void ParticleSystem<dim>::compute_forces(double, bool); \
+  template void ParticleSystem<dim>::compute_body_forces(bool);    \
+  template void ParticleSystem<dim>::compute_pair_forces(          \
+    double, bool, Interaction<dim> &, InteractionForce<dim> &);    \
+  template void ParticleSystem<dim>::compute_wall_forces(          \
+    double, bool, Interaction<dim> &, InteractionForce<dim> &);    \
+  template void ParticleSystem<dim>::evaluate_forces();
+
+    PERMEATE_DEM_INSTANTIATE(2)
+    PERMEATE_DEM_INSTANTIATE(3)
+#undef PERMEATE_DEM_INSTANTIATE
   } // namespace dem
 } // namespace permeate

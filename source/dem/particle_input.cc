@@ -155,13 +155,14 @@ namespace permeate
       return particles;
     }
 
-    template std::vector<Particle<2>>
-    read_particles_csv<2>(const std::string &, const MaterialParameters &);
-    template std::vector<Particle<3>>
-    read_particles_csv<3>(const std::string &, const MaterialParameters &);
-    template std::vector<Particle<2>>
-    parse_particle_list<2>(const std::string &, const MaterialParameters &);
-    template std::vector<Particle<3>>
-    parse_particle_list<3>(const std::string &, const MaterialParameters &);
+#define PERMEATE_DEM_INSTANTIATE(dim)                           \
+  template std::vector<Particle<dim>> read_particles_csv<dim>(  \
+    const std::string &, const MaterialParameters &);           \
+  template std::vector<Particle<dim>> parse_particle_list<dim>( \
+    const std::string &, const MaterialParameters &);
+
+    PERMEATE_DEM_INSTANTIATE(2)
+    PERMEATE_DEM_INSTANTIATE(3)
+#undef PERMEATE_DEM_INSTANTIATE
   } // namespace dem
 } // namespace permeate

@@ -306,21 +306,14 @@ namespace permeate
       remove_and_feed(dt);
     }
 
-    template const SubstepInfo &
-    ParticleSystem<2>::update_substep_info();
-    template void
-    ParticleSystem<2>::step(double, bool);
-    template void
-    ParticleSystem<2>::substeps(double, std::uint64_t);
-    template void
-    ParticleSystem<2>::advance(double);
-    template const SubstepInfo &
-    ParticleSystem<3>::update_substep_info();
-    template void
-    ParticleSystem<3>::step(double, bool);
-    template void
-    ParticleSystem<3>::substeps(double, std::uint64_t);
-    template void
-    ParticleSystem<3>::advance(double);
+#define PERMEATE_DEM_INSTANTIATE(dim)                                     \
+  template const SubstepInfo &ParticleSystem<dim>::update_substep_info(); \
+  template void               ParticleSystem<dim>::step(double, bool);    \
+  template void ParticleSystem<dim>::substeps(double, std::uint64_t);     \
+  template void ParticleSystem<dim>::advance(double);
+
+    PERMEATE_DEM_INSTANTIATE(2)
+    PERMEATE_DEM_INSTANTIATE(3)
+#undef PERMEATE_DEM_INSTANTIATE
   } // namespace dem
 } // namespace permeate

@@ -144,13 +144,12 @@ namespace permeate
       candidate_pairs.clear();
     }
 
-    template void
-    ParticleSystem<2>::save_state(BinaryOut &) const;
-    template void
-    ParticleSystem<3>::save_state(BinaryOut &) const;
-    template void
-    ParticleSystem<2>::load_state(BinaryIn &);
-    template void
-    ParticleSystem<3>::load_state(BinaryIn &);
+#define PERMEATE_DEM_INSTANTIATE(dim)                               \
+  template void ParticleSystem<dim>::save_state(BinaryOut &) const; \
+  template void ParticleSystem<dim>::load_state(BinaryIn &);
+
+    PERMEATE_DEM_INSTANTIATE(2)
+    PERMEATE_DEM_INSTANTIATE(3)
+#undef PERMEATE_DEM_INSTANTIATE
   } // namespace dem
 } // namespace permeate
