@@ -208,22 +208,32 @@ namespace permeate
                    &P::serial_direct_solver,
                    {{false, "all"}, {true, "first"}},
                    "Amesos_Mumps: which MPI processes take part in the "
-                   "factorisations and solves. all: every process "
+                   "factorisations and solves. first (default): the "
+                   "first process only, the matrix and vectors gathered "
+                   "there: bit-identical runs on any number of "
+                   "processes, a serial direct solver (the assembly, "
+                   "the DEM and the local update's small factorisations "
+                   "still run on every process). all: every process "
                    "(distributed; MUMPS's parallel solve sums the "
                    "contributions of other processes in the order the "
                    "messages arrive, so two identical runs on several "
-                   "processes differ in their last digits). first: "
-                   "the first process only, the matrix and vectors "
-                   "gathered there: bit-identical runs on any number "
-                   "of processes, a serial direct solver.")
+                   "processes differ in their last digits). At two "
+                   "ranks first was as fast as all or faster on every "
+                   "scene measured (2026-12-24: the single passage 35 "
+                   "against 52 ms a coupled step, the fig12 run at phi = "
+                   "0.15 171 against 168-175 s, 415 193 DOFs 94 against "
+                   "91 s); all spreads the factors' memory over the "
+                   "processes, for meshes whose factors do not fit on "
+                   "one.")
         .add("Direct solver package",
              &P::direct_solver_package,
              pattern::selection("Amesos_Mumps|Amesos_Klu"),
              "Amesos package of every direct factorisation (the "
              "flow operator and, with particles, the "
              "particle-free operator of the local update). "
-             "Amesos_Mumps: distributed, the fastest; on several "
-             "ranks not bit-reproducible from run to run. "
+             "Amesos_Mumps: the fastest; with Direct solver "
+             "processes = all not bit-reproducible from run to run "
+             "on several ranks. "
              "Amesos_Klu: serial (gathered on one rank), "
              "bit-reproducible, much slower on large meshes.")
         .add("Linear tolerance",

@@ -17,13 +17,14 @@ without to 1e-9. Refused with the entry named (exit 2): Resume without a
 checkpoint, Resume of a different scene, a damaged checkpoint. An
 unfinished checkpoint directory (.partial) is ignored.
 
-At two ranks: with the serial direct solver (KLU, on a coarser mesh)
-killed and resumed at two ranks is bit for bit the uninterrupted run; with
-MUMPS (the default) killed and resumed at two ranks, and a two-rank
-checkpoint resumed at one rank, agree with the uninterrupted run to solver
-tolerance. Not bit for bit there: two uninterrupted two-rank MUMPS runs
-already differ in the last digits (its distributed factorisation is not
-bit-reproducible; doc/reliability.md)."""
+At two ranks: with the default direct solver (MUMPS on the first rank,
+`Direct solver processes = first`) killed and resumed at two ranks is bit
+for bit the uninterrupted run; with MUMPS distributed over both ranks
+(`all`, on a coarser mesh) killed and resumed at two ranks agrees with the
+uninterrupted run to solver tolerance (not bit for bit: two uninterrupted
+runs with `all` already differ in the last digits, doc/reliability.md); a
+two-rank checkpoint resumed at one rank agrees with the one-rank run to
+solver tolerance."""
 import glob
 import os
 import random
@@ -192,28 +193,29 @@ with open(newest + "/state.bin", "r+b") as f:
     f.truncate(os.path.getsize(newest + "/state.bin") // 2)
 refused("Resume of a damaged checkpoint", resume_scene(over, damaged), "checkpoint")
 
-# Two ranks, bit for bit with KLU.
-klu = {"Time stepping/End time": 16 * dt, "Output/Field interval": 0,
-       "Simulation control/Checkpoint interval": 4, "Mesh/Coarse cell size": 0.5e-6,
-       "Fluid solver/Direct solver package": "Amesos_Klu"}
-run(scene(base, klu, "klu_whole_2"), ranks=2)
-run_killed(scene(base, klu, "klu_killed_2"), "klu_killed_2", rng.randint(6, 14), 2)
-run(resume_scene(klu, "klu_killed_2"), ranks=2)
-for f in ["time_series.csv", "particles.csv"]:
-    check_true(f"2 ranks, KLU: {f} of the resumed run is byte for byte the uninterrupted one",
-               same_file(f"klu_whole_2/{f}", f"klu_killed_2/{f}"))
-check_true("2 ranks, KLU: final state checksum equal",
-           checksum("klu_whole_2") == checksum("klu_killed_2"))
-
-# Two ranks, MUMPS: to solver tolerance.
+# Two ranks, the default solver: bit for bit.
 w2 = scene(base, over, "particle_whole_2")
 run(w2, ranks=2)
 k2 = "particle_killed_2"
 run_killed(scene(base, over, k2), k2, rng.randint(interval + 2, n_steps - 2), 2)
 run(resume_scene(over, k2), ranks=2)
-close_series("2 ranks, killed and resumed against uninterrupted",
-             "particle_whole_2/time_series.csv", k2 + "/time_series.csv", 1e-8)
-close_series("2 ranks, particles", "particle_whole_2/particles.csv", k2 + "/particles.csv", 1e-8)
+for f in ["time_series.csv", "particles.csv"]:
+    check_true(f"2 ranks: {f} of the resumed run is byte for byte the uninterrupted one",
+               same_file(f"particle_whole_2/{f}", f"{k2}/{f}"))
+check_true("2 ranks: final state checksum equal",
+           checksum("particle_whole_2") == checksum(k2))
+
+# Two ranks, MUMPS distributed (all): to solver tolerance.
+dist = {"Time stepping/End time": 16 * dt, "Output/Field interval": 0,
+        "Simulation control/Checkpoint interval": 4, "Mesh/Coarse cell size": 0.5e-6,
+        "Fluid solver/Direct solver processes": "all"}
+run(scene(base, dist, "all_whole_2"), ranks=2)
+run_killed(scene(base, dist, "all_killed_2"), "all_killed_2", rng.randint(6, 14), 2)
+run(resume_scene(dist, "all_killed_2"), ranks=2)
+close_series("2 ranks, all: killed and resumed against uninterrupted",
+             "all_whole_2/time_series.csv", "all_killed_2/time_series.csv", 1e-8)
+close_series("2 ranks, all: particles", "all_whole_2/particles.csv",
+             "all_killed_2/particles.csv", 1e-8)
 # A two-rank checkpoint resumed at one rank.
 k21 = "particle_2_to_1"
 shutil.rmtree(k21, ignore_errors=True)

@@ -14,10 +14,11 @@
 // Reproducibility: MUMPS's parallel solve phase sums the contributions of
 // the subtrees of other processes in the order the messages arrive, so two
 // identical runs on two or more processes differ in the last digits (and
-// the factorisation's order of contribution blocks too). `Direct solver
-// ranks = one` runs the factorisation and the solves on the first process
-// only (the matrix and the vectors gathered there): bit-identical on any
-// number of processes, at the price of a serial direct solver.
+// the factorisation's order of contribution blocks too). `Fluid solver/
+// Direct solver processes = first` (the default) runs the factorisation and
+// the solves on the first process only (the matrix and the vectors gathered
+// there): bit-identical on any number of processes, at the price of a
+// serial direct solver.
 #pragma once
 
 #include <deal.II/base/mpi.h>

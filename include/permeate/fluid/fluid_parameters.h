@@ -102,9 +102,11 @@ namespace permeate
     double              grad_div              = 0;
     LinearSolverType    linear_solver         = LinearSolverType::direct;
     std::string         direct_solver_package = "Amesos_Mumps";
-    /// Direct solver processes = first: the factorisations and solves on
-    /// the first MPI process only (bit-reproducible on any number).
-    bool serial_direct_solver = false;
+    /// Direct solver processes = first (the default): the factorisations
+    /// and solves on the first MPI process only, bit-reproducible on any
+    /// number of processes; all: MUMPS distributed, not bit-reproducible on
+    /// two or more (fluid_parameters.cc says why first is the default).
+    bool serial_direct_solver = true;
     /// Particles: update the particle-free factorisation locally (FGMRES
     /// with a patch preconditioner) rather than refactorise every step.
     bool         particle_operator_update = true;

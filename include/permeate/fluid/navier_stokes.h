@@ -501,12 +501,13 @@ namespace permeate
     patch_dofs() const;
     /// Whether the local update uses the capacitance preconditioner
     /// (`Particle preconditioner = capacitance', MUMPS; with auto only
-    /// where MUMPS runs on one process: its inverse entries of a
-    /// factorisation distributed over two ranks cost about ten times as
-    /// much, 75 against 8 ms a call on the single passage, and made the
-    /// capacitance path slower than the patch at two ranks (2026-12-24:
-    /// the fig12 run at phi = 0.15, 183 s against 168 s; the single
-    /// passage, 70.3 against 60.5 ms a coupled step).
+    /// where MUMPS runs on one process: one rank, or the default `Direct
+    /// solver processes = first'. Its inverse entries of a factorisation
+    /// distributed over two ranks (`all') cost about ten times as much,
+    /// 75 against 8 ms a call on the single passage, and made the
+    /// capacitance path slower than the patch there (2026-12-24: the fig12
+    /// run at phi = 0.15, 183 s against 168 s; the single passage, 70.3
+    /// against 60.5 ms a coupled step).
     bool
     use_capacitance() const
     {
