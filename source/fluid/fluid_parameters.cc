@@ -218,11 +218,13 @@ namespace permeate
                    "contributions of other processes in the order the "
                    "messages arrive, so two identical runs on several "
                    "processes differ in their last digits). At two "
-                   "ranks first was as fast as all or faster on every "
-                   "scene measured (2026-12-24: the single passage 35 "
-                   "against 52 ms a coupled step, the fig12 run at phi = "
-                   "0.15 171 against 168-175 s, 415 193 DOFs 94 against "
-                   "91 s); all spreads the factors' memory over the "
+                   "ranks first was as fast as all or faster on the "
+                   "particle scenes measured (2026-12-24: the single "
+                   "passage 35 against 52 ms a coupled step, the fig12 "
+                   "run at phi = 0.15 171 against 168-175 s, 415 193 DOFs "
+                   "94 against 91 s) and 11% slower on a particle-free "
+                   "one (DFG 2D-3 on 63 408 DOFs, 100 steps: 34.0 against "
+                   "30.5 s); all spreads the factors' memory over the "
                    "processes, for meshes whose factors do not fit on "
                    "one.")
         .add("Direct solver package",
