@@ -267,13 +267,15 @@ namespace permeate
         mumps.job        = job_analyse;
         dmumps_c(&mumps);
         mumps.perm_in = nullptr;
-        given_ordering.clear();
         if (rank == 0 && infog(mumps, 1) >= 0 && mumps.sym_perm != nullptr)
           ordering.assign(mumps.sym_perm, mumps.sym_perm + n);
       }
       check("analysis");
       analysed = true;
     }
+    // A given ordering is for this call's analysis only (without one, the
+    // pattern's analysis was reused).
+    given_ordering.clear();
     // The factorisation, with more workspace when MUMPS asks for it
     // (delayed pivots of the saddle-point matrix can exceed its estimate).
     for (unsigned int attempt = 0;; ++attempt)

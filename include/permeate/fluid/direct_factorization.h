@@ -52,15 +52,17 @@ namespace permeate
                const std::string                            &package,
                bool                                          serial = false);
 
-    /// The next analysis (the first, or after the sparsity pattern changed)
-    /// takes the fill-reducing ordering @p other's last analysis computed
-    /// (MUMPS only, ICNTL(7) = 1), if it was for a matrix of the same size,
+    /// The analysis of the next initialize() or initialize_transpose(), if
+    /// it needs one (the first, or the sparsity pattern changed), takes the
+    /// fill-reducing ordering @p other's last analysis computed (MUMPS
+    /// only, ICNTL(7) = 1), if it was for a matrix of the same size,
     /// instead of computing one. For a matrix of the same pattern (another
     /// time-step coefficient, the transpose) it is the same ordering, and
-    /// computing it is most of the analysis: PORD took 124 of the 124 + 68
-    /// ms of analysis and factorisation on the 29 645-DoF pore mesh
-    /// (2026-12-24). Any ordering gives a correct factorisation; a wrong
-    /// one only costs fill.
+    /// computing it is most of the analysis: on the 29 645-DoF pore mesh
+    /// (2026-12-24) analysis and factorisation took 124 + 68 ms, and the
+    /// analysis 36 ms with the ordering given (150 ms without in the same
+    /// run, the other core busy). Any ordering gives a correct
+    /// factorisation; a wrong one only costs fill.
     void
     use_ordering_of(const DirectFactorization &other);
 
