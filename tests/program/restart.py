@@ -18,8 +18,9 @@ checkpoint, Resume of a different scene, a damaged checkpoint. An
 unfinished checkpoint directory (.partial) is ignored.
 
 At two ranks: with the default direct solver (MUMPS on the first rank,
-`Direct solver processes = first`) killed and resumed at two ranks is bit
-for bit the uninterrupted run; with MUMPS distributed over both ranks
+`Direct solver processes = first`) and with the serial KLU (on a coarser
+mesh) killed and resumed at two ranks is bit for bit the uninterrupted
+run; with MUMPS distributed over both ranks
 (`all`, on a coarser mesh) killed and resumed at two ranks agrees with the
 uninterrupted run to solver tolerance (not bit for bit: two uninterrupted
 runs with `all` already differ in the last digits, doc/reliability.md); a
@@ -205,7 +206,25 @@ for f in ["time_series.csv", "particles.csv"]:
 check_true("2 ranks: final state checksum equal",
            checksum("particle_whole_2") == checksum(k2))
 
-# Two ranks, MUMPS distributed (all): to solver tolerance.
+# Two ranks, bit for bit with KLU.
+klu = {"Time stepping/End time": 16 * dt, "Output/Field interval": 0,
+       "Simulation control/Checkpoint interval": 4, "Mesh/Coarse cell size": 0.5e-6,
+       "Fluid solver/Direct solver package": "Amesos_Klu"}
+run(scene(base, klu, "klu_whole_2"), ranks=2)
+run_killed(scene(base, klu, "klu_killed_2"), "klu_killed_2", rng.randint(6, 14), 2)
+run(resume_scene(klu, "klu_killed_2"), ranks=2)
+for f in ["time_series.csv", "particles.csv"]:
+    check_true(f"2 ranks, KLU: {f} of the resumed run is byte for byte the uninterrupted one",
+               same_file(f"klu_whole_2/{f}", f"klu_killed_2/{f}"))
+check_true("2 ranks, KLU: final state checksum equal",
+           checksum("klu_whole_2") == checksum("klu_killed_2"))
+
+# Two ranks, MUMPS distributed (all): to solver tolerance. The bound is the
+# 1e-8 this test has always used for two-rank MUMPS runs (when `all` was the
+# default, on the particle scene above); it is not widened. Since `first`
+# became the default (2026-12-24) that scene is checked bit for bit above,
+# and `all` runs here on the coarser mesh of the KLU block, to keep the
+# test's time (largest difference measured there on 2026-12-24: 0).
 dist = {"Time stepping/End time": 16 * dt, "Output/Field interval": 0,
         "Simulation control/Checkpoint interval": 4, "Mesh/Coarse cell size": 0.5e-6,
         "Fluid solver/Direct solver processes": "all"}

@@ -50,10 +50,7 @@ namespace permeate
       if (total > std::numeric_limits<int>::max())
         throw std::runtime_error("permeate: an MPI gather of more than 2 GB");
     }
-  } // namespace mpi_internal
 
-  namespace mpi_internal
-  {
     /// Every process's entries of @p local concatenated in rank order, on
     /// every process (@p everyone) or on @p root only (elsewhere empty).
     template <typename T>
