@@ -84,6 +84,7 @@ permeate_scene_test(coupling.segre_silberberg coupling/segre_silberberg.py long)
 permeate_scene_test(coupling.newton_undo coupling/newton_undo.py quick)
 permeate_scene_test(coupling.vertex_ties coupling/vertex_ties.py quick)
 permeate_scene_test(coupling.lateral_force coupling/lateral_force.py quick)
+permeate_scene_test(coupling.position_continuity coupling/position_continuity.py quick)
 permeate_scene_test(coupling.passage_time_step coupling/passage_time_step.py long)
 # The body-fitted particle reference (reference/body_fitted_particle.h).
 permeate_scene_test(reference.translating_cylinder reference/translating_cylinder.py quick quick)

@@ -356,12 +356,15 @@ namespace permeate
         add_wall_contacts(k, bodies.back());
 
       // The cells within delta of the surface stay active: the fluid the
-      // particle may uncover in the next two steps.
+      // particle may uncover in the next two steps (with Extension region
+      // = body, every cell inside: delta beyond the diameter).
       const double speed = std::max(b.velocity.norm(), b.velocity_old.norm());
       Disk<dim>    d{k,
                   b.centre,
                   b.radius,
-                  prm.extension_factor * speed * dt + 1e-3 * b.radius};
+                  prm.extend_whole_body
+                       ? 2 * b.radius
+                       : prm.extension_factor * speed * dt + 1e-3 * b.radius};
       disks.push_back(d);
       if (domain.parameters().lateral_boundary == LateralBoundary::periodic)
       {

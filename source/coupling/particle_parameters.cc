@@ -153,12 +153,13 @@ namespace permeate
              pattern::real(0),
              "gamma_u of the velocity ghost penalty on the "
              "faces of cut cells (jumps of the normal "
-             "derivatives, fluid/immersed_assembly.cc), in [0, 1e6]. "
-             "0.3 (with the pressure's 0.3): no spurious "
-             "pressure jumps when a moving particle's surface "
-             "crosses mesh vertices at small time steps (0.1 "
-             "gave jumps of 5% of the TMP at dt/4 of the "
-             "paper's), drag within 2e-4 (doc/coupling.md).")
+             "derivatives, fluid/ghost_penalty.cc), in [0, 1e6]. "
+             "0.3 (with the pressure's 0.3): smaller pressure kicks "
+             "when a moving particle's surface crosses mesh vertices "
+             "at small time steps (the single passage at dt/4 of the "
+             "paper's: at most 0.56% of the TMP, against 31% with "
+             "0.1; not yet below 0.2%), drag within 2e-4 "
+             "(doc/coupling.md, \"Kicks at small time steps\").")
         .range(0, 1e6, "")
         .add("Ghost penalty pressure",
              &P::ghost_penalty_pressure,
@@ -177,6 +178,21 @@ namespace permeate
              "two steps has a BDF history; in [1, 1000] (2 covers BDF2 "
              "at constant velocity).")
         .range(1, 1e3, "")
+        .add_named(
+          "Extension region",
+          &P::extend_whole_body,
+          {{false, "strip"}, {true, "body"}},
+          "Which cells inside a particle stay active, their solution the "
+          "ghost-penalty extension of the flow (the others are inactive: "
+          "their DoFs take the rigid motion). strip: those within the "
+          "Extension factor's delta of the surface. body: every cell inside "
+          "a particle, so that no DoF changes between active and inactive "
+          "as the particle moves; with Ghost penalty band the held "
+          "particle's solution is then continuous in its position "
+          "(coupling.position_continuity), but its drag error stalls near "
+          "1e-3 at d/h = 8 and 16 and the pressure kicks of a moving "
+          "particle at small steps remain (doc/coupling.md, \"Kicks at "
+          "small time steps\"). strip is the default.")
         .add("Ghost penalty band",
              &P::ghost_penalty_band,
              pattern::real(0),

@@ -181,8 +181,9 @@ namespace permeate
         << run.prm.particles.nitsche_penalty << ", ghost penalty "
         << run.prm.particles.ghost_penalty_velocity << " / "
         << run.prm.particles.ghost_penalty_pressure << ", band "
-        << run.prm.particles.ghost_penalty_band
-        << " cells)\n  DEM force models:";
+        << run.prm.particles.ghost_penalty_band << " cells, extension region "
+        << (run.prm.particles.extend_whole_body ? "body" : "strip")
+        << ")\n  DEM force models:";
       for (const auto &n : ps.active_model_names())
         s << " " << n;
       if (ps.active_model_names().empty())

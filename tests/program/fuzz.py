@@ -562,8 +562,10 @@ def check_initial_condition(o, key):
 
 
 def check_penalties(o, key):
-    m = o.grab(r"Nitsche penalty (\S+), ghost penalty (\S+) / (\S+), band (\S+) cells\)",
-               "`particles:'")
+    m = o.grab(r"Nitsche penalty (\S+), ghost penalty (\S+) / (\S+), band (\S+) cells, "
+               r"extension region (\S+)\)", "`particles:'")
+    if key == "Particles/Coupling/Extension region":
+        return [(m[5] == o.text(key), f"extension region {m[5]} (set: {o.text(key)})")]
     g = {"Particles/Coupling/Nitsche penalty": (m[1], "Nitsche penalty"),
          "Particles/Coupling/Ghost penalty velocity": (m[2], "velocity ghost penalty"),
          "Particles/Coupling/Ghost penalty pressure": (m[3], "pressure ghost penalty"),
@@ -675,6 +677,7 @@ CHECKS = {
     "Particles/Coupling/Ghost penalty velocity": check_penalties,
     "Particles/Coupling/Ghost penalty band": check_penalties,
     "Particles/Coupling/Ghost penalty pressure": check_penalties,
+    "Particles/Coupling/Extension region": check_penalties,
     "Particles/Diameter": check_dem,
     "Particles/Density": check_dem,
     "Particles/DEM/Young's modulus": check_dem,

@@ -163,6 +163,7 @@ SELECTIONS = [
     ("Output/Energy diagnostics", ["true"], ["perhaps"]),
     ("Manufactured solution/Name", ["none"], ["sine"]),
     ("Particles/Motion", ["fixed", "prescribed"], ["floating"]),
+    ("Particles/Coupling/Extension region", ["body"], ["all"]),
     ("Particles/Feed/Enabled", [], ["maybe"]),
 ]
 

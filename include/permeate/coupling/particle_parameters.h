@@ -29,7 +29,9 @@ namespace permeate
     double ghost_penalty_velocity = 0.3;
     double ghost_penalty_pressure = 0.3;
     double extension_factor       = 3;
-    double ghost_penalty_band     = 0; ///< [cells] (CutCellGeometry)
+    /// Extension region = body: every cell inside a body stays active.
+    bool   extend_whole_body  = false;
+    double ghost_penalty_band = 0; ///< [cells] (CutCellGeometry)
 
     dem::Parameters dem;
 
