@@ -2,9 +2,10 @@
 (issue 20; scene tests/coupling/position_continuity.prm: the disk on the
 centre line of the paper's pore, d/h = 4, steady Stokes). Solved at five
 positions 1 nm apart across each of two places where the surface crosses
-mesh vertices: x = 4.8155-4.8195 um (a cell inside the disk changes from
-the extension strip to inactive) and 4.9185-4.9225 um (a fluid cell
-becomes a cut cell, its faces join the ghost penalty). A smooth response
+mesh vertices, x = 4.8155-4.8195 um and 4.9185-4.9225 um (two switches
+happen at such crossings: a cell inside the disk leaves the extension
+strip and becomes inactive, and a fluid cell becomes a cut cell whose
+faces join the ghost penalty at full weight). A smooth response
 has second differences |f(x+dx) - 2 f(x) + f(x-dx)| / f of order dx^2 f''
 / f, below 1e-6 here; a jump J shows as +J, -J.
 
@@ -19,9 +20,11 @@ difference over the window):
   measured 2.6e-3 / 1.4e-3 and 1.9e-3 / 8.3e-4, jumps of up to 0.26% of
   the TMP within 1 nm of travel -- each a pressure kick for a moving
   particle (doc/coupling.md);
-* each of the two entries alone does not remove both kinds (measured, not
-  checked here: band alone 4.4e-4 / 1.4e-3 in the first window, body alone
-  1.5e-3 / 1.5e-4 in the second);
+* each of the two entries alone leaves a jump (measured, not checked here,
+  with scripts/study_position_continuity.py --from 4.8155e-6 --to
+  4.8195e-6 --n 4 and the same for the second window: band alone 4.4e-4 /
+  1.4e-3 in the first window and 7.4e-4 / 8.5e-4 in the second, body
+  alone 5.1e-3 / 1.1e-3 and 1.5e-3 / 1.5e-4);
 * the two settings agree on the drag to 2e-2 (the change of the scheme is
   of the size of its d/h = 4 discretisation error; measured 6.4e-3 and
   5.7e-3)."""
