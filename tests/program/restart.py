@@ -194,30 +194,34 @@ with open(newest + "/state.bin", "r+b") as f:
     f.truncate(os.path.getsize(newest + "/state.bin") // 2)
 refused("Resume of a damaged checkpoint", resume_scene(over, damaged), "checkpoint")
 
+def two_rank_kill_and_resume(over, whole, killed, kill_step):
+    """The scene with OVER at two ranks: uninterrupted in WHOLE/, killed at
+    KILL_STEP and resumed in KILLED/."""
+    run(scene(base, over, whole), ranks=2)
+    run_killed(scene(base, over, killed), killed, kill_step, 2)
+    run(resume_scene(over, killed), ranks=2)
+
+
+def check_bit_for_bit(label, whole, killed):
+    for f in ["time_series.csv", "particles.csv"]:
+        check_true(f"{label}: {f} of the resumed run is byte for byte the uninterrupted one",
+                   same_file(f"{whole}/{f}", f"{killed}/{f}"))
+    check_true(f"{label}: final state checksum equal", checksum(whole) == checksum(killed))
+
+
 # Two ranks, the default solver: bit for bit.
-w2 = scene(base, over, "particle_whole_2")
-run(w2, ranks=2)
 k2 = "particle_killed_2"
-run_killed(scene(base, over, k2), k2, rng.randint(interval + 2, n_steps - 2), 2)
-run(resume_scene(over, k2), ranks=2)
-for f in ["time_series.csv", "particles.csv"]:
-    check_true(f"2 ranks: {f} of the resumed run is byte for byte the uninterrupted one",
-               same_file(f"particle_whole_2/{f}", f"{k2}/{f}"))
-check_true("2 ranks: final state checksum equal",
-           checksum("particle_whole_2") == checksum(k2))
+two_rank_kill_and_resume(over, "particle_whole_2", k2, rng.randint(interval + 2, n_steps - 2))
+check_bit_for_bit("2 ranks", "particle_whole_2", k2)
+
+# The two-rank checks below run on a coarser mesh, to keep the test's time.
+coarse = {"Time stepping/End time": 16 * dt, "Output/Field interval": 0,
+          "Simulation control/Checkpoint interval": 4, "Mesh/Coarse cell size": 0.5e-6}
 
 # Two ranks, bit for bit with KLU.
-klu = {"Time stepping/End time": 16 * dt, "Output/Field interval": 0,
-       "Simulation control/Checkpoint interval": 4, "Mesh/Coarse cell size": 0.5e-6,
-       "Fluid solver/Direct solver package": "Amesos_Klu"}
-run(scene(base, klu, "klu_whole_2"), ranks=2)
-run_killed(scene(base, klu, "klu_killed_2"), "klu_killed_2", rng.randint(6, 14), 2)
-run(resume_scene(klu, "klu_killed_2"), ranks=2)
-for f in ["time_series.csv", "particles.csv"]:
-    check_true(f"2 ranks, KLU: {f} of the resumed run is byte for byte the uninterrupted one",
-               same_file(f"klu_whole_2/{f}", f"klu_killed_2/{f}"))
-check_true("2 ranks, KLU: final state checksum equal",
-           checksum("klu_whole_2") == checksum("klu_killed_2"))
+two_rank_kill_and_resume(dict(coarse, **{"Fluid solver/Direct solver package": "Amesos_Klu"}),
+                         "klu_whole_2", "klu_killed_2", rng.randint(6, 14))
+check_bit_for_bit("2 ranks, KLU", "klu_whole_2", "klu_killed_2")
 
 # Two ranks, MUMPS distributed (all): to solver tolerance. The bound is the
 # 1e-8 this test has always used for two-rank MUMPS runs (when `all` was the
@@ -225,12 +229,8 @@ check_true("2 ranks, KLU: final state checksum equal",
 # became the default (2026-12-24) that scene is checked bit for bit above,
 # and `all` runs here on the coarser mesh of the KLU block, to keep the
 # test's time (largest difference measured there on 2026-12-24: 0).
-dist = {"Time stepping/End time": 16 * dt, "Output/Field interval": 0,
-        "Simulation control/Checkpoint interval": 4, "Mesh/Coarse cell size": 0.5e-6,
-        "Fluid solver/Direct solver processes": "all"}
-run(scene(base, dist, "all_whole_2"), ranks=2)
-run_killed(scene(base, dist, "all_killed_2"), "all_killed_2", rng.randint(6, 14), 2)
-run(resume_scene(dist, "all_killed_2"), ranks=2)
+two_rank_kill_and_resume(dict(coarse, **{"Fluid solver/Direct solver processes": "all"}),
+                         "all_whole_2", "all_killed_2", rng.randint(6, 14))
 close_series("2 ranks, all: killed and resumed against uninterrupted",
              "all_whole_2/time_series.csv", "all_killed_2/time_series.csv", 1e-8)
 close_series("2 ranks, all: particles", "all_whole_2/particles.csv",
