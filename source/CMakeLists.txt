@@ -14,6 +14,7 @@ add_library(permeate_lib STATIC
   geometry/particle_mesh.cc
   fluid/fluid_parameters.cc
   fluid/manufactured_solution.cc
+  fluid/flow_space.cc
   fluid/navier_stokes.cc
   fluid/assembly.cc
   fluid/solvers.cc

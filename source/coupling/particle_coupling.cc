@@ -384,7 +384,10 @@ namespace permeate
     }
     check_not_sealed(sealed_by);
     add_pair_contacts(bodies);
-    cut_cells.update(flow.get_triangulation(), bodies, disks, mesh_changed);
+    cut_cells.update(flow.get_space().triangulation,
+                     bodies,
+                     disks,
+                     mesh_changed);
   }
 
   template <int dim>
@@ -566,7 +569,7 @@ namespace permeate
     // The cut cells' size.
     const double h
       = Utilities::MPI::min(cut_cells.smallest_cut_cell_size(),
-                            flow.get_triangulation().get_communicator())
+                            flow.get_space().triangulation.get_communicator())
         * domain.scaling().length;
     const double t_contact = system->substep_info().contact_duration;
     for (unsigned int i = 0; i < ps.size(); ++i)
@@ -601,7 +604,7 @@ namespace permeate
   Vector<float>
   ParticleCoupling<dim>::cell_fraction() const
   {
-    const auto f = cut_cells.covered_fraction(flow.get_triangulation());
+    const auto f = cut_cells.covered_fraction(flow.get_space().triangulation);
     return Vector<float>(f.begin(), f.end());
   }
 

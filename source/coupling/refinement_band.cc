@@ -23,7 +23,8 @@ namespace permeate
     // Every rank needs the whole static mesh: cells change owners when the
     // mesh is repartitioned. Gather (lo, hi, level) of the owned cells.
     std::vector<double> local;
-    for (const auto &cell : flow.get_triangulation().active_cell_iterators())
+    for (const auto &cell :
+         flow.get_space().triangulation.active_cell_iterators())
       if (cell->is_locally_owned())
       {
         const auto box = cell->bounding_box();
@@ -33,9 +34,8 @@ namespace permeate
           local.push_back(box.upper_bound(d));
         local.push_back(cell->level());
       }
-    const auto all
-      = Utilities::MPI::all_gather(flow.get_dof_handler().get_communicator(),
-                                   local);
+    const auto all = Utilities::MPI::all_gather(
+      flow.get_space().dof_handler.get_communicator(), local);
     Point<dim> upper;
     for (unsigned int d = 0; d < dim; ++d)
     {

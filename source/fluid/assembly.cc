@@ -176,14 +176,14 @@ namespace permeate
     if (immersed)
       start_rigid_assembly(with_matrix);
 
-    ScratchData        scratch(*mapping, *fe);
-    const unsigned int nd = fe->n_dofs_per_cell();
+    ScratchData        scratch(*space.mapping, *space.fe);
+    const unsigned int nd = space.fe->n_dofs_per_cell();
     FullMatrix<double> local_matrix(nd, nd), local_mass(nd, nd),
       local_laplace(nd, nd);
     Vector<double>                       local_rhs(nd);
     std::vector<types::global_dof_index> indices(nd);
 
-    for (const auto &cell : dof_handler.active_cell_iterators())
+    for (const auto &cell : space.dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
       {
         const CellLocation location

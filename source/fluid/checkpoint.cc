@@ -21,10 +21,10 @@ namespace permeate
                                            BinaryOut         &state) const
   {
     parallel::distributed::SolutionTransfer<dim, BlockVector> transfer(
-      dof_handler);
+      space.dof_handler);
     transfer.prepare_for_serialization(std::vector<const BlockVector *>{
       &solution, &old_solution, &older_solution, &oldest_solution});
-    triangulation.save(mesh_file);
+    space.triangulation.save(mesh_file);
 
     state.put(steady);
     state.put(time);
@@ -49,14 +49,14 @@ namespace permeate
     state.get(stats);
     state.get(velocity_limit);
 
-    triangulation.clear();
-    domain.create_coarse_mesh(triangulation);
-    triangulation.load(mesh_file);
+    space.triangulation.clear();
+    domain.create_coarse_mesh(space.triangulation);
+    space.triangulation.load(mesh_file);
     setup_dofs();
-    std::vector<BlockVector>   v(4, BlockVector(owned_partitioning, comm));
+    std::vector<BlockVector> v(4, BlockVector(space.owned_partitioning, comm));
     std::vector<BlockVector *> pointers = {&v[0], &v[1], &v[2], &v[3]};
     parallel::distributed::SolutionTransfer<dim, BlockVector> transfer(
-      dof_handler);
+      space.dof_handler);
     transfer.deserialize(pointers);
     solution        = v[0];
     old_solution    = v[1];

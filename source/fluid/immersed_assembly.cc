@@ -70,8 +70,8 @@ namespace permeate
     fluid_internal::ReplicatedSparseMatrix *change)
   {
     const typename fluid_internal::GhostPenalty<dim>::Input in{
-      *mapping,
-      *fe,
+      *space.mapping,
+      *space.fe,
       zero_constraints,
       nu,
       immersed_prm.ghost_velocity,
@@ -92,8 +92,11 @@ namespace permeate
     rigid.invalidate_schur();
     const auto coupling = fluid_internal::flow_coupling<dim>();
     monolithic_pattern  = std::make_unique<TrilinosWrappers::SparsityPattern>(
-      locally_owned_dofs, locally_owned_dofs, locally_relevant_dofs, comm);
-    DoFTools::make_sparsity_pattern(dof_handler,
+      space.locally_owned_dofs,
+      space.locally_owned_dofs,
+      space.locally_relevant_dofs,
+      comm);
+    DoFTools::make_sparsity_pattern(space.dof_handler,
                                     coupling,
                                     *monolithic_pattern,
                                     zero_constraints,
@@ -102,7 +105,7 @@ namespace permeate
     if (ghost_penalty)
       ghost_penalty->add_to_pattern(zero_constraints,
                                     *monolithic_pattern,
-                                    fe->n_dofs_per_cell());
+                                    space.fe->n_dofs_per_cell());
     // Identity rows of the inactive DoFs.
     if (inactive_dofs)
       for (const auto i : inactive_dofs->dofs())
@@ -118,12 +121,12 @@ namespace permeate
     // The refactorising path accumulates the coupling columns in
     // RigidUnknowns, the local update in its own sparse columns.
     const bool local = local_update_active();
-    rigid.start_assembly(with_matrix, !local, owned_partitioning, comm);
+    rigid.start_assembly(with_matrix, !local, space.owned_partitioning, comm);
     if (with_matrix && local)
     {
       patch->rigid_columns.resize(rigid.size());
       for (auto &c : patch->rigid_columns)
-        c.reinit(dof_handler.n_dofs());
+        c.reinit(space.dof_handler.n_dofs());
     }
   }
 
@@ -137,8 +140,8 @@ namespace permeate
     if (with_matrix && !local_update_active())
       rigid.finish_columns([this](const BlockVector             &v,
                                   TrilinosWrappers::MPI::Vector &x)
-                           { to_monolithic(v, x); },
-                           locally_owned_dofs,
+                           { space.to_monolithic(v, x); },
+                           space.locally_owned_dofs,
                            comm);
   }
 
@@ -163,8 +166,8 @@ namespace permeate
     cell->get_dof_indices(indices);
     if (location == CellLocation::cut)
       fluid_internal::NitscheSurface<dim>::assemble(
-        {*mapping,
-         *fe,
+        {*space.mapping,
+         *space.fe,
          nu,
          immersed_prm.nitsche_penalty,
          solution,

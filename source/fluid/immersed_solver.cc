@@ -107,12 +107,12 @@ namespace permeate
     if (base.matrix.m() != monolithic_pattern->n_rows() || base.matrix.m() == 0)
       base.matrix.reinit(*monolithic_pattern);
     base.matrix = 0;
-    ScratchData                          scratch(*mapping, *fe);
-    const unsigned int                   nd = fe->n_dofs_per_cell();
+    ScratchData                          scratch(*space.mapping, *space.fe);
+    const unsigned int                   nd = space.fe->n_dofs_per_cell();
     FullMatrix<double>                   local_matrix(nd, nd);
     Vector<double>                       local_rhs(nd);
     std::vector<types::global_dof_index> indices(nd);
-    for (const auto &cell : dof_handler.active_cell_iterators())
+    for (const auto &cell : space.dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
       {
         local_assemble(
@@ -157,14 +157,14 @@ namespace permeate
     system_rhs = 0;
     start_rigid_assembly(with_matrix);
     if (with_matrix)
-      ps.change.reinit(dof_handler.n_dofs(), &zero_constraints);
+      ps.change.reinit(space.dof_handler.n_dofs(), &zero_constraints);
 
-    ScratchData        scratch(*mapping, *fe);
-    const unsigned int nd = fe->n_dofs_per_cell();
+    ScratchData        scratch(*space.mapping, *space.fe);
+    const unsigned int nd = space.fe->n_dofs_per_cell();
     FullMatrix<double> local_matrix(nd, nd), base_local(nd, nd);
     Vector<double>     local_rhs(nd), base_rhs(nd);
     std::vector<types::global_dof_index> indices(nd);
-    for (const auto &cell : dof_handler.active_cell_iterators())
+    for (const auto &cell : space.dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
       {
         const CellLocation location = immersed->location(cell);
@@ -224,7 +224,7 @@ namespace permeate
         use_capacitance(),
         prm.particle_preconditioner == "auto",
         [this] { return patch_dofs(); },
-        locally_owned_dofs,
+        space.locally_owned_dofs,
         comm,
         timer);
     }
@@ -244,8 +244,8 @@ namespace permeate
     const auto                          &bodies = immersed->bodies();
     const double                         layers = prm.particle_patch_layers;
     std::vector<types::global_dof_index> local_dofs,
-      indices(fe->n_dofs_per_cell());
-    for (const auto &cell : dof_handler.active_cell_iterators())
+      indices(space.fe->n_dofs_per_cell());
+    for (const auto &cell : space.dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
       {
         bool near = immersed->location(cell) != CellLocation::fluid;
@@ -540,20 +540,21 @@ namespace permeate
   unsigned int
   NavierStokesSolver<dim>::solve_with_local_update()
   {
-    TrilinosVector b(locally_owned_dofs, comm), x(locally_owned_dofs, comm);
-    to_monolithic(system_rhs, b);
+    TrilinosVector b(space.locally_owned_dofs, comm),
+      x(space.locally_owned_dofs, comm);
+    space.to_monolithic(system_rhs, b);
     const unsigned int iterations = patch->solve(x,
                                                  b,
                                                  rigid.residual(),
                                                  rigid.update(),
                                                  prm.linear_max_iterations,
                                                  prm.linear_tolerance,
-                                                 locally_owned_dofs,
+                                                 space.locally_owned_dofs,
                                                  comm);
     stats.linear_iterations += iterations;
     rigid.project_onto_allowed_motions(immersed->bodies(),
                                        rigid.update()); // contact constraints
-    from_monolithic(x, newton_update);
+    space.from_monolithic(x, newton_update);
     zero_constraints.distribute(newton_update);
     return iterations;
   }

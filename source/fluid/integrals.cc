@@ -92,31 +92,31 @@ namespace permeate
     // -R(u; w) with the test field w equal to the rigid motion on the
     // boundary and zero elsewhere, kept conforming across hanging nodes.
     AffineConstraints<double> hanging;
-    hanging.reinit(locally_relevant_dofs);
-    DoFTools::make_hanging_node_constraints(dof_handler, hanging);
+    hanging.reinit(space.locally_relevant_dofs);
+    DoFTools::make_hanging_node_constraints(space.dof_handler, hanging);
     hanging.close();
     std::map<types::global_dof_index, double> values;
     VectorTools::interpolate_boundary_values(
-      *mapping,
-      dof_handler,
+      *space.mapping,
+      space.dof_handler,
       id,
       fluid_internal::RigidVelocity<dim>(motion),
       values,
-      fe->component_mask(FEValuesExtractors::Vector(0)));
-    BlockVector owned(owned_partitioning, comm);
+      space.fe->component_mask(FEValuesExtractors::Vector(0)));
+    BlockVector owned(space.owned_partitioning, comm);
     for (const auto &[i, v] : values)
-      if (locally_owned_dofs.is_element(i))
+      if (space.locally_owned_dofs.is_element(i))
         owned(i) = v;
     owned.compress(VectorOperation::insert);
     hanging.distribute(owned);
-    BlockVector w(owned_partitioning, relevant_partitioning, comm);
+    BlockVector w(space.owned_partitioning, space.relevant_partitioning, comm);
     w = owned;
 
-    ScratchData        scratch(*mapping, *fe);
-    const unsigned int nd = fe->n_dofs_per_cell();
+    ScratchData        scratch(*space.mapping, *space.fe);
+    const unsigned int nd = space.fe->n_dofs_per_cell();
     Vector<double>     local_rhs(nd), local_w(nd);
     double             result = 0;
-    for (const auto &cell : dof_handler.active_cell_iterators())
+    for (const auto &cell : space.dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
       {
         cell->get_dof_values(w, local_w);
@@ -135,23 +135,25 @@ namespace permeate
     if (!exact)
       return {{0, 0, 0}};
     const ExactSolution<dim>           exact_function(*exact, time);
-    const QGauss<dim>                  quadrature(fe->degree + 3);
+    const QGauss<dim>                  quadrature(space.fe->degree + 3);
     const ComponentSelectFunction<dim> velocity_mask(std::make_pair(0u, dim),
                                                      dim + 1);
     const ComponentSelectFunction<dim> pressure_mask(dim, dim + 1);
-    Vector<float>                      cellwise(triangulation.n_active_cells());
-    const auto norm = [&](const ComponentSelectFunction<dim> &mask,
+    Vector<float> cellwise(space.triangulation.n_active_cells());
+    const auto    norm = [&](const ComponentSelectFunction<dim> &mask,
                           const VectorTools::NormType         type)
     {
-      VectorTools::integrate_difference(*mapping,
-                                        dof_handler,
+      VectorTools::integrate_difference(*space.mapping,
+                                        space.dof_handler,
                                         solution,
                                         exact_function,
                                         cellwise,
                                         quadrature,
                                         type,
                                         &mask);
-      return VectorTools::compute_global_error(triangulation, cellwise, type);
+      return VectorTools::compute_global_error(space.triangulation,
+                                               cellwise,
+                                               type);
     };
     const std::array<double, 3> errors
       = {{norm(velocity_mask, VectorTools::L2_norm),
@@ -169,26 +171,27 @@ namespace permeate
     // of the pressure basis functions, assembled with the hanging-node
     // constraints so that r_i is the residual of the discrete mass
     // equation the solver satisfies.
-    const QGauss<dim>                    quadrature(fe->degree + 1);
-    FEValues<dim>                        fv(*mapping,
-                     *fe,
+    const QGauss<dim>                    quadrature(space.fe->degree + 1);
+    FEValues<dim>                        fv(*space.mapping,
+                     *space.fe,
                      quadrature,
                      update_values | update_gradients | update_JxW_values);
     const FEValuesExtractors::Vector     velocities(0);
     const FEValuesExtractors::Scalar     pressure(dim);
-    const unsigned int                   nd = fe->n_dofs_per_cell();
+    const unsigned int                   nd = space.fe->n_dofs_per_cell();
     std::vector<Tensor<1, dim>>          u;
     std::vector<Tensor<2, dim>>          grad_u;
     std::vector<double>                  div_u;
     std::vector<types::global_dof_index> indices(nd);
     Vector<double>                       local_r(nd), local_m(nd);
-    BlockVector r(owned_partitioning, comm), m(owned_partitioning, comm),
-      near_body(owned_partitioning, comm);
+    BlockVector                          r(space.owned_partitioning, comm),
+      m(space.owned_partitioning, comm),
+      near_body(space.owned_partitioning, comm);
     double sums[3] = {0, 0, 0};
     // With immersed bodies: over the fluid only (the field in extension
     // and inactive cells is not part of the physical system).
     std::unique_ptr<FEValues<dim>> cut_values;
-    for (const auto &cell : dof_handler.active_cell_iterators())
+    for (const auto &cell : space.dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
       {
         const CellLocation location
@@ -199,7 +202,7 @@ namespace permeate
           // penalty terms: (psi_i, div u) alone is not their residual.
           cell->get_dof_indices(indices);
           for (const auto i : indices)
-            if (locally_owned_dofs.is_element(i))
+            if (space.locally_owned_dofs.is_element(i))
               near_body(i) = 1;
         }
         if (location == CellLocation::extension
@@ -209,8 +212,8 @@ namespace permeate
         if (location == CellLocation::cut)
         {
           cut_values
-            = std::make_unique<FEValues<dim>>(*mapping,
-                                              *fe,
+            = std::make_unique<FEValues<dim>>(*space.mapping,
+                                              *space.fe,
                                               immersed->cut_cell(cell).fluid,
                                               update_values | update_gradients
                                                 | update_JxW_values);
@@ -234,7 +237,7 @@ namespace permeate
           sums[1] += 2 * nu * (e * e) * w;
           sums[2] += div_u[q] * div_u[q] * w;
           for (unsigned int i = 0; i < nd; ++i)
-            if (fe->system_to_component_index(i).first == dim)
+            if (space.fe->system_to_component_index(i).first == dim)
             {
               const double psi = (*f)[pressure].value(i, q);
               local_r[i] += psi * div_u[q] * w;
@@ -252,7 +255,7 @@ namespace permeate
         {
           c->get_dof_indices(indices);
           for (const auto i : indices)
-            if (locally_owned_dofs.is_element(i))
+            if (space.locally_owned_dofs.is_element(i))
               near_body(i) = 1;
         }
     r.compress(VectorOperation::add);
@@ -282,8 +285,13 @@ namespace permeate
     const unsigned int nb     = bodies.size();
     // Per body: F (dim), T.
     std::vector<double> sums = fluid_internal::NitscheSurface<dim>::forces(
-      {*mapping, *fe, nu, immersed_prm.nitsche_penalty, solution, bodies},
-      dof_handler,
+      {*space.mapping,
+       *space.fe,
+       nu,
+       immersed_prm.nitsche_penalty,
+       solution,
+       bodies},
+      space.dof_handler,
       *immersed,
       rigid);
     Utilities::MPI::sum(sums, comm, sums);

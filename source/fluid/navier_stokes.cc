@@ -100,34 +100,21 @@ namespace permeate
       , pcout(pcout)
       , nu(1. / domain.scaling().reynolds_number())
       , exact(create_manufactured_solution<dim>(prm.manufactured_solution))
-      , triangulation(comm,
-                      typename Triangulation<dim>::MeshSmoothing(
-                        Triangulation<dim>::smoothing_on_refinement
-                        | Triangulation<dim>::smoothing_on_coarsening))
-      , dof_handler(triangulation)
+      , space(comm)
   {
   }
 
   template <int dim>
-  NavierStokesSolver<dim>::~NavierStokesSolver()
-  {
-    dof_handler.clear();
-  }
+  NavierStokesSolver<dim>::~NavierStokesSolver() = default;
 
   template <int dim>
   std::string
   NavierStokesSolver<dim>::description() const
   {
-    std::ostringstream s;
-    s << "Taylor-Hood Q" << fe->degree << "/Q" << fe->degree - 1
-      << ", mapping degree " << mapping->get_degree() << ", "
-      << triangulation.n_global_active_cells() << " cells, "
-      << dof_handler.n_dofs() << " DOFs (velocity " << n_velocity_dofs
-      << ", pressure " << n_pressure_dofs << "), "
-      << (prm.linear_solver == LinearSolverType::direct
-            ? "direct solver " + prm.direct_solver_package
-            : std::string("FGMRES + block Schur preconditioner"));
-    return s.str();
+    return space.description() + ", "
+           + (prm.linear_solver == LinearSolverType::direct
+                ? "direct solver " + prm.direct_solver_package
+                : std::string("FGMRES + block Schur preconditioner"));
   }
 
   template <int dim>
@@ -135,23 +122,10 @@ namespace permeate
   NavierStokesSolver<dim>::setup(const unsigned int global_refinements)
   {
     TimerOutput::Scope t(timer, "setup");
-    const unsigned int k = prm.pressure_degree;
-    fe
-      = std::make_unique<FESystem<dim>>(FE_Q<dim>(k + 1), dim, FE_Q<dim>(k), 1);
-    // Curved boundaries (the cylinder) need a mapping of the velocity
-    // degree to keep the element's order; straight-sided meshes are
-    // represented exactly by the cheaper bilinear mapping.
-    const bool curved = domain.type() == GeometryType::cylinder_in_channel
-                        || domain.has_particle();
-    mapping = std::make_unique<MappingQ<dim>>(
-      prm.mapping_degree != 0 ? prm.mapping_degree : (curved ? k + 1 : 1));
-
-    triangulation.clear();
-    domain.create_coarse_mesh(triangulation);
-    domain.refine_initial(triangulation, global_refinements);
+    space.create(prm, domain, global_refinements);
     setup_dofs();
 
-    BlockVector zero(owned_partitioning, comm);
+    BlockVector zero(space.owned_partitioning, comm);
     nonzero_constraints.distribute(zero);
     solution = zero;
   }
@@ -161,25 +135,7 @@ namespace permeate
   NavierStokesSolver<dim>::setup_dofs()
   {
     make_boundary_terms();
-    dof_handler.distribute_dofs(*fe);
-    DoFRenumbering::Cuthill_McKee(dof_handler);
-    std::vector<unsigned int> block_component(dim + 1, 0);
-    block_component[dim] = 1;
-    DoFRenumbering::component_wise(dof_handler, block_component);
-    const std::vector<types::global_dof_index> dofs_per_block
-      = DoFTools::count_dofs_per_fe_block(dof_handler, block_component);
-    n_velocity_dofs = dofs_per_block[0];
-    n_pressure_dofs = dofs_per_block[1];
-
-    locally_owned_dofs = dof_handler.locally_owned_dofs();
-    DoFTools::extract_locally_relevant_dofs(dof_handler, locally_relevant_dofs);
-    const auto n_u        = n_velocity_dofs;
-    const auto n_total    = n_velocity_dofs + n_pressure_dofs;
-    owned_partitioning    = {locally_owned_dofs.get_view(0, n_u),
-                             locally_owned_dofs.get_view(n_u, n_total)};
-    relevant_partitioning = {locally_relevant_dofs.get_view(0, n_u),
-                             locally_relevant_dofs.get_view(n_u, n_total)};
-
+    space.distribute_dofs();
     make_constraints(nonzero_constraints, false);
     make_constraints(zero_constraints, true);
 
@@ -206,12 +162,12 @@ namespace permeate
     {
       const auto block_pattern = [&](const Table<2, DoFTools::Coupling> &c)
       {
-        TrilinosWrappers::BlockSparsityPattern bsp(owned_partitioning,
-                                                   owned_partitioning,
-                                                   relevant_partitioning,
+        TrilinosWrappers::BlockSparsityPattern bsp(space.owned_partitioning,
+                                                   space.owned_partitioning,
+                                                   space.relevant_partitioning,
                                                    comm);
         DoFTools::make_sparsity_pattern(
-          dof_handler, c, bsp, zero_constraints, false, rank);
+          space.dof_handler, c, bsp, zero_constraints, false, rank);
         bsp.compress();
         return bsp;
       };
@@ -227,14 +183,24 @@ namespace permeate
       pressure_laplace_matrix.reinit(psp);
     }
 
-    solution.reinit(owned_partitioning, relevant_partitioning, comm);
-    old_solution.reinit(owned_partitioning, relevant_partitioning, comm);
-    older_solution.reinit(owned_partitioning, relevant_partitioning, comm);
-    oldest_solution.reinit(owned_partitioning, relevant_partitioning, comm);
-    history_solution.reinit(owned_partitioning, relevant_partitioning, comm);
+    solution.reinit(space.owned_partitioning,
+                    space.relevant_partitioning,
+                    comm);
+    old_solution.reinit(space.owned_partitioning,
+                        space.relevant_partitioning,
+                        comm);
+    older_solution.reinit(space.owned_partitioning,
+                          space.relevant_partitioning,
+                          comm);
+    oldest_solution.reinit(space.owned_partitioning,
+                           space.relevant_partitioning,
+                           comm);
+    history_solution.reinit(space.owned_partitioning,
+                            space.relevant_partitioning,
+                            comm);
     interpolated_history = false;
-    newton_update.reinit(owned_partitioning, comm);
-    system_rhs.reinit(owned_partitioning, comm);
+    newton_update.reinit(space.owned_partitioning, comm);
+    system_rhs.reinit(space.owned_partitioning, comm);
 
     matrix_valid = false;
     direct_solver.reset();
@@ -248,29 +214,13 @@ namespace permeate
 
   template <int dim>
   void
-  NavierStokesSolver<dim>::make_mesh_constraints(
-    AffineConstraints<double> &c) const
-  {
-    c.clear();
-    c.reinit(locally_relevant_dofs);
-    DoFTools::make_hanging_node_constraints(dof_handler, c);
-    if (domain.parameters().lateral_boundary == LateralBoundary::periodic)
-      DoFTools::make_periodicity_constraints(dof_handler,
-                                             BoundaryIds::lateral_bottom,
-                                             BoundaryIds::lateral_top,
-                                             1,
-                                             c);
-  }
-
-  template <int dim>
-  void
   NavierStokesSolver<dim>::make_constraints(AffineConstraints<double> &c,
                                             const bool homogeneous) const
   {
-    make_mesh_constraints(c);
+    space.make_mesh_constraints(domain, c);
 
     const FEValuesExtractors::Vector velocities(0);
-    const ComponentMask velocity_mask = fe->component_mask(velocities);
+    const ComponentMask velocity_mask = space.fe->component_mask(velocities);
     const Functions::ZeroFunction<dim> zero(dim + 1);
     const BoundaryVelocity<dim>        data(prm, domain, exact.get(), time);
     const Function<dim>               &g
@@ -281,29 +231,33 @@ namespace permeate
       // essential; the traction -p_in n is natural (InletPressure,
       // source/fluid/boundary_terms.cc).
       VectorTools::interpolate_boundary_values(
-        *mapping,
-        dof_handler,
+        *space.mapping,
+        space.dof_handler,
         BoundaryIds::inlet,
         zero,
         c,
-        fe->component_mask(FEValuesExtractors::Scalar(1)));
+        space.fe->component_mask(FEValuesExtractors::Scalar(1)));
     else
-      VectorTools::interpolate_boundary_values(
-        *mapping, dof_handler, BoundaryIds::inlet, g, c, velocity_mask);
+      VectorTools::interpolate_boundary_values(*space.mapping,
+                                               space.dof_handler,
+                                               BoundaryIds::inlet,
+                                               g,
+                                               c,
+                                               velocity_mask);
     for (const auto id : {BoundaryIds::membrane, BoundaryIds::obstacle})
       VectorTools::interpolate_boundary_values(
-        *mapping, dof_handler, id, zero, c, velocity_mask);
+        *space.mapping, space.dof_handler, id, zero, c, velocity_mask);
     for (const auto id :
          {BoundaryIds::lateral_bottom, BoundaryIds::lateral_top})
     {
       if (exact)
         VectorTools::interpolate_boundary_values(
-          *mapping, dof_handler, id, g, c, velocity_mask);
+          *space.mapping, space.dof_handler, id, g, c, velocity_mask);
       else if (domain.parameters().lateral_boundary == LateralBoundary::no_slip)
         // Walls at rest, or moving with the shear profile's -U and +U, or
         // with the plug profile's U.
-        VectorTools::interpolate_boundary_values(*mapping,
-                                                 dof_handler,
+        VectorTools::interpolate_boundary_values(*space.mapping,
+                                                 space.dof_handler,
                                                  id,
                                                  prm.moving_walls() ? g : zero,
                                                  c,
@@ -312,18 +266,18 @@ namespace permeate
         // The lateral sides are the lines y = const: slip means v_y = 0
         // there, with the tangential stress free (natural).
         VectorTools::interpolate_boundary_values(
-          *mapping,
-          dof_handler,
+          *space.mapping,
+          space.dof_handler,
           id,
           zero,
           c,
-          fe->component_mask(FEValuesExtractors::Scalar(1)));
+          space.fe->component_mask(FEValuesExtractors::Scalar(1)));
     }
     // A body-fitted particle's surface moves rigidly (at rest by default).
     const fluid_internal::RigidVelocity<dim> rigid(particle_motion);
     VectorTools::interpolate_boundary_values(
-      *mapping,
-      dof_handler,
+      *space.mapping,
+      space.dof_handler,
       BoundaryIds::particle,
       homogeneous ? static_cast<const Function<dim> &>(zero) : rigid,
       c,
@@ -339,17 +293,17 @@ namespace permeate
       [&](parallel::distributed::Triangulation<dim> &tria)
       {
         Vector<float> indicator(tria.n_active_cells());
-        KellyErrorEstimator<dim>::estimate(*mapping,
-                                           dof_handler,
-                                           QGauss<dim - 1>(fe->degree + 1),
-                                           {},
-                                           solution,
-                                           indicator,
-                                           fe->component_mask(
-                                             FEValuesExtractors::Vector(0)),
-                                           nullptr,
-                                           numbers::invalid_unsigned_int,
-                                           tria.locally_owned_subdomain());
+        KellyErrorEstimator<dim>::estimate(
+          *space.mapping,
+          space.dof_handler,
+          QGauss<dim - 1>(space.fe->degree + 1),
+          {},
+          solution,
+          indicator,
+          space.fe->component_mask(FEValuesExtractors::Vector(0)),
+          nullptr,
+          numbers::invalid_unsigned_int,
+          tria.locally_owned_subdomain());
         parallel::distributed::GridRefinement::refine_and_coarsen_fixed_number(
           tria,
           indicator,
@@ -366,10 +320,10 @@ namespace permeate
       &mark)
   {
     TimerOutput::Scope t(timer, "remeshing");
-    mark(triangulation);
-    triangulation.prepare_coarsening_and_refinement();
+    mark(space.triangulation);
+    space.triangulation.prepare_coarsening_and_refinement();
     unsigned int flagged = 0;
-    for (const auto &cell : triangulation.active_cell_iterators())
+    for (const auto &cell : space.triangulation.active_cell_iterators())
       if (cell->is_locally_owned()
           && (cell->refine_flag_set() || cell->coarsen_flag_set()))
         ++flagged;
@@ -377,13 +331,14 @@ namespace permeate
       return false;
 
     parallel::distributed::SolutionTransfer<dim, BlockVector> transfer(
-      dof_handler);
+      space.dof_handler);
     const std::vector<const BlockVector *> in
       = {&solution, &old_solution, &older_solution, &oldest_solution};
     transfer.prepare_for_coarsening_and_refinement(in);
-    triangulation.execute_coarsening_and_refinement();
+    space.triangulation.execute_coarsening_and_refinement();
     setup_dofs();
-    std::vector<BlockVector>   out(4, BlockVector(owned_partitioning, comm));
+    std::vector<BlockVector>   out(4,
+                                 BlockVector(space.owned_partitioning, comm));
     std::vector<BlockVector *> out_pointers
       = {&out[0], &out[1], &out[2], &out[3]};
     transfer.interpolate(out_pointers);
@@ -391,7 +346,7 @@ namespace permeate
     // only consistent hanging-node (and periodic) values, so that their
     // boundary values stay those of their own times.
     AffineConstraints<double> hanging;
-    make_mesh_constraints(hanging);
+    space.make_mesh_constraints(domain, hanging);
     hanging.close();
     nonzero_constraints.distribute(out[0]);
     hanging.distribute(out[1]);

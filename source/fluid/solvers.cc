@@ -52,45 +52,20 @@ namespace permeate
     if (!immersed || immersed->generation() == matrix_generation)
       return;
     TimerOutput::Scope t(timer, "immersed geometry");
-    const bool         dofs_changed = inactive_dofs->mark(dof_handler,
+    const bool         dofs_changed = inactive_dofs->mark(space.dof_handler,
                                                   *immersed,
                                                   zero_constraints,
-                                                  locally_owned_dofs,
-                                                  locally_relevant_dofs,
+                                                  space.locally_owned_dofs,
+                                                  space.locally_relevant_dofs,
                                                   comm);
     const bool         faces_changed
-      = ghost_penalty->find_faces(dof_handler, *immersed, comm);
+      = ghost_penalty->find_faces(space.dof_handler, *immersed, comm);
     // The local-update solver keeps the particle-free pattern of A0.
     if (!prm.particle_operator_update
         && (faces_changed || dofs_changed || !monolithic_pattern))
       make_monolithic_pattern();
     matrix_generation = immersed->generation();
     matrix_valid      = false;
-  }
-
-  template <int dim>
-  void
-  NavierStokesSolver<dim>::to_monolithic(const BlockVector             &v,
-                                         TrilinosWrappers::MPI::Vector &x) const
-  {
-    for (const auto i : owned_partitioning[0])
-      x[i] = v.block(0)[i];
-    for (const auto i : owned_partitioning[1])
-      x[n_velocity_dofs + i] = v.block(1)[i];
-    x.compress(VectorOperation::insert);
-  }
-
-  template <int dim>
-  void
-  NavierStokesSolver<dim>::from_monolithic(
-    const TrilinosWrappers::MPI::Vector &x,
-    BlockVector                         &v) const
-  {
-    for (const auto i : owned_partitioning[0])
-      v.block(0)[i] = x[i];
-    for (const auto i : owned_partitioning[1])
-      v.block(1)[i] = x[n_velocity_dofs + i];
-    v.compress(VectorOperation::insert);
   }
 
   template <int dim>
@@ -110,14 +85,18 @@ namespace permeate
     }
     // The direct solver sees one vector in the numbering of the DoF
     // handler: block 0 is [0, n_u), block 1 is [n_u, n_u + n_p).
-    TrilinosWrappers::MPI::Vector b(locally_owned_dofs, comm),
-      x(locally_owned_dofs, comm);
-    to_monolithic(system_rhs, b);
+    TrilinosWrappers::MPI::Vector b(space.locally_owned_dofs, comm),
+      x(space.locally_owned_dofs, comm);
+    space.to_monolithic(system_rhs, b);
     direct_solver->solve(x, b);
     if (!rigid.empty())
-      rigid.eliminate(
-        x, *direct_solver, immersed->bodies(), locally_owned_dofs, comm, timer);
-    from_monolithic(x, newton_update);
+      rigid.eliminate(x,
+                      *direct_solver,
+                      immersed->bodies(),
+                      space.locally_owned_dofs,
+                      comm,
+                      timer);
+    space.from_monolithic(x, newton_update);
     zero_constraints.distribute(newton_update);
   }
 
@@ -183,8 +162,8 @@ namespace permeate
       iterative_solver->build(block_matrix,
                               pressure_mass_matrix,
                               pressure_laplace_matrix,
-                              dof_handler,
-                              *fe,
+                              space.dof_handler,
+                              *space.fe,
                               jacobian_is_constant(),
                               steady);
       ++stats.preconditioner_builds;
@@ -207,7 +186,7 @@ namespace permeate
   {
     // Impose the boundary data of the current time on the iterate, so
     // that all updates satisfy homogeneous constraints.
-    BlockVector owned(owned_partitioning, comm);
+    BlockVector owned(space.owned_partitioning, comm);
     owned = solution;
     nonzero_constraints.distribute(owned);
     solution = owned;
@@ -215,12 +194,12 @@ namespace permeate
     {
       update_immersed_operator();
       rigid.reset(immersed->bodies());
-      inactive_dofs->set_to_rigid_motion(*mapping,
-                                         dof_handler,
+      inactive_dofs->set_to_rigid_motion(*space.mapping,
+                                         space.dof_handler,
                                          *immersed,
                                          rigid,
-                                         locally_relevant_dofs,
-                                         owned_partitioning,
+                                         space.locally_relevant_dofs,
+                                         space.owned_partitioning,
                                          solution,
                                          comm);
     }
@@ -320,7 +299,7 @@ namespace permeate
       if (may_reuse)
         last_iterate = {solution, rigid.values()};
       solve_linear_system(rebuild);
-      BlockVector owned(owned_partitioning, comm);
+      BlockVector owned(space.owned_partitioning, comm);
       owned = solution;
       owned.add(1., newton_update);
       solution = owned;
@@ -487,7 +466,7 @@ namespace permeate
     oldest_solution = solution;
     // The reference of check_velocity_bounded(): U = 1, the initial flow
     // and boundary data, and the immersed bodies' initial velocities.
-    BlockVector owned(owned_partitioning, comm);
+    BlockVector owned(space.owned_partitioning, comm);
     owned        = solution;
     double u_ref = std::max(1., owned.block(0).linfty_norm());
     if (immersed)
@@ -516,8 +495,8 @@ namespace permeate
     if (interpolated_history)
     {
       const auto &l = clock.history();
-      BlockVector owned(owned_partitioning, comm),
-        level(owned_partitioning, comm);
+      BlockVector owned(space.owned_partitioning, comm),
+        level(space.owned_partitioning, comm);
       owned = old_solution;
       owned *= l[0];
       level = older_solution;
@@ -546,34 +525,35 @@ namespace permeate
     // the time discretisation; the bodies' own motion is estimated by the
     // coupling.
     const auto       &q = clock.predictor();
-    std::vector<bool> use(locally_owned_dofs.n_elements(), immersed == nullptr);
-    std::vector<types::global_dof_index> indices(fe->n_dofs_per_cell());
+    std::vector<bool> use(space.locally_owned_dofs.n_elements(),
+                          immersed == nullptr);
+    std::vector<types::global_dof_index> indices(space.fe->n_dofs_per_cell());
     if (immersed)
     {
-      for (const auto &cell : dof_handler.active_cell_iterators())
+      for (const auto &cell : space.dof_handler.active_cell_iterators())
         if (cell->is_locally_owned()
             && immersed->location(cell) == CellLocation::fluid)
         {
           cell->get_dof_indices(indices);
           for (const auto i : indices)
-            if (locally_owned_dofs.is_element(i))
-              use[locally_owned_dofs.index_within_set(i)] = true;
+            if (space.locally_owned_dofs.is_element(i))
+              use[space.locally_owned_dofs.index_within_set(i)] = true;
         }
       // ... and not touching a modified cell.
-      for (const auto &cell : dof_handler.active_cell_iterators())
+      for (const auto &cell : space.dof_handler.active_cell_iterators())
         if (cell->is_locally_owned()
             && immersed->location(cell) != CellLocation::fluid)
         {
           cell->get_dof_indices(indices);
           for (const auto i : indices)
-            if (locally_owned_dofs.is_element(i))
-              use[locally_owned_dofs.index_within_set(i)] = false;
+            if (space.locally_owned_dofs.is_element(i))
+              use[space.locally_owned_dofs.index_within_set(i)] = false;
         }
     }
     std::vector<double> sums(3, 0.); // |e|^2, |u|^2, count
-    for (const auto i : owned_partitioning[0])
+    for (const auto i : space.owned_partitioning[0])
     {
-      if (!use[locally_owned_dofs.index_within_set(i)])
+      if (!use[space.locally_owned_dofs.index_within_set(i)])
         continue;
       const double u = solution.block(0)[i];
       const double p = q[0] * old_solution.block(0)[i]
@@ -635,7 +615,7 @@ namespace permeate
     // contraction of the flux (U H / D = 3..7.5 for the pore scenes; a
     // piston-like particle moves at Q / D), and 1e3 is still long before
     // the blow-up loses all digits.
-    BlockVector owned(owned_partitioning, comm);
+    BlockVector owned(space.owned_partitioning, comm);
     owned              = solution;
     const double u_max = owned.block(0).linfty_norm();
     if (u_max <= velocity_limit)
@@ -663,12 +643,6 @@ namespace permeate
   // navier_stokes.cc).
   template void
   NavierStokesSolver<2>::update_immersed_operator();
-  template void
-  NavierStokesSolver<2>::to_monolithic(const BlockVector &,
-                                       TrilinosWrappers::MPI::Vector &) const;
-  template void
-  NavierStokesSolver<2>::from_monolithic(const TrilinosWrappers::MPI::Vector &,
-                                         BlockVector &) const;
   template void
   NavierStokesSolver<2>::solve_direct(const bool rebuild);
   template unsigned int

@@ -134,7 +134,7 @@ namespace permeate
   {
     if (format == "none")
       return;
-    const auto &dh   = solver.get_dof_handler();
+    const auto &dh   = solver.get_space().dof_handler;
     MPI_Comm    comm = dh.get_communicator();
 
     // Fields in SI units.
@@ -155,14 +155,14 @@ namespace permeate
                              names,
                              DataOut<dim>::type_dof_data,
                              interpretation);
-    Vector<float> subdomain(solver.get_triangulation().n_active_cells());
+    Vector<float> subdomain(solver.get_space().triangulation.n_active_cells());
     for (auto &s : subdomain)
-      s = solver.get_triangulation().locally_owned_subdomain();
+      s = solver.get_space().triangulation.locally_owned_subdomain();
     data_out.add_data_vector(subdomain, "subdomain");
     for (const auto &[name, values] : cell_fields)
       data_out.add_data_vector(values, name);
     const unsigned int degree = dh.get_fe().degree;
-    data_out.build_patches(solver.get_mapping(),
+    data_out.build_patches(solver.get_space().get_mapping(),
                            degree,
                            DataOut<dim>::curved_inner_cells);
     data_out.scale_patches(scaling.length);

@@ -60,24 +60,22 @@ namespace permeate
   double
   FlowDiagnostics<dim>::pressure_at(const Point<dim> &p) const
   {
-    const MPI_Comm     comm   = solver.get_dof_handler().get_communicator();
-    const unsigned int rank   = Utilities::MPI::this_mpi_process(comm);
+    const MPI_Comm     comm = solver.get_space().dof_handler.get_communicator();
+    const unsigned int rank = Utilities::MPI::this_mpi_process(comm);
     const unsigned int n_rank = Utilities::MPI::n_mpi_processes(comm);
     double             value  = 0;
     bool               found  = false;
     try
     {
-      const auto cell_and_point
-        = GridTools::find_active_cell_around_point(solver.get_mapping(),
-                                                   solver.get_dof_handler(),
-                                                   p);
+      const auto cell_and_point = GridTools::find_active_cell_around_point(
+        solver.get_space().get_mapping(), solver.get_space().dof_handler, p);
       if (cell_and_point.first.state() == IteratorState::valid
           && cell_and_point.first->is_locally_owned())
       {
         const Quadrature<dim> q(
           GeometryInfo<dim>::project_to_unit_cell(cell_and_point.second));
-        FEValues<dim>       fv(solver.get_mapping(),
-                         solver.get_dof_handler().get_fe(),
+        FEValues<dim>       fv(solver.get_space().get_mapping(),
+                         solver.get_space().dof_handler.get_fe(),
                          q,
                          update_values);
         std::vector<double> v(1);
@@ -109,9 +107,9 @@ namespace permeate
     const BlockVector *field) const
   {
     const BlockVector          &v  = field ? *field : solver.get_solution();
-    const auto                 &dh = solver.get_dof_handler();
+    const auto                 &dh = solver.get_space().dof_handler;
     const QGauss<dim - 1>       face_rule(dh.get_fe().degree + 1);
-    FEFaceValues<dim>           fv(solver.get_mapping(),
+    FEFaceValues<dim>           fv(solver.get_space().get_mapping(),
                          dh.get_fe(),
                          face_rule,
                          update_values | update_JxW_values);
@@ -179,7 +177,7 @@ namespace permeate
               points.emplace_back((y - s0) / ds);
               weights.push_back(face_rule.weight(q) * (hi - lo) / std::abs(ds));
             }
-            FEFaceValues<dim> piece(solver.get_mapping(),
+            FEFaceValues<dim> piece(solver.get_space().get_mapping(),
                                     dh.get_fe(),
                                     Quadrature<dim - 1>(points, weights),
                                     update_values | update_JxW_values);
@@ -207,8 +205,8 @@ namespace permeate
   FlowDiagnostics<dim>::boundary_mean_pressure_and_flux(
     const types::boundary_id id) const
   {
-    const auto                 &dh = solver.get_dof_handler();
-    FEFaceValues<dim>           fv(solver.get_mapping(),
+    const auto                 &dh = solver.get_space().dof_handler;
+    FEFaceValues<dim>           fv(solver.get_space().get_mapping(),
                          dh.get_fe(),
                          QGauss<dim - 1>(dh.get_fe().degree + 1),
                          update_values | update_JxW_values

@@ -174,12 +174,12 @@ namespace permeate
       std::vector<double>     weights;
       plane_sample_rule(domain, xp, a, b, points, weights);
 
-      const auto               &dh   = solver.get_dof_handler();
-      const auto               &tria = solver.get_triangulation();
+      const auto               &dh   = solver.get_space().dof_handler;
+      const auto               &tria = solver.get_space().triangulation;
       const MPI_Comm            comm = dh.get_communicator();
       const unsigned int        rank = Utilities::MPI::this_mpi_process(comm);
       const unsigned int        n_ranks = Utilities::MPI::n_mpi_processes(comm);
-      GridTools::Cache<dim>     cache(tria, solver.get_mapping());
+      GridTools::Cache<dim>     cache(tria, solver.get_space().get_mapping());
       std::vector<unsigned int> owner(points.size(), n_ranks);
       std::vector<double>       p(points.size()), u(points.size());
       // Candidate cells from the R-tree of the locally owned cells'
@@ -207,8 +207,8 @@ namespace permeate
           Point<dim> unit;
           try
           {
-            unit = solver.get_mapping().transform_real_to_unit_cell(hit.second,
-                                                                    points[i]);
+            unit = solver.get_space().get_mapping().transform_real_to_unit_cell(
+              hit.second, points[i]);
           }
           catch (const typename Mapping<dim>::ExcTransformationFailed &)
           {
@@ -218,7 +218,7 @@ namespace permeate
             continue;
           const typename DoFHandler<dim>::active_cell_iterator cell(
             &tria, hit.second->level(), hit.second->index(), &dh);
-          FEValues<dim> fv(solver.get_mapping(),
+          FEValues<dim> fv(solver.get_space().get_mapping(),
                            dh.get_fe(),
                            Quadrature<dim>(
                              GeometryInfo<dim>::project_to_unit_cell(unit)),
@@ -488,8 +488,8 @@ namespace permeate
     r.diagnostics = diagnostics.evaluate();
     if (prm.has_membrane())
       use_plane_means(solver, domain, diagnostics, r.diagnostics);
-    r.cells       = solver.get_triangulation().n_global_active_cells();
-    const auto nd = solver.n_dofs();
+    r.cells       = solver.get_space().triangulation.n_global_active_cells();
+    const auto nd = solver.get_space().n_dofs();
     r.dofs        = nd[0] + nd[1];
     if (fields)
       fields->write(solver, field_time);

@@ -71,8 +71,9 @@ namespace permeate
           else
             run.solve_steady();
           lv.values = run.diagnostics.evaluate();
-          lv.cells  = run.solver.get_triangulation().n_global_active_cells();
-          const auto nd = run.solver.n_dofs();
+          lv.cells
+            = run.solver.get_space().triangulation.n_global_active_cells();
+          const auto nd = run.solver.get_space().n_dofs();
           lv.dofs       = nd[0] + nd[1];
         }
         lv.wall_time = wall.wall_time();

@@ -41,6 +41,7 @@
 #include <permeate/core/binary_stream.h>
 #include <permeate/core/clock.h>
 #include <permeate/fluid/direct_factorization.h>
+#include <permeate/fluid/flow_space.h>
 #include <permeate/fluid/fluid_parameters.h>
 #include <permeate/fluid/immersed_boundary.h>
 #include <permeate/fluid/manufactured_solution.h>
@@ -80,8 +81,6 @@
 
 namespace permeate
 {
-  using BlockVector = dealii::TrilinosWrappers::MPI::BlockVector;
-
   namespace fluid_internal
   {
     class ReplicatedSparseMatrix;
@@ -301,21 +300,12 @@ namespace permeate
     EnergyAndDivergence
     energy_and_divergence() const;
 
-    // Read-only access for postprocessing and output.
-    const dealii::DoFHandler<dim> &
-    get_dof_handler() const
+    /// The mesh, the element, the mapping and the DoFs (read-only; the
+    /// solver rebuilds the DoFs after every mesh change).
+    const FlowSpace<dim> &
+    get_space() const
     {
-      return dof_handler;
-    }
-    const dealii::Mapping<dim> &
-    get_mapping() const
-    {
-      return *mapping;
-    }
-    const dealii::parallel::distributed::Triangulation<dim> &
-    get_triangulation() const
-    {
-      return triangulation;
+      return space;
     }
     /// The current solution, with ghost entries.
     const BlockVector &
@@ -332,11 +322,6 @@ namespace permeate
     viscosity() const
     {
       return nu;
-    }
-    std::array<dealii::types::global_dof_index, 2>
-    n_dofs() const
-    {
-      return {{n_velocity_dofs, n_pressure_dofs}};
     }
     const SolverStatistics &
     statistics() const
@@ -368,9 +353,6 @@ namespace permeate
   private:
     void
     setup_dofs();
-    /// Hanging-node and periodicity constraints (not closed).
-    void
-    make_mesh_constraints(dealii::AffineConstraints<double> &c) const;
     void
     make_constraints(dealii::AffineConstraints<double> &c,
                      bool                               homogeneous) const;
@@ -385,15 +367,6 @@ namespace permeate
     /// the rigid unknowns eliminated).
     void
     solve_direct(bool rebuild);
-    /// @p v in the direct solver's numbering (that of the DoF handler):
-    /// block 0 is [0, n_u), block 1 is [n_u, n_u + n_p).
-    void
-    to_monolithic(const BlockVector                     &v,
-                  dealii::TrilinosWrappers::MPI::Vector &x) const;
-    /// The inverse of to_monolithic().
-    void
-    from_monolithic(const dealii::TrilinosWrappers::MPI::Vector &x,
-                    BlockVector                                 &v) const;
     /// Newton iterations from the current solution at the current time and
     /// step coefficients. Returns the number of iterations. When Newton
     /// does not converge (or its residual is not finite) it throws, or,
@@ -556,14 +529,8 @@ namespace permeate
     bool                                       stokes_stage = false;
     std::unique_ptr<ManufacturedSolution<dim>> exact;
 
-    dealii::parallel::distributed::Triangulation<dim> triangulation;
-    std::unique_ptr<dealii::FESystem<dim>>            fe;
-    std::unique_ptr<dealii::MappingQ<dim>>            mapping;
-    dealii::DoFHandler<dim>                           dof_handler;
-
-    std::vector<dealii::IndexSet>   owned_partitioning, relevant_partitioning;
-    dealii::IndexSet                locally_owned_dofs, locally_relevant_dofs;
-    dealii::types::global_dof_index n_velocity_dofs = 0, n_pressure_dofs = 0;
+    /// Mesh, element, mapping, DoFs.
+    FlowSpace<dim> space;
 
     dealii::AffineConstraints<double> nonzero_constraints, zero_constraints;
 
