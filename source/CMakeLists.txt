@@ -18,7 +18,7 @@ add_library(permeate_lib STATIC
   fluid/navier_stokes.cc
   fluid/assembly.cc
   fluid/solvers.cc
-  fluid/integrals.cc
+  fluid/flow_integrals.cc
   fluid/immersed_assembly.cc
   fluid/block_schur_solver.cc
   fluid/boundary_terms.cc

@@ -3,6 +3,8 @@
 // see include/permeate/fluid/navier_stokes.h.
 #include <permeate/fluid/navier_stokes.h>
 
+#include "flow_assembler.h"
+#include "local_update_solver.h"
 #include "solver_internals.h"
 
 #include <deal.II/base/quadrature_lib.h>
@@ -58,195 +60,329 @@ namespace permeate
     return c == ConvectionTreatment::off || c == ConvectionTreatment::explicit_;
   }
 
-  template <int dim>
-  void
-  NavierStokesSolver<dim>::make_boundary_terms()
-  {
-    boundary_terms = fluid_internal::make_boundary_terms<dim>(
-      prm,
-      exact != nullptr,
-      stress_form(),
-      prm.inlet_pressure / domain.scaling().pressure());
-  }
 
   template <int dim>
   std::vector<std::string>
   NavierStokesSolver<dim>::term_names() const
   {
     std::vector<std::string> names{"Navier-Stokes cells"};
-    for (const auto &term : boundary_terms)
+    for (const auto &term : assembler->boundary_terms)
       names.push_back(term->name());
     if (immersed)
       names.insert(names.end(),
-                   {"Nitsche surface",
-                    ghost_penalty ? "ghost penalty" : "",
-                    "rigid-body rows"});
+                   {"Nitsche surface", "ghost penalty", "rigid-body rows"});
     names.erase(std::remove(names.begin(), names.end(), ""), names.end());
     return names;
   }
 
-  template <int dim>
-  void
-  NavierStokesSolver<dim>::local_assemble(
-    const typename DoFHandler<dim>::active_cell_iterator &cell,
-    ScratchData                                          &s,
-    FullMatrix<double>                                   *local_matrix,
-    FullMatrix<double>                                   *local_mass,
-    FullMatrix<double>                                   *local_laplace,
-    Vector<double>                                       &local_rhs,
-    const bool                                            ignore_bodies) const
-  {
-    local_rhs = 0;
-    if (local_matrix)
-      *local_matrix = 0;
-    if (local_mass)
-      *local_mass = 0;
-    if (local_laplace)
-      *local_laplace = 0;
 
-    const fluid_internal::TermInput<dim> in{nu,
-                                            time,
-                                            time_derivative(),
-                                            {extrapolation[0],
-                                             extrapolation[1]},
-                                            effective_convection(),
-                                            stress_form(),
-                                            prm.grad_div,
-                                            exact.get(),
-                                            solution,
-                                            old_solution,
-                                            history_level()};
-    fluid_internal::LocalSystem          local{local_matrix,
-                                      local_mass,
-                                      local_laplace,
-                                      local_rhs};
-    const CellLocation                   location = immersed && !ignore_bodies
-                                                      ? immersed->location(cell)
-                                                      : CellLocation::fluid;
-    if (location == CellLocation::fluid)
-    {
-      s.fe_values.reinit(cell);
-      fluid_internal::CellTerms<dim>::assemble(cell, in, s.fe_values, s, local);
-    }
-    else if (location == CellLocation::cut)
-    {
-      // Only the fluid part of a cut cell carries the flow equations.
-      FEValues<dim> fluid_part(s.fe_values.get_mapping(),
-                               s.fe_values.get_fe(),
-                               immersed->cut_cell(cell).fluid,
-                               s.fe_values.get_update_flags());
-      fluid_part.reinit(cell);
-      fluid_internal::CellTerms<dim>::assemble(cell, in, fluid_part, s, local);
-    }
-    // Extension and inactive cells: no fluid, no volume terms.
-    if (cell->at_boundary())
-      for (const auto &term : boundary_terms)
-        term->assemble(cell, in, s, local);
-  }
 
-  template <int dim>
-  void
-  NavierStokesSolver<dim>::assemble(const bool with_matrix)
+  namespace fluid_internal
   {
-    if (local_update_active())
+    template <int dim>
+    void
+    FlowAssembler<dim>::make_boundary_terms()
     {
-      assemble_with_local_update(with_matrix);
-      return;
+      boundary_terms = fluid_internal::make_boundary_terms<dim>(
+        flow.prm,
+        flow.exact != nullptr,
+        flow.stress_form(),
+        flow.prm.inlet_pressure / flow.domain.scaling().pressure());
     }
-    if (with_matrix)
-      factorization_current = false;
-    TimerOutput::Scope t(timer,
-                         with_matrix ? "assembly (matrix + rhs)"
-                                     : "assembly (rhs)");
-    const bool         direct  = prm.linear_solver == LinearSolverType::direct;
-    const bool         precond = with_matrix && !direct;
-    const bool         laplace = precond && !steady;
-    if (with_matrix)
+
+    template <int dim>
+    void
+    FlowAssembler<dim>::local_assemble(
+      const typename DoFHandler<dim>::active_cell_iterator &cell,
+      CellScratch<dim>                                     &s,
+      FullMatrix<double>                                   *local_matrix,
+      FullMatrix<double>                                   *local_mass,
+      FullMatrix<double>                                   *local_laplace,
+      Vector<double>                                       &local_rhs,
+      const bool                                            ignore_bodies) const
     {
-      if (direct)
-        monolithic_matrix = 0;
-      else
+      local_rhs = 0;
+      if (local_matrix)
+        *local_matrix = 0;
+      if (local_mass)
+        *local_mass = 0;
+      if (local_laplace)
+        *local_laplace = 0;
+
+      const TermInput<dim> in{flow.nu,
+                              flow.time,
+                              time_derivative(),
+                              {flow.extrapolation[0], flow.extrapolation[1]},
+                              flow.effective_convection(),
+                              flow.stress_form(),
+                              flow.prm.grad_div,
+                              flow.exact.get(),
+                              flow.solution,
+                              flow.old_solution,
+                              flow.history_level()};
+      LocalSystem local{local_matrix, local_mass, local_laplace, local_rhs};
+      const CellLocation location = flow.immersed && !ignore_bodies
+                                      ? flow.immersed->geometry.location(cell)
+                                      : CellLocation::fluid;
+      if (location == CellLocation::fluid)
       {
-        block_matrix            = 0;
-        pressure_mass_matrix    = 0;
-        pressure_laplace_matrix = 0;
+        s.fe_values.reinit(cell);
+        CellTerms<dim>::assemble(cell, in, s.fe_values, s, local);
       }
-    }
-    system_rhs = 0;
-    if (immersed)
-      start_rigid_assembly(with_matrix);
-
-    ScratchData        scratch(*space.mapping, *space.fe);
-    const unsigned int nd = space.fe->n_dofs_per_cell();
-    FullMatrix<double> local_matrix(nd, nd), local_mass(nd, nd),
-      local_laplace(nd, nd);
-    Vector<double>                       local_rhs(nd);
-    std::vector<types::global_dof_index> indices(nd);
-
-    for (const auto &cell : space.dof_handler.active_cell_iterators())
-      if (cell->is_locally_owned())
+      else if (location == CellLocation::cut)
       {
-        const CellLocation location
-          = immersed ? immersed->location(cell) : CellLocation::fluid;
-        if (location == CellLocation::inactive
-            || location == CellLocation::extension)
-          continue;
-        assemble_cell_and_surface(cell,
-                                  location,
-                                  scratch,
-                                  with_matrix ? &local_matrix : nullptr,
-                                  precond ? &local_mass : nullptr,
-                                  laplace ? &local_laplace : nullptr,
-                                  local_rhs,
-                                  indices);
-        zero_constraints.distribute_local_to_global(local_rhs,
-                                                    indices,
-                                                    system_rhs);
-        if (with_matrix)
+        // Only the fluid part of a cut cell carries the flow equations.
+        FEValues<dim> fluid_part(s.fe_values.get_mapping(),
+                                 s.fe_values.get_fe(),
+                                 flow.immersed->geometry.cut_cell(cell).fluid,
+                                 s.fe_values.get_update_flags());
+        fluid_part.reinit(cell);
+        CellTerms<dim>::assemble(cell, in, fluid_part, s, local);
+      }
+      // Extension and inactive cells: no fluid, no volume terms.
+      if (cell->at_boundary())
+        for (const auto &term : boundary_terms)
+          term->assemble(cell, in, s, local);
+    }
+
+    template <int dim>
+    void
+    FlowAssembler<dim>::assemble(const bool with_matrix)
+    {
+      if (flow.local_update_active())
+      {
+        flow.local_update->assemble(with_matrix);
+        return;
+      }
+      if (with_matrix)
+        flow.factorization_current = false;
+      TimerOutput::Scope t(flow.timer,
+                           with_matrix ? "assembly (matrix + rhs)"
+                                       : "assembly (rhs)");
+      const bool direct  = flow.prm.linear_solver == LinearSolverType::direct;
+      const bool precond = with_matrix && !direct;
+      const bool laplace = precond && !flow.steady;
+      if (with_matrix)
+      {
+        if (direct)
+          flow.monolithic_matrix = 0;
+        else
         {
-          if (direct)
-            zero_constraints.distribute_local_to_global(local_matrix,
-                                                        indices,
-                                                        monolithic_matrix);
-          else
-          {
-            zero_constraints.distribute_local_to_global(local_matrix,
-                                                        indices,
-                                                        block_matrix);
-            zero_constraints.distribute_local_to_global(local_mass,
-                                                        indices,
-                                                        pressure_mass_matrix);
-            if (laplace)
-              zero_constraints.distribute_local_to_global(
-                local_laplace, indices, pressure_laplace_matrix);
-          }
+          flow.block_matrix            = 0;
+          flow.pressure_mass_matrix    = 0;
+          flow.pressure_laplace_matrix = 0;
         }
       }
-    if (immersed)
-    {
-      assemble_ghost_penalty(with_matrix ? &monolithic_matrix : nullptr);
-      // DoFs no equation reaches: identity rows (their residual is zero).
-      if (with_matrix)
-        for (const auto i : inactive_dofs->dofs())
-          monolithic_matrix.add(i, i, 1.);
-    }
-    system_rhs.compress(VectorOperation::add);
-    if (immersed)
-      finish_rigid_rows(with_matrix);
-    if (with_matrix)
-    {
-      if (direct)
-        monolithic_matrix.compress(VectorOperation::add);
-      else
+      flow.system_rhs = 0;
+      if (flow.immersed)
+        start_rigid_assembly(with_matrix);
+
+      CellScratch<dim>   scratch(*flow.space.mapping, *flow.space.fe);
+      const unsigned int nd = flow.space.fe->n_dofs_per_cell();
+      FullMatrix<double> local_matrix(nd, nd), local_mass(nd, nd),
+        local_laplace(nd, nd);
+      Vector<double>                       local_rhs(nd);
+      std::vector<types::global_dof_index> indices(nd);
+
+      for (const auto &cell : flow.space.dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+        {
+          const CellLocation location
+            = flow.immersed ? flow.immersed->geometry.location(cell)
+                            : CellLocation::fluid;
+          if (location == CellLocation::inactive
+              || location == CellLocation::extension)
+            continue;
+          assemble_cell_and_surface(cell,
+                                    location,
+                                    scratch,
+                                    with_matrix ? &local_matrix : nullptr,
+                                    precond ? &local_mass : nullptr,
+                                    laplace ? &local_laplace : nullptr,
+                                    local_rhs,
+                                    indices);
+          flow.zero_constraints.distribute_local_to_global(local_rhs,
+                                                           indices,
+                                                           flow.system_rhs);
+          if (with_matrix)
+          {
+            if (direct)
+              flow.zero_constraints.distribute_local_to_global(
+                local_matrix, indices, flow.monolithic_matrix);
+            else
+            {
+              flow.zero_constraints.distribute_local_to_global(
+                local_matrix, indices, flow.block_matrix);
+              flow.zero_constraints.distribute_local_to_global(
+                local_mass, indices, flow.pressure_mass_matrix);
+              if (laplace)
+                flow.zero_constraints.distribute_local_to_global(
+                  local_laplace, indices, flow.pressure_laplace_matrix);
+            }
+          }
+        }
+      if (flow.immersed)
       {
-        block_matrix.compress(VectorOperation::add);
-        pressure_mass_matrix.compress(VectorOperation::add);
-        if (laplace)
-          pressure_laplace_matrix.compress(VectorOperation::add);
+        assemble_ghost_penalty(with_matrix ? &flow.monolithic_matrix : nullptr);
+        // DoFs no equation reaches: identity rows (their residual is zero).
+        if (with_matrix)
+          flow.immersed->add_identity_rows(flow.monolithic_matrix);
       }
-      ++stats.matrix_assemblies;
+      flow.system_rhs.compress(VectorOperation::add);
+      if (flow.immersed)
+        finish_rigid_rows(with_matrix);
+      if (with_matrix)
+      {
+        if (direct)
+          flow.monolithic_matrix.compress(VectorOperation::add);
+        else
+        {
+          flow.block_matrix.compress(VectorOperation::add);
+          flow.pressure_mass_matrix.compress(VectorOperation::add);
+          if (laplace)
+            flow.pressure_laplace_matrix.compress(VectorOperation::add);
+        }
+        ++flow.stats.matrix_assemblies;
+      }
     }
-  }
+
+    template <int dim>
+    TimeDerivative
+    FlowAssembler<dim>::time_derivative() const
+    {
+      TimeDerivative d;
+      d.steady = flow.steady;
+      std::copy(flow.bdf_a, flow.bdf_a + 3, d.a);
+      d.dt = flow.dt;
+      return d;
+    }
+
+    template <int dim>
+    void
+    FlowAssembler<dim>::assemble_ghost_penalty(
+      TrilinosWrappers::SparseMatrix *matrix,
+      ReplicatedSparseMatrix         *change)
+    {
+      const typename GhostPenalty<dim>::Input in{
+        *flow.space.mapping,
+        *flow.space.fe,
+        flow.zero_constraints,
+        flow.nu,
+        flow.immersed->parameters.ghost_velocity,
+        flow.immersed->parameters.ghost_pressure,
+        time_derivative(),
+        flow.solution,
+        flow.old_solution,
+        flow.history_level()};
+      flow.immersed->ghost_penalty.assemble(in,
+                                            matrix,
+                                            change,
+                                            flow.system_rhs);
+    }
+
+    template <int dim>
+    void
+    FlowAssembler<dim>::start_rigid_assembly(const bool with_matrix)
+    {
+      // The refactorising path accumulates the coupling columns in
+      // RigidUnknowns, the local update in its own sparse columns.
+      const bool local = flow.local_update_active();
+      flow.rigid.start_assembly(with_matrix,
+                                !local,
+                                flow.space.owned_partitioning,
+                                flow.comm);
+      if (with_matrix && local)
+      {
+        flow.local_update->state().rigid_columns.resize(flow.rigid.size());
+        for (auto &c : flow.local_update->state().rigid_columns)
+          c.reinit(flow.space.dof_handler.n_dofs());
+      }
+    }
+
+    template <int dim>
+    void
+    FlowAssembler<dim>::finish_rigid_rows(const bool with_matrix)
+    {
+      if (flow.rigid.empty())
+        return;
+      flow.rigid.finish_rows(flow.immersed->geometry.bodies(),
+                             time_derivative(),
+                             with_matrix,
+                             flow.comm);
+      if (with_matrix && !flow.local_update_active())
+        flow.rigid.finish_columns([this](const BlockVector             &v,
+                                         TrilinosWrappers::MPI::Vector &x)
+                                  { flow.space.to_monolithic(v, x); },
+                                  flow.space.locally_owned_dofs,
+                                  flow.comm);
+    }
+
+    template <int dim>
+    void
+    FlowAssembler<dim>::assemble_cell_and_surface(
+      const typename DoFHandler<dim>::active_cell_iterator &cell,
+      const CellLocation                                    location,
+      CellScratch<dim>                                     &scratch,
+      FullMatrix<double>                                   *local_matrix,
+      FullMatrix<double>                                   *local_pressure_mass,
+      FullMatrix<double>                   *local_pressure_laplace,
+      Vector<double>                       &local_rhs,
+      std::vector<types::global_dof_index> &indices)
+    {
+      local_assemble(cell,
+                     scratch,
+                     local_matrix,
+                     local_pressure_mass,
+                     local_pressure_laplace,
+                     local_rhs);
+      cell->get_dof_indices(indices);
+      if (location == CellLocation::cut)
+        NitscheSurface<dim>::assemble(
+          {*flow.space.mapping,
+           *flow.space.fe,
+           flow.nu,
+           flow.immersed->parameters.nitsche_penalty,
+           flow.solution,
+           flow.immersed->geometry.bodies()},
+          cell,
+          flow.immersed->geometry.cut_cell(cell),
+          flow.rigid,
+          local_matrix,
+          local_rhs,
+          [&](const unsigned int k, const Vector<double> &column)
+          { add_rigid_column(k, column, indices); });
+    }
+
+    template <int dim>
+    void
+    FlowAssembler<dim>::add_rigid_column(
+      const unsigned int                          k,
+      const Vector<double>                       &local_column,
+      const std::vector<types::global_dof_index> &indices)
+    {
+      if (!flow.local_update_active())
+      {
+        flow.zero_constraints.distribute_local_to_global(
+          local_column, indices, flow.rigid.column_assembly(k));
+        return;
+      }
+      // The local update's sparse column, condensed like a vector.
+      auto &column = flow.local_update->state().rigid_columns[k];
+      for (unsigned int i = 0; i < indices.size(); ++i)
+      {
+        if (local_column(i) == 0.)
+          continue;
+        if (!flow.zero_constraints.is_constrained(indices[i]))
+          column.add(indices[i], 0, local_column(i));
+        else
+          for (const auto &e :
+               *flow.zero_constraints.get_constraint_entries(indices[i]))
+            column.add(e.first, 0, local_column(i) * e.second);
+      }
+    }
+
+    template class FlowAssembler<2>;
+  } // namespace fluid_internal
 
   // The members defined here (the class is instantiated in
   // navier_stokes.cc).
@@ -254,19 +390,6 @@ namespace permeate
   NavierStokesSolver<2>::effective_convection() const;
   template bool
   NavierStokesSolver<2>::jacobian_is_constant() const;
-  template void
-  NavierStokesSolver<2>::local_assemble(
-    const typename DoFHandler<2>::active_cell_iterator &cell,
-    ScratchData                                        &s,
-    FullMatrix<double>                                 *local_matrix,
-    FullMatrix<double>                                 *local_mass,
-    FullMatrix<double>                                 *local_laplace,
-    Vector<double>                                     &local_rhs,
-    const bool                                          ignore_bodies) const;
-  template void
-  NavierStokesSolver<2>::make_boundary_terms();
   template std::vector<std::string>
   NavierStokesSolver<2>::term_names() const;
-  template void
-  NavierStokesSolver<2>::assemble(const bool with_matrix);
 } // namespace permeate

@@ -32,6 +32,8 @@
 // (solve_linear_system); the run summary counts the fallbacks.
 #include <permeate/fluid/navier_stokes.h>
 
+#include "flow_assembler.h"
+#include "local_update_solver.h"
 #include "solver_internals.h"
 
 #include <deal.II/base/quadrature_lib.h>
@@ -64,214 +66,7 @@ namespace permeate
     constexpr unsigned int local_update_restart = 50;
   } // namespace
 
-  template <int dim>
-  void
-  NavierStokesSolver<dim>::assemble_base_operator()
-  {
-    if (!patch)
-      patch = std::make_unique<PatchSolver>();
-    PatchSolver &ps    = *patch;
-    const double a0    = steady ? 0. : bdf_a[0] / dt;
-    const auto   match = [a0](const typename PatchSolver::BaseOperator &b)
-    { return std::abs(b.time_coeff - a0) <= 1e-14 * std::abs(a0); };
-    if (jacobian_stale
-        || (ps.base && ps.base->matrix.m() != monolithic_pattern->n_rows()))
-      ps.base_stash.clear(); // a new linearisation or mesh: all are stale
-    else if (ps.base && match(*ps.base))
-      return;
-    else
-    {
-      // Another time coefficient: keep the current A0, take a stashed one
-      // if it matches.
-      if (ps.base)
-        ps.base_stash.push_front(std::move(ps.base));
-      for (auto it = ps.base_stash.begin(); it != ps.base_stash.end(); ++it)
-        if (match(**it))
-        {
-          ps.base = std::move(*it);
-          ps.base_stash.erase(it);
-          break;
-        }
-      while (ps.base_stash.size() > PatchSolver::max_stashed_bases)
-        ps.base_stash.pop_back();
-      if (ps.base)
-      {
-        ps.base_block_dofs.clear(); // the patch's rows of A0
-        return;
-      }
-    }
-    TimerOutput::Scope t(timer, "particle-free operator");
-    if (!ps.base)
-      ps.base = std::make_unique<typename PatchSolver::BaseOperator>();
-    typename PatchSolver::BaseOperator &base = *ps.base;
-    if (base.matrix.m() != monolithic_pattern->n_rows() || base.matrix.m() == 0)
-      base.matrix.reinit(*monolithic_pattern);
-    base.matrix = 0;
-    ScratchData                          scratch(*space.mapping, *space.fe);
-    const unsigned int                   nd = space.fe->n_dofs_per_cell();
-    FullMatrix<double>                   local_matrix(nd, nd);
-    Vector<double>                       local_rhs(nd);
-    std::vector<types::global_dof_index> indices(nd);
-    for (const auto &cell : space.dof_handler.active_cell_iterators())
-      if (cell->is_locally_owned())
-      {
-        local_assemble(
-          cell, scratch, &local_matrix, nullptr, nullptr, local_rhs, true);
-        cell->get_dof_indices(indices);
-        zero_constraints.distribute_local_to_global(local_matrix,
-                                                    indices,
-                                                    base.matrix);
-      }
-    base.matrix.compress(VectorOperation::add);
-    // Every A0 of this patch solver has the mesh's pattern: a new one (a
-    // new time coefficient) and A0^T take the ordering of the last.
-    if (!ps.base_stash.empty())
-      base.solver.use_ordering_of(ps.base_stash.front()->solver);
-    base.solver.initialize(base.matrix,
-                           prm.direct_solver_package,
-                           prm.serial_direct_solver);
-    base.caches.clear(); // inverse entries of the old A0
-    if (use_capacitance())
-    {
-      base.transpose.use_ordering_of(base.solver);
-      base.transpose.initialize_transpose(base.matrix,
-                                          prm.serial_direct_solver);
-    }
-    ++stats.preconditioner_builds;
-    base.time_coeff = a0;
-    ps.base_block_dofs.clear(); // the patch's rows of A0 are out of date
-    jacobian_stale = false;
-  }
 
-  template <int dim>
-  void
-  NavierStokesSolver<dim>::assemble_with_local_update(const bool with_matrix)
-  {
-    TimerOutput::Scope t(timer,
-                         with_matrix ? "assembly (rhs + local operator)"
-                                     : "assembly (rhs)");
-    if (with_matrix)
-      assemble_base_operator();
-    PatchSolver &ps = *patch;
-
-    system_rhs = 0;
-    start_rigid_assembly(with_matrix);
-    if (with_matrix)
-      ps.change.reinit(space.dof_handler.n_dofs(), &zero_constraints);
-
-    ScratchData        scratch(*space.mapping, *space.fe);
-    const unsigned int nd = space.fe->n_dofs_per_cell();
-    FullMatrix<double> local_matrix(nd, nd), base_local(nd, nd);
-    Vector<double>     local_rhs(nd), base_rhs(nd);
-    std::vector<types::global_dof_index> indices(nd);
-    for (const auto &cell : space.dof_handler.active_cell_iterators())
-      if (cell->is_locally_owned())
-      {
-        const CellLocation location = immersed->location(cell);
-        const bool         modified = location != CellLocation::fluid;
-        cell->get_dof_indices(indices);
-        if (location == CellLocation::fluid || location == CellLocation::cut)
-        {
-          assemble_cell_and_surface(cell,
-                                    location,
-                                    scratch,
-                                    with_matrix && modified ? &local_matrix
-                                                            : nullptr,
-                                    nullptr,
-                                    nullptr,
-                                    local_rhs,
-                                    indices);
-          zero_constraints.distribute_local_to_global(local_rhs,
-                                                      indices,
-                                                      system_rhs);
-        }
-        else
-          local_matrix = 0;
-        if (with_matrix && modified)
-        {
-          // dA_K = A_K - A0_K, entered as two condensed contributions.
-          local_assemble(
-            cell, scratch, &base_local, nullptr, nullptr, base_rhs, true);
-          base_local *= -1.;
-          zero_constraints.distribute_local_to_global(local_matrix,
-                                                      indices,
-                                                      ps.change);
-          zero_constraints.distribute_local_to_global(base_local,
-                                                      indices,
-                                                      ps.change);
-        }
-      }
-    {
-      TimerOutput::Scope t2(timer, "ghost penalty");
-      assemble_ghost_penalty(nullptr, with_matrix ? &ps.change : nullptr);
-    }
-    // Inactive DoFs: A has the identity row e_i; the cells above removed
-    // A0's row (all cells around an inactive DoF are inactive).
-    if (with_matrix)
-      for (const auto i : inactive_dofs->dofs())
-        ps.change.add(i, i, 1.);
-    system_rhs.compress(VectorOperation::add);
-    finish_rigid_rows(with_matrix);
-    if (with_matrix)
-    {
-      TimerOutput::Scope t3(timer, "change merge");
-      ps.change.compress(comm);
-      for (auto &c : ps.rigid_columns)
-        c.compress(comm);
-      ++stats.matrix_assemblies;
-      ps.build(
-        rigid.block(),
-        use_capacitance(),
-        prm.particle_preconditioner == "auto",
-        [this] { return patch_dofs(); },
-        space.locally_owned_dofs,
-        comm,
-        timer);
-    }
-  }
-
-  template <int dim>
-  std::vector<types::global_dof_index>
-  NavierStokesSolver<dim>::patch_dofs() const
-  {
-    // The cells within (layers + 1/2) cell diameters of a body surface, at
-    // least within layers/2 radii (the width the patch has at d/h = 4, kept
-    // relative to the particle on finer meshes: at d/h = 16 two layers
-    // are a quarter radius, and FGMRES took 497 iterations in the 46
-    // solves of the 40-step passage benchmark, 259 with six layers; 2026-
-    // 12-24), and every cell the bodies modify; all processes' DoFs of them.
-    const auto                           disks  = immersed->disk_centres();
-    const auto                          &bodies = immersed->bodies();
-    const double                         layers = prm.particle_patch_layers;
-    std::vector<types::global_dof_index> local_dofs,
-      indices(space.fe->n_dofs_per_cell());
-    for (const auto &cell : space.dof_handler.active_cell_iterators())
-      if (cell->is_locally_owned())
-      {
-        bool near = immersed->location(cell) != CellLocation::fluid;
-        for (unsigned int k = 0; k < disks.size() && !near; ++k)
-        {
-          const double radius = bodies[disks[k].first].radius;
-          near                = cell->center().distance(disks[k].second)
-                 < radius
-                     + std::max((layers + 0.5) * cell->diameter(),
-                                layers * radius / 2);
-        }
-        if (!near)
-          continue;
-        cell->get_dof_indices(indices);
-        local_dofs.insert(local_dofs.end(), indices.begin(), indices.end());
-      }
-    // Every DoF the change or the coupling columns reach, whatever the
-    // geometry says (the masters of hanging nodes, the ghost faces'
-    // neighbours).
-    auto       dofs    = all_gather_concatenated(local_dofs, comm);
-    const auto changed = patch->change_dofs();
-    dofs.insert(dofs.end(), changed.begin(), changed.end());
-    std::sort(dofs.begin(), dofs.end());
-    dofs.erase(std::unique(dofs.begin(), dofs.end()), dofs.end());
-    return dofs;
-  }
 
   namespace fluid_internal
   {
@@ -536,35 +331,261 @@ namespace permeate
     }
   } // namespace fluid_internal
 
-  template <int dim>
-  unsigned int
-  NavierStokesSolver<dim>::solve_with_local_update()
-  {
-    TrilinosVector b(space.locally_owned_dofs, comm),
-      x(space.locally_owned_dofs, comm);
-    space.to_monolithic(system_rhs, b);
-    const unsigned int iterations = patch->solve(x,
-                                                 b,
-                                                 rigid.residual(),
-                                                 rigid.update(),
-                                                 prm.linear_max_iterations,
-                                                 prm.linear_tolerance,
-                                                 space.locally_owned_dofs,
-                                                 comm);
-    stats.linear_iterations += iterations;
-    rigid.project_onto_allowed_motions(immersed->bodies(),
-                                       rigid.update()); // contact constraints
-    space.from_monolithic(x, newton_update);
-    zero_constraints.distribute(newton_update);
-    return iterations;
-  }
 
-  template void
-  NavierStokesSolver<2>::assemble_base_operator();
-  template unsigned int
-  NavierStokesSolver<2>::solve_with_local_update();
-  template void
-  NavierStokesSolver<2>::assemble_with_local_update(bool);
-  template std::vector<types::global_dof_index>
-  NavierStokesSolver<2>::patch_dofs() const;
+  namespace fluid_internal
+  {
+    template <int dim>
+    void
+    LocalUpdateSolver<dim>::assemble_base_operator()
+    {
+      if (!patch)
+        patch = std::make_unique<PatchSolver>();
+      PatchSolver &ps    = *patch;
+      const double a0    = flow.steady ? 0. : flow.bdf_a[0] / flow.dt;
+      const auto   match = [a0](const typename PatchSolver::BaseOperator &b)
+      { return std::abs(b.time_coeff - a0) <= 1e-14 * std::abs(a0); };
+      if (flow.jacobian_stale
+          || (ps.base
+              && ps.base->matrix.m() != flow.monolithic_pattern->n_rows()))
+        ps.base_stash.clear(); // a new linearisation or mesh: all are stale
+      else if (ps.base && match(*ps.base))
+        return;
+      else
+      {
+        // Another time coefficient: keep the current A0, take a stashed one
+        // if it matches.
+        if (ps.base)
+          ps.base_stash.push_front(std::move(ps.base));
+        for (auto it = ps.base_stash.begin(); it != ps.base_stash.end(); ++it)
+          if (match(**it))
+          {
+            ps.base = std::move(*it);
+            ps.base_stash.erase(it);
+            break;
+          }
+        while (ps.base_stash.size() > PatchSolver::max_stashed_bases)
+          ps.base_stash.pop_back();
+        if (ps.base)
+        {
+          ps.base_block_dofs.clear(); // the patch's rows of A0
+          return;
+        }
+      }
+      TimerOutput::Scope t(flow.timer, "particle-free operator");
+      if (!ps.base)
+        ps.base = std::make_unique<typename PatchSolver::BaseOperator>();
+      typename PatchSolver::BaseOperator &base = *ps.base;
+      if (base.matrix.m() != flow.monolithic_pattern->n_rows()
+          || base.matrix.m() == 0)
+        base.matrix.reinit(*flow.monolithic_pattern);
+      base.matrix = 0;
+      CellScratch<dim>   scratch(*flow.space.mapping, *flow.space.fe);
+      const unsigned int nd = flow.space.fe->n_dofs_per_cell();
+      FullMatrix<double> local_matrix(nd, nd);
+      Vector<double>     local_rhs(nd);
+      std::vector<types::global_dof_index> indices(nd);
+      for (const auto &cell : flow.space.dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+        {
+          flow.assembler->local_assemble(
+            cell, scratch, &local_matrix, nullptr, nullptr, local_rhs, true);
+          cell->get_dof_indices(indices);
+          flow.zero_constraints.distribute_local_to_global(local_matrix,
+                                                           indices,
+                                                           base.matrix);
+        }
+      base.matrix.compress(VectorOperation::add);
+      // Every A0 of this patch solver has the mesh's pattern: a new one (a
+      // new time coefficient) and A0^T take the ordering of the last.
+      if (!ps.base_stash.empty())
+        base.solver.use_ordering_of(ps.base_stash.front()->solver);
+      base.solver.initialize(base.matrix,
+                             flow.prm.direct_solver_package,
+                             flow.prm.serial_direct_solver);
+      base.caches.clear(); // inverse entries of the old A0
+      if (use_capacitance())
+      {
+        base.transpose.use_ordering_of(base.solver);
+        base.transpose.initialize_transpose(base.matrix,
+                                            flow.prm.serial_direct_solver);
+      }
+      ++flow.stats.preconditioner_builds;
+      base.time_coeff = a0;
+      ps.base_block_dofs.clear(); // the patch's rows of A0 are out of date
+      flow.jacobian_stale = false;
+    }
+
+    template <int dim>
+    void
+    LocalUpdateSolver<dim>::assemble(const bool with_matrix)
+    {
+      TimerOutput::Scope t(flow.timer,
+                           with_matrix ? "assembly (rhs + local operator)"
+                                       : "assembly (rhs)");
+      if (with_matrix)
+        assemble_base_operator();
+      PatchSolver &ps = *patch;
+
+      flow.system_rhs = 0;
+      flow.assembler->start_rigid_assembly(with_matrix);
+      if (with_matrix)
+        ps.change.reinit(flow.space.dof_handler.n_dofs(),
+                         &flow.zero_constraints);
+
+      CellScratch<dim>   scratch(*flow.space.mapping, *flow.space.fe);
+      const unsigned int nd = flow.space.fe->n_dofs_per_cell();
+      FullMatrix<double> local_matrix(nd, nd), base_local(nd, nd);
+      Vector<double>     local_rhs(nd), base_rhs(nd);
+      std::vector<types::global_dof_index> indices(nd);
+      for (const auto &cell : flow.space.dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+        {
+          const CellLocation location = flow.immersed->geometry.location(cell);
+          const bool         modified = location != CellLocation::fluid;
+          cell->get_dof_indices(indices);
+          if (location == CellLocation::fluid || location == CellLocation::cut)
+          {
+            flow.assembler->assemble_cell_and_surface(cell,
+                                                      location,
+                                                      scratch,
+                                                      with_matrix && modified
+                                                        ? &local_matrix
+                                                        : nullptr,
+                                                      nullptr,
+                                                      nullptr,
+                                                      local_rhs,
+                                                      indices);
+            flow.zero_constraints.distribute_local_to_global(local_rhs,
+                                                             indices,
+                                                             flow.system_rhs);
+          }
+          else
+            local_matrix = 0;
+          if (with_matrix && modified)
+          {
+            // dA_K = A_K - A0_K, entered as two condensed contributions.
+            flow.assembler->local_assemble(
+              cell, scratch, &base_local, nullptr, nullptr, base_rhs, true);
+            base_local *= -1.;
+            flow.zero_constraints.distribute_local_to_global(local_matrix,
+                                                             indices,
+                                                             ps.change);
+            flow.zero_constraints.distribute_local_to_global(base_local,
+                                                             indices,
+                                                             ps.change);
+          }
+        }
+      {
+        TimerOutput::Scope t2(flow.timer, "ghost penalty");
+        flow.assembler->assemble_ghost_penalty(nullptr,
+                                               with_matrix ? &ps.change
+                                                           : nullptr);
+      }
+      // Inactive DoFs: A has the identity row e_i; the cells above removed
+      // A0's row (all cells around an inactive DoF are inactive).
+      if (with_matrix)
+        flow.immersed->add_identity_rows(ps.change);
+      flow.system_rhs.compress(VectorOperation::add);
+      flow.assembler->finish_rigid_rows(with_matrix);
+      if (with_matrix)
+      {
+        TimerOutput::Scope t3(flow.timer, "change merge");
+        ps.change.compress(flow.comm);
+        for (auto &c : ps.rigid_columns)
+          c.compress(flow.comm);
+        ++flow.stats.matrix_assemblies;
+        ps.build(
+          flow.rigid.block(),
+          use_capacitance(),
+          flow.prm.particle_preconditioner == "auto",
+          [this] { return patch_dofs(); },
+          flow.space.locally_owned_dofs,
+          flow.comm,
+          flow.timer);
+      }
+    }
+
+    template <int dim>
+    std::vector<types::global_dof_index>
+    LocalUpdateSolver<dim>::patch_dofs() const
+    {
+      // The cells within (layers + 1/2) cell diameters of a body surface, at
+      // least within layers/2 radii (the width the patch has at d/h = 4, kept
+      // relative to the particle on finer meshes: at d/h = 16 two layers
+      // are a quarter radius, and FGMRES took 497 iterations in the 46
+      // solves of the 40-step passage benchmark, 259 with six layers; 2026-
+      // 12-24), and every cell the bodies modify; all processes' DoFs of them.
+      const auto   disks  = flow.immersed->geometry.disk_centres();
+      const auto  &bodies = flow.immersed->geometry.bodies();
+      const double layers = flow.prm.particle_patch_layers;
+      std::vector<types::global_dof_index> local_dofs,
+        indices(flow.space.fe->n_dofs_per_cell());
+      for (const auto &cell : flow.space.dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+        {
+          bool near
+            = flow.immersed->geometry.location(cell) != CellLocation::fluid;
+          for (unsigned int k = 0; k < disks.size() && !near; ++k)
+          {
+            const double radius = bodies[disks[k].first].radius;
+            near                = cell->center().distance(disks[k].second)
+                   < radius
+                       + std::max((layers + 0.5) * cell->diameter(),
+                                  layers * radius / 2);
+          }
+          if (!near)
+            continue;
+          cell->get_dof_indices(indices);
+          local_dofs.insert(local_dofs.end(), indices.begin(), indices.end());
+        }
+      // Every DoF the change or the coupling columns reach, whatever the
+      // geometry says (the masters of hanging nodes, the ghost faces'
+      // neighbours).
+      auto       dofs    = all_gather_concatenated(local_dofs, flow.comm);
+      const auto changed = patch->change_dofs();
+      dofs.insert(dofs.end(), changed.begin(), changed.end());
+      std::sort(dofs.begin(), dofs.end());
+      dofs.erase(std::unique(dofs.begin(), dofs.end()), dofs.end());
+      return dofs;
+    }
+
+    template <int dim>
+    unsigned int
+    LocalUpdateSolver<dim>::solve()
+    {
+      TrilinosVector b(flow.space.locally_owned_dofs, flow.comm),
+        x(flow.space.locally_owned_dofs, flow.comm);
+      flow.space.to_monolithic(flow.system_rhs, b);
+      const unsigned int iterations
+        = patch->solve(x,
+                       b,
+                       flow.rigid.residual(),
+                       flow.rigid.update(),
+                       flow.prm.linear_max_iterations,
+                       flow.prm.linear_tolerance,
+                       flow.space.locally_owned_dofs,
+                       flow.comm);
+      flow.stats.linear_iterations += iterations;
+      flow.rigid.project_onto_allowed_motions(
+        flow.immersed->geometry.bodies(),
+        flow.rigid.update()); // contact constraints
+      flow.space.from_monolithic(x, flow.newton_update);
+      flow.zero_constraints.distribute(flow.newton_update);
+      return iterations;
+    }
+
+    template <int dim>
+    bool
+    LocalUpdateSolver<dim>::use_capacitance() const
+    {
+      const FluidParameters &prm = flow.prm;
+      return prm.direct_solver_package == "Amesos_Mumps"
+             && (prm.particle_preconditioner == "capacitance"
+                 || (prm.particle_preconditioner == "auto"
+                     && (prm.serial_direct_solver
+                         || Utilities::MPI::n_mpi_processes(flow.comm) == 1)));
+    }
+
+    template class LocalUpdateSolver<2>;
+  } // namespace fluid_internal
 } // namespace permeate

@@ -3,6 +3,8 @@
 // data and constraints, and the mesh changes (adaptive refinement, remesh).
 #include <permeate/fluid/navier_stokes.h>
 
+#include "flow_assembler.h"
+#include "local_update_solver.h"
 #include "solver_internals.h"
 
 #include <deal.II/base/quadrature_lib.h>
@@ -101,6 +103,7 @@ namespace permeate
       , nu(1. / domain.scaling().reynolds_number())
       , exact(create_manufactured_solution<dim>(prm.manufactured_solution))
       , space(comm)
+      , assembler(std::make_unique<fluid_internal::FlowAssembler<dim>>(*this))
   {
   }
 
@@ -134,7 +137,7 @@ namespace permeate
   void
   NavierStokesSolver<dim>::setup_dofs()
   {
-    make_boundary_terms();
+    assembler->make_boundary_terms();
     space.distribute_dofs();
     make_constraints(nonzero_constraints, false);
     make_constraints(zero_constraints, true);
@@ -144,7 +147,8 @@ namespace permeate
 
     // The factorisations refer to the matrices: release them first.
     direct_solver.reset();
-    patch.reset();
+    if (local_update)
+      local_update->clear();
     monolithic_matrix.clear();
     monolithic_pattern.reset();
     block_matrix.clear();
@@ -152,10 +156,8 @@ namespace permeate
     pressure_laplace_matrix.clear();
     // A new mesh: no ghost faces and no inactive DoFs until the immersed
     // boundary marks them.
-    if (ghost_penalty)
-      ghost_penalty->clear();
-    if (inactive_dofs)
-      inactive_dofs->clear();
+    if (immersed)
+      immersed->clear();
     if (prm.linear_solver == LinearSolverType::direct)
       make_monolithic_pattern();
     else
@@ -207,8 +209,8 @@ namespace permeate
     if (iterative_solver)
       iterative_solver->reset();
     // A new mesh: the immersed operator's DoF data start afresh.
-    patch.reset();
-    matrix_generation = std::numeric_limits<unsigned long>::max();
+    if (local_update)
+      local_update->clear();
     rigid.invalidate_schur();
   }
 

@@ -34,6 +34,7 @@
 #include "cell_scratch.h"
 #include "cell_terms.h"
 #include "ghost_penalty.h"
+#include "immersed_terms.h"
 #include "inactive_dofs.h"
 #include "nitsche_surface.h"
 #include "replicated_sparse.h"

@@ -3,6 +3,8 @@
 // include/permeate/fluid/navier_stokes.h.
 #include <permeate/fluid/navier_stokes.h>
 
+#include "flow_assembler.h"
+#include "local_update_solver.h"
 #include "solver_internals.h"
 
 #include <deal.II/base/quadrature_lib.h>
@@ -49,23 +51,14 @@ namespace permeate
   {
     // A new geometry: new inactive DoFs and ghost faces, and with them
     // (when they changed) a new sparsity pattern.
-    if (!immersed || immersed->generation() == matrix_generation)
+    if (!immersed || immersed->current())
       return;
     TimerOutput::Scope t(timer, "immersed geometry");
-    const bool         dofs_changed = inactive_dofs->mark(space.dof_handler,
-                                                  *immersed,
-                                                  zero_constraints,
-                                                  space.locally_owned_dofs,
-                                                  space.locally_relevant_dofs,
-                                                  comm);
-    const bool         faces_changed
-      = ghost_penalty->find_faces(space.dof_handler, *immersed, comm);
+    const bool         changed = immersed->update(space, zero_constraints);
     // The local-update solver keeps the particle-free pattern of A0.
-    if (!prm.particle_operator_update
-        && (faces_changed || dofs_changed || !monolithic_pattern))
+    if (!prm.particle_operator_update && (changed || !monolithic_pattern))
       make_monolithic_pattern();
-    matrix_generation = immersed->generation();
-    matrix_valid      = false;
+    matrix_valid = false;
   }
 
   template <int dim>
@@ -92,7 +85,7 @@ namespace permeate
     if (!rigid.empty())
       rigid.eliminate(x,
                       *direct_solver,
-                      immersed->bodies(),
+                      immersed->geometry.bodies(),
                       space.locally_owned_dofs,
                       comm,
                       timer);
@@ -110,7 +103,7 @@ namespace permeate
     {
       try
       {
-        return solve_with_local_update();
+        return local_update->solve();
       }
       catch (const fluid_internal::LocalUpdateFailure &e)
       {
@@ -127,7 +120,7 @@ namespace permeate
         try
         {
           make_monolithic_pattern();
-          assemble(true);
+          assembler->assemble(true);
           solve_direct(true);
         }
         catch (...)
@@ -193,15 +186,15 @@ namespace permeate
     if (immersed)
     {
       update_immersed_operator();
-      rigid.reset(immersed->bodies());
-      inactive_dofs->set_to_rigid_motion(*space.mapping,
-                                         space.dof_handler,
-                                         *immersed,
-                                         rigid,
-                                         space.locally_relevant_dofs,
-                                         space.owned_partitioning,
-                                         solution,
-                                         comm);
+      rigid.reset(immersed->geometry.bodies());
+      immersed->inactive_dofs.set_to_rigid_motion(*space.mapping,
+                                                  space.dof_handler,
+                                                  immersed->geometry,
+                                                  rigid,
+                                                  space.locally_relevant_dofs,
+                                                  space.owned_partitioning,
+                                                  solution,
+                                                  comm);
     }
   }
 
@@ -242,7 +235,7 @@ namespace permeate
                      || (!jacobian_is_constant() && !may_reuse);
       if (!jacobian_is_constant() && !may_reuse)
         jacobian_stale = true;
-      assemble(rebuild);
+      assembler->assemble(rebuild);
       if (rebuild)
       {
         matrix_valid      = true;
@@ -270,7 +263,8 @@ namespace permeate
       if (nonlinear && residual < prm.nonlinear_tolerance)
       {
         stats.nonlinear_iterations += it;
-        compute_body_states();
+        if (immersed)
+          immersed->compute_body_states(space, nu, solution, rigid);
         return it;
       }
       if (it == prm.nonlinear_max_iterations)
@@ -292,7 +286,7 @@ namespace permeate
           ++stats.newton_backtracks;
         }
         jacobian_stale = true;
-        assemble(true);
+        assembler->assemble(true);
         rebuild = true;
       }
       previous = residual;
@@ -307,7 +301,8 @@ namespace permeate
       if (!nonlinear)
       {
         stats.nonlinear_iterations += 1;
-        compute_body_states();
+        if (immersed)
+          immersed->compute_body_states(space, nu, solution, rigid);
         return 1;
       }
     }
@@ -470,7 +465,7 @@ namespace permeate
     owned        = solution;
     double u_ref = std::max(1., owned.block(0).linfty_norm());
     if (immersed)
-      for (const auto &b : immersed->bodies())
+      for (const auto &b : immersed->geometry.bodies())
         u_ref = std::max(u_ref, b.velocity.norm());
     velocity_limit = 1e3 * u_ref;
   }
@@ -532,7 +527,7 @@ namespace permeate
     {
       for (const auto &cell : space.dof_handler.active_cell_iterators())
         if (cell->is_locally_owned()
-            && immersed->location(cell) == CellLocation::fluid)
+            && immersed->geometry.location(cell) == CellLocation::fluid)
         {
           cell->get_dof_indices(indices);
           for (const auto i : indices)
@@ -542,7 +537,7 @@ namespace permeate
       // ... and not touching a modified cell.
       for (const auto &cell : space.dof_handler.active_cell_iterators())
         if (cell->is_locally_owned()
-            && immersed->location(cell) != CellLocation::fluid)
+            && immersed->geometry.location(cell) != CellLocation::fluid)
         {
           cell->get_dof_indices(indices);
           for (const auto i : indices)

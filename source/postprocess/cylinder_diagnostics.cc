@@ -1,6 +1,7 @@
 // Postprocessor `cylinder' (built in every cylinder-in-channel scene): the
 // force on the cylinder and the quantities of the DFG benchmark (Schaefer
 // and Turek 1996).
+#include <permeate/fluid/flow_integrals.h>
 #include <permeate/postprocess/flow_diagnostics.h>
 
 namespace permeate
@@ -29,7 +30,8 @@ namespace permeate
         const Domain<dim>           &domain = d.get_domain();
         const Scaling               &sc     = domain.scaling();
         const dealii::Tensor<1, dim> f
-          = d.get_solver().boundary_force(BoundaryIds::obstacle);
+          = FlowIntegrals<dim>(d.get_solver())
+              .boundary_force(BoundaryIds::obstacle);
         // C = 2 F / (rho U^2 D): non-dimensional F' = F / (rho U^2 L).
         const double c = 2. / domain.obstacle_diameter;
         return {f[0] * sc.force_per_depth(),

@@ -1,6 +1,7 @@
 // Postprocessor `energy' (built when `Output/Energy diagnostics' is true):
 // the kinetic energy, the viscous dissipation and the divergence of the
 // discrete velocity, in SI per unit depth.
+#include <permeate/fluid/flow_integrals.h>
 #include <permeate/postprocess/flow_diagnostics.h>
 
 namespace permeate
@@ -25,7 +26,8 @@ namespace permeate
       {
         // SI per unit depth: energy rho U^2 L^2 [J/m], power rho U^3 L
         // [W/m], ||div u|| (U/L) L [m/s], mean divergence U/L [1/s].
-        const auto     e  = d.get_solver().energy_and_divergence();
+        const auto e
+          = FlowIntegrals<dim>(d.get_solver()).energy_and_divergence();
         const Scaling &sc = d.get_domain().scaling();
         const double   U = sc.velocity, L = sc.length, rho = sc.density;
         return {e.kinetic_energy * rho * U * U * L * L,

@@ -1,6 +1,7 @@
 // Postprocessor `manufactured errors' (built when the scene has a
 // manufactured solution): the errors of the discrete solution against the
 // exact one (non-dimensional).
+#include <permeate/fluid/flow_integrals.h>
 #include <permeate/postprocess/flow_diagnostics.h>
 
 namespace permeate
@@ -20,7 +21,7 @@ namespace permeate
       std::vector<double>
       values(const FlowDiagnostics<dim> &d) const override
       {
-        const auto e = d.get_solver().manufactured_errors();
+        const auto e = FlowIntegrals<dim>(d.get_solver()).manufactured_errors();
         return {e[0], e[1], e[2]};
       }
     };

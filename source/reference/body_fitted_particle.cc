@@ -1,5 +1,6 @@
 // The body-fitted particle reference; the equations, the modes and the
 // units are described in include/permeate/reference/body_fitted_particle.h.
+#include <permeate/fluid/flow_integrals.h>
 #include <permeate/fluid/navier_stokes.h>
 #include <permeate/geometry/particle_mesh.h>
 #include <permeate/io/output.h>
@@ -57,8 +58,8 @@ namespace permeate
       {
         Triple e = {{0, 0, 0}};
         e[j]     = 1;
-        f[j]
-          = solver.rigid_motion_functional(BoundaryIds::particle, rigid(X, e));
+        f[j]     = FlowIntegrals<dim>(solver).rigid_motion_functional(
+          BoundaryIds::particle, rigid(X, e));
       }
       return f;
     }

@@ -86,9 +86,11 @@ namespace permeate
     class ReplicatedSparseMatrix;
     struct PatchSolver;
     template <int dim>
-    class GhostPenalty;
+    class ImmersedTerms;
     template <int dim>
-    class InactiveDofs;
+    class LocalUpdateSolver;
+    template <int dim>
+    class FlowAssembler;
     template <int dim>
     struct CellScratch;
     template <int dim>
@@ -111,21 +113,6 @@ namespace permeate
     /// Modified-Newton steps undone because the reused Jacobian made the
     /// iterate worse than the time step's start (redone with a fresh one).
     unsigned int newton_backtracks = 0;
-  };
-
-  /// Integrals of the velocity field (non-dimensional, per unit depth).
-  struct EnergyAndDivergence
-  {
-    double kinetic_energy = 0; ///< 1/2 int |u|^2
-    /// 2 nu int eps(u) : eps(u), the physical dissipation (zero for a
-    /// rigid motion, unlike nu int grad u : grad u).
-    double dissipation   = 0;
-    double divergence_l2 = 0; ///< ||div u||_L2 (Taylor-Hood: not zero)
-    /// max_i |(psi_i, div u)| / (psi_i, 1) over the pressure basis: the
-    /// residual of the discrete mass equation, zero to solver tolerance
-    /// (away from immersed bodies, whose cells add Nitsche and ghost
-    /// penalty terms to the equation).
-    double weak_divergence_max = 0;
   };
 
   /// Constants of the immersed-boundary terms (CutFEM, see
@@ -155,6 +142,9 @@ namespace permeate
     dealii::Tensor<1, dim> velocity;
     double                 spin = 0;
   };
+
+  template <int dim>
+  class FlowIntegrals;
 
   template <int dim>
   class NavierStokesSolver
@@ -227,19 +217,15 @@ namespace permeate
     set_immersed_boundary(const ImmersedBoundary<dim> *ib,
                           const ImmersedParameters    &parameters);
 
+    /// The immersed geometry (nullptr: none).
     const ImmersedBoundary<dim> *
-    get_immersed_boundary() const
-    {
-      return immersed;
-    }
+    get_immersed_boundary() const;
 
     /// Velocity, spin, force and torque of every immersed body after the
-    /// last solve (non-dimensional; see ImmersedBodyState).
+    /// last solve (non-dimensional; see ImmersedBodyState); empty without
+    /// bodies.
     const std::vector<ImmersedBodyState<dim>> &
-    immersed_body_states() const
-    {
-      return body_states;
-    }
+    immersed_body_states() const;
 
     /// Adaptive refinement by the Kelly indicator of the velocity; the
     /// solution is transferred to the new mesh (steady runs).
@@ -267,14 +253,6 @@ namespace permeate
     remesh(const std::function<
            void(dealii::parallel::distributed::Triangulation<dim> &)> &mark);
 
-    /// The force exerted by the fluid on the boundary with id @p id
-    /// (non-dimensional), from the residual of the discrete momentum
-    /// equation tested with a field that is e_i on that boundary and zero
-    /// on all others ("volume" form of the drag and lift, much more accurate
-    /// than integrating the traction over the boundary).
-    dealii::Tensor<1, dim>
-    boundary_force(dealii::types::boundary_id id) const;
-
     /// Body-fitted particle: the rigid motion imposed on
     /// BoundaryIds::particle by the next solve (default: at rest).
     void
@@ -282,24 +260,6 @@ namespace permeate
     {
       particle_motion = m;
     }
-    /// -R(u_h; w) for the test field w = the rigid motion @p w on the
-    /// velocity DOFs of boundary @p id and zero elsewhere: F.V + T omega,
-    /// with F and T (about w.centre) the force and torque of the fluid on
-    /// that boundary (non-dimensional), in the volume form of
-    /// boundary_force().
-    double
-    rigid_motion_functional(dealii::types::boundary_id id,
-                            const RigidMotion<dim>    &w) const;
-
-    /// L2 errors of velocity and pressure and the H1 semi-norm error of the
-    /// velocity against the manufactured solution; zeros without one.
-    std::array<double, 3>
-    manufactured_errors() const;
-
-    /// The energy budget and the divergence of the current velocity.
-    EnergyAndDivergence
-    energy_and_divergence() const;
-
     /// The mesh, the element, the mapping and the DoFs (read-only; the
     /// solver rebuilds the DoFs after every mesh change).
     const FlowSpace<dim> &
@@ -317,11 +277,6 @@ namespace permeate
     get_time() const
     {
       return time;
-    }
-    double
-    viscosity() const
-    {
-      return nu;
     }
     const SolverStatistics &
     statistics() const
@@ -357,9 +312,6 @@ namespace permeate
     make_constraints(dealii::AffineConstraints<double> &c,
                      bool                               homogeneous) const;
 
-    /// Assemble -R into system_rhs and, when @p with_matrix, the Jacobian.
-    void
-    assemble(bool with_matrix);
     /// Solve J du = -R for newton_update. Returns iterations (0: direct).
     unsigned int
     solve_linear_system(bool rebuild_preconditioner);
@@ -393,38 +345,6 @@ namespace permeate
     jacobian_is_constant() const;
     ConvectionTreatment
     effective_convection() const;
-    /// -R_K, the cell residual of the momentum and mass equations at the
-    /// current solution, and optionally the cell Jacobian and the pressure
-    /// matrices of the preconditioner. Shared by the assembly and the force
-    /// functional, so that both see the same discrete equations. On a cut
-    /// cell only its fluid part is integrated.
-    using ScratchData = fluid_internal::CellScratch<dim>;
-    void
-    local_assemble(
-      const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
-      ScratchData                                                  &scratch,
-      dealii::FullMatrix<double> *local_matrix,
-      dealii::FullMatrix<double> *local_pressure_mass,
-      dealii::FullMatrix<double> *local_pressure_laplace,
-      dealii::Vector<double>     &local_rhs,
-      bool                        ignore_bodies = false) const;
-    /// local_assemble() on a fluid or cut cell, and on a cut cell the terms
-    /// of its immersed surface; the cell's DoF indices into @p indices.
-    void
-    assemble_cell_and_surface(
-      const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
-      CellLocation                                                  location,
-      ScratchData                                                  &scratch,
-      dealii::FullMatrix<double>                   *local_matrix,
-      dealii::FullMatrix<double>                   *local_pressure_mass,
-      dealii::FullMatrix<double>                   *local_pressure_laplace,
-      dealii::Vector<double>                       &local_rhs,
-      std::vector<dealii::types::global_dof_index> &indices);
-    /// The boundary terms the scene needs (fluid_internal::
-    /// make_boundary_terms()), again when the viscous form may change.
-    void
-    make_boundary_terms();
-
     // The immersed boundary (source/fluid/immersed_assembly.cc).
     /// The operator's sparsity: cell couplings plus those of the ghost
     /// faces.
@@ -434,63 +354,6 @@ namespace permeate
     /// the sparsity pattern; marks the operator for rebuilding.
     void
     update_immersed_operator();
-    /// A cut cell's coupling column of rigid unknown @p k into B_k (the
-    /// refactorising path's vector, or the local update's sparse column).
-    void
-    add_rigid_column(
-      unsigned int                                        k,
-      const dealii::Vector<double>                       &local_column,
-      const std::vector<dealii::types::global_dof_index> &indices);
-    /// The ghost penalty (fluid_internal::GhostPenalty) at the current
-    /// iterate, into the residual and the global matrix (if @p matrix) or
-    /// the local update's operator change (if @p change).
-    void
-    assemble_ghost_penalty(dealii::TrilinosWrappers::SparseMatrix *matrix,
-                           fluid_internal::ReplicatedSparseMatrix *change
-                           = nullptr);
-    /// Before an assembly with immersed bodies: the rigid rows' and
-    /// columns' accumulators (RigidUnknowns, or the local update's sparse
-    /// columns) sized and zeroed.
-    void
-    start_rigid_assembly(bool with_matrix);
-    /// After it: the rigid rows completed (RigidUnknowns::finish_rows())
-    /// and, on the refactorising path, the columns.
-    void
-    finish_rigid_rows(bool with_matrix);
-    // The local-update solver (source/fluid/immersed_solver.cc).
-    /// The particle-free operator A0 on the whole mesh (same form and time
-    /// coefficient), assembled and factorised when it is out of date.
-    void
-    assemble_base_operator();
-    /// The assembly pass of the local-update solver: the residual and
-    /// rigid rows everywhere and, with @p with_matrix, the change
-    /// dA = A - A0 on the cells the bodies modify and the preconditioner
-    /// (PatchSolver::build()).
-    void
-    assemble_with_local_update(bool with_matrix);
-    /// The patch's DoFs (sorted, the same on every process): the cells near
-    /// the bodies' surfaces and every DoF the operator change reaches.
-    std::vector<dealii::types::global_dof_index>
-    patch_dofs() const;
-    /// Whether the local update uses the capacitance preconditioner
-    /// (`Particle preconditioner = capacitance', MUMPS; with auto only
-    /// where MUMPS runs on one process: one rank, or the default `Direct
-    /// solver processes = first'. Its inverse entries of a factorisation
-    /// distributed over two ranks (`all') cost about ten times as much,
-    /// 75 against 8 ms a call on the single passage, and made the
-    /// capacitance path slower than the patch there (2026-12-24: the fig12
-    /// run at phi = 0.15, 183 s against 168 s; the single passage, 70.3
-    /// against 60.5 ms a coupled step).
-    bool
-    use_capacitance() const
-    {
-      return prm.direct_solver_package == "Amesos_Mumps"
-             && (prm.particle_preconditioner == "capacitance"
-                 || (prm.particle_preconditioner == "auto"
-                     && (prm.serial_direct_solver
-                         || dealii::Utilities::MPI::n_mpi_processes(comm)
-                              == 1)));
-    }
     /// Whether this solve uses the local update (immersed bodies, `Particle
     /// operator = local update', and not falling back).
     bool
@@ -498,19 +361,6 @@ namespace permeate
     {
       return immersed && prm.particle_operator_update && !force_refactorise;
     }
-    /// The local update's solve (PatchSolver::solve()) of the current
-    /// residual into newton_update and the rigid update.
-    unsigned int
-    solve_with_local_update();
-    /// Hydrodynamic force, torque (and velocities) of the bodies from the
-    /// current solution.
-    void
-    compute_body_states();
-    /// The time derivative of the step being solved, for the terms that
-    /// have one (the cell terms, rigid inertia, the ghost penalty's mass part).
-    TimeDerivative
-    time_derivative() const;
-
     const FluidParameters      &prm;
     const Domain<dim>          &domain;
     MPI_Comm                    comm;
@@ -581,31 +431,26 @@ namespace permeate
 
     SolverStatistics stats;
 
-    // Immersed bodies (nullptr: none).
-    const ImmersedBoundary<dim> *immersed = nullptr;
-    ImmersedParameters           immersed_prm;
-    unsigned long                matrix_generation = 0;
+    /// What immersed bodies add to the equations (source/fluid/
+    /// immersed_terms.h): built by set_immersed_boundary() for a scene with
+    /// bodies, nullptr (none of it constructed) for a particle-free one.
+    std::unique_ptr<fluid_internal::ImmersedTerms<dim>> immersed;
     /// The free bodies' rigid unknowns, their rows and columns of the
     /// bordered system (empty without free bodies).
     RigidUnknowns<dim> rigid;
-    /// The boundary terms, in assembly order.
-    std::vector<std::unique_ptr<fluid_internal::BoundaryTerm<dim>>>
-      boundary_terms;
-    /// The ghost penalty's faces and terms; built with the immersed
-    /// bodies (set_immersed_boundary()), none without.
-    std::unique_ptr<fluid_internal::GhostPenalty<dim>> ghost_penalty;
+    /// The discrete equations (source/fluid/flow_assembler.h).
+    std::unique_ptr<fluid_internal::FlowAssembler<dim>> assembler;
+    friend class fluid_internal::FlowAssembler<dim>;
+    friend class FlowIntegrals<dim>;
     /// Newton wants a fresh Jacobian (the local-update solver's A0).
     bool jacobian_stale = false;
     /// The local update failed on this solve: it is redone with the whole
     /// operator factorised.
     bool force_refactorise = false;
-    // Local-update solver state (source/fluid/solver_internals.h).
-    using PatchSolver = fluid_internal::PatchSolver;
-    std::unique_ptr<PatchSolver> patch;
-    /// The DoFs no equation reaches (inside the bodies); with the bodies
-    /// only.
-    std::unique_ptr<fluid_internal::InactiveDofs<dim>> inactive_dofs;
-    std::vector<ImmersedBodyState<dim>>                body_states;
+    /// The local-update solver (source/fluid/local_update_solver.h); with
+    /// immersed bodies and `Particle operator = local update' only.
+    std::unique_ptr<fluid_internal::LocalUpdateSolver<dim>> local_update;
+    friend class fluid_internal::LocalUpdateSolver<dim>;
     RigidMotion<dim> particle_motion; ///< on BoundaryIds::particle
   };
 } // namespace permeate

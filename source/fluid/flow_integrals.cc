@@ -1,9 +1,9 @@
-// The flow solver's integrals of the solution: boundary forces, the rigid
-// motion functional, the immersed bodies' forces and torques, the
-// manufactured-solution errors and the energy budget; see
-// include/permeate/fluid/navier_stokes.h.
-#include <permeate/fluid/navier_stokes.h>
+// Integrals of the flow solution: boundary forces, the rigid motion
+// functional, the manufactured-solution errors and the energy budget; see
+// include/permeate/fluid/flow_integrals.h.
+#include <permeate/fluid/flow_integrals.h>
 
+#include "flow_assembler.h"
 #include "solver_internals.h"
 
 #include <deal.II/base/quadrature_lib.h>
@@ -69,7 +69,7 @@ namespace permeate
 
   template <int dim>
   Tensor<1, dim>
-  NavierStokesSolver<dim>::boundary_force(const types::boundary_id id) const
+  FlowIntegrals<dim>::boundary_force(const types::boundary_id id) const
   {
     // F.e_d = -R(u; w_d) with the test field w_d = e_d on the boundary: the
     // functional of the unit translations.
@@ -85,73 +85,77 @@ namespace permeate
 
   template <int dim>
   double
-  NavierStokesSolver<dim>::rigid_motion_functional(
+  FlowIntegrals<dim>::rigid_motion_functional(
     const types::boundary_id id,
     const RigidMotion<dim>  &motion) const
   {
     // -R(u; w) with the test field w equal to the rigid motion on the
     // boundary and zero elsewhere, kept conforming across hanging nodes.
     AffineConstraints<double> hanging;
-    hanging.reinit(space.locally_relevant_dofs);
-    DoFTools::make_hanging_node_constraints(space.dof_handler, hanging);
+    hanging.reinit(flow.space.locally_relevant_dofs);
+    DoFTools::make_hanging_node_constraints(flow.space.dof_handler, hanging);
     hanging.close();
     std::map<types::global_dof_index, double> values;
     VectorTools::interpolate_boundary_values(
-      *space.mapping,
-      space.dof_handler,
+      *flow.space.mapping,
+      flow.space.dof_handler,
       id,
       fluid_internal::RigidVelocity<dim>(motion),
       values,
-      space.fe->component_mask(FEValuesExtractors::Vector(0)));
-    BlockVector owned(space.owned_partitioning, comm);
+      flow.space.fe->component_mask(FEValuesExtractors::Vector(0)));
+    BlockVector owned(flow.space.owned_partitioning, flow.comm);
     for (const auto &[i, v] : values)
-      if (space.locally_owned_dofs.is_element(i))
+      if (flow.space.locally_owned_dofs.is_element(i))
         owned(i) = v;
     owned.compress(VectorOperation::insert);
     hanging.distribute(owned);
-    BlockVector w(space.owned_partitioning, space.relevant_partitioning, comm);
+    BlockVector w(flow.space.owned_partitioning,
+                  flow.space.relevant_partitioning,
+                  flow.comm);
     w = owned;
 
-    ScratchData        scratch(*space.mapping, *space.fe);
-    const unsigned int nd = space.fe->n_dofs_per_cell();
-    Vector<double>     local_rhs(nd), local_w(nd);
-    double             result = 0;
-    for (const auto &cell : space.dof_handler.active_cell_iterators())
+    fluid_internal::CellScratch<dim> scratch(*flow.space.mapping,
+                                             *flow.space.fe);
+    const unsigned int               nd = flow.space.fe->n_dofs_per_cell();
+    Vector<double>                   local_rhs(nd), local_w(nd);
+    double                           result = 0;
+    for (const auto &cell : flow.space.dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
       {
         cell->get_dof_values(w, local_w);
         if (local_w.linfty_norm() == 0)
           continue;
-        local_assemble(cell, scratch, nullptr, nullptr, nullptr, local_rhs);
+        flow.assembler->local_assemble(
+          cell, scratch, nullptr, nullptr, nullptr, local_rhs);
         result += local_rhs * local_w; // local_rhs = -R_K
       }
-    return Utilities::MPI::sum(result, comm);
+    return Utilities::MPI::sum(result, flow.comm);
   }
 
   template <int dim>
   std::array<double, 3>
-  NavierStokesSolver<dim>::manufactured_errors() const
+  FlowIntegrals<dim>::manufactured_errors() const
   {
-    if (!exact)
+    if (!flow.exact)
       return {{0, 0, 0}};
-    const ExactSolution<dim>           exact_function(*exact, time);
-    const QGauss<dim>                  quadrature(space.fe->degree + 3);
+    const ExactSolution<dim>           exact_function(*flow.exact, flow.time);
+    const QGauss<dim>                  quadrature(flow.space.fe->degree + 3);
     const ComponentSelectFunction<dim> velocity_mask(std::make_pair(0u, dim),
                                                      dim + 1);
     const ComponentSelectFunction<dim> pressure_mask(dim, dim + 1);
-    Vector<float> cellwise(space.triangulation.n_active_cells());
+    Vector<float> cellwise(flow.space.triangulation.n_active_cells());
     const auto    norm = [&](const ComponentSelectFunction<dim> &mask,
                           const VectorTools::NormType         type)
     {
-      VectorTools::integrate_difference(*space.mapping,
-                                        space.dof_handler,
-                                        solution,
+      VectorTools::integrate_difference(*flow.space.mapping,
+                                        flow.space.dof_handler,
+                                        flow.solution,
                                         exact_function,
                                         cellwise,
                                         quadrature,
                                         type,
                                         &mask);
-      return VectorTools::compute_global_error(space.triangulation,
+      return VectorTools::compute_global_error(flow.space.triangulation,
                                                cellwise,
                                                type);
     };
@@ -164,45 +168,46 @@ namespace permeate
 
   template <int dim>
   EnergyAndDivergence
-  NavierStokesSolver<dim>::energy_and_divergence() const
+  FlowIntegrals<dim>::energy_and_divergence() const
   {
     // Kinetic energy, dissipation and ||div u|| by quadrature; the weak
     // divergence r_i = (psi_i, div u) and the lumped mass m_i = (psi_i, 1)
     // of the pressure basis functions, assembled with the hanging-node
     // constraints so that r_i is the residual of the discrete mass
     // equation the solver satisfies.
-    const QGauss<dim>                    quadrature(space.fe->degree + 1);
-    FEValues<dim>                        fv(*space.mapping,
-                     *space.fe,
+    const QGauss<dim>                    quadrature(flow.space.fe->degree + 1);
+    FEValues<dim>                        fv(*flow.space.mapping,
+                     *flow.space.fe,
                      quadrature,
                      update_values | update_gradients | update_JxW_values);
     const FEValuesExtractors::Vector     velocities(0);
     const FEValuesExtractors::Scalar     pressure(dim);
-    const unsigned int                   nd = space.fe->n_dofs_per_cell();
+    const unsigned int                   nd = flow.space.fe->n_dofs_per_cell();
     std::vector<Tensor<1, dim>>          u;
     std::vector<Tensor<2, dim>>          grad_u;
     std::vector<double>                  div_u;
     std::vector<types::global_dof_index> indices(nd);
     Vector<double>                       local_r(nd), local_m(nd);
-    BlockVector                          r(space.owned_partitioning, comm),
-      m(space.owned_partitioning, comm),
-      near_body(space.owned_partitioning, comm);
+    BlockVector r(flow.space.owned_partitioning, flow.comm),
+      m(flow.space.owned_partitioning, flow.comm),
+      near_body(flow.space.owned_partitioning, flow.comm);
     double sums[3] = {0, 0, 0};
     // With immersed bodies: over the fluid only (the field in extension
     // and inactive cells is not part of the physical system).
     std::unique_ptr<FEValues<dim>> cut_values;
-    for (const auto &cell : space.dof_handler.active_cell_iterators())
+    for (const auto &cell : flow.space.dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
       {
-        const CellLocation location
-          = immersed ? immersed->location(cell) : CellLocation::fluid;
+        const CellLocation location = flow.immersed
+                                        ? flow.immersed->geometry.location(cell)
+                                        : CellLocation::fluid;
         if (location != CellLocation::fluid)
         {
           // Pressure rows near a body also hold the Nitsche and ghost
           // penalty terms: (psi_i, div u) alone is not their residual.
           cell->get_dof_indices(indices);
           for (const auto i : indices)
-            if (space.locally_owned_dofs.is_element(i))
+            if (flow.space.locally_owned_dofs.is_element(i))
               near_body(i) = 1;
         }
         if (location == CellLocation::extension
@@ -211,12 +216,11 @@ namespace permeate
         FEValues<dim> *f = &fv;
         if (location == CellLocation::cut)
         {
-          cut_values
-            = std::make_unique<FEValues<dim>>(*space.mapping,
-                                              *space.fe,
-                                              immersed->cut_cell(cell).fluid,
-                                              update_values | update_gradients
-                                                | update_JxW_values);
+          cut_values = std::make_unique<FEValues<dim>>(
+            *flow.space.mapping,
+            *flow.space.fe,
+            flow.immersed->geometry.cut_cell(cell).fluid,
+            update_values | update_gradients | update_JxW_values);
           f = cut_values.get();
         }
         f->reinit(cell);
@@ -224,9 +228,9 @@ namespace permeate
         u.resize(nq);
         grad_u.resize(nq);
         div_u.resize(nq);
-        (*f)[velocities].get_function_values(solution, u);
-        (*f)[velocities].get_function_gradients(solution, grad_u);
-        (*f)[velocities].get_function_divergences(solution, div_u);
+        (*f)[velocities].get_function_values(flow.solution, u);
+        (*f)[velocities].get_function_gradients(flow.solution, grad_u);
+        (*f)[velocities].get_function_divergences(flow.solution, div_u);
         local_r = 0;
         local_m = 0;
         for (unsigned int q = 0; q < nq; ++q)
@@ -234,10 +238,10 @@ namespace permeate
           const double w = f->JxW(q);
           sums[0] += 0.5 * u[q].norm_square() * w;
           const SymmetricTensor<2, dim> e = symmetrize(grad_u[q]);
-          sums[1] += 2 * nu * (e * e) * w;
+          sums[1] += 2 * flow.nu * (e * e) * w;
           sums[2] += div_u[q] * div_u[q] * w;
           for (unsigned int i = 0; i < nd; ++i)
-            if (space.fe->system_to_component_index(i).first == dim)
+            if (flow.space.fe->system_to_component_index(i).first == dim)
             {
               const double psi = (*f)[pressure].value(i, q);
               local_r[i] += psi * div_u[q] * w;
@@ -245,17 +249,17 @@ namespace permeate
             }
         }
         cell->get_dof_indices(indices);
-        zero_constraints.distribute_local_to_global(local_r, indices, r);
-        zero_constraints.distribute_local_to_global(local_m, indices, m);
+        flow.zero_constraints.distribute_local_to_global(local_r, indices, r);
+        flow.zero_constraints.distribute_local_to_global(local_m, indices, m);
       }
     // ... and so do those of the ghost-penalty faces' cells.
-    if (ghost_penalty)
-      for (const auto &g : ghost_penalty->faces())
+    if (flow.immersed)
+      for (const auto &g : flow.immersed->ghost_penalty.faces())
         for (const auto &c : {g.cell, g.neighbor})
         {
           c->get_dof_indices(indices);
           for (const auto i : indices)
-            if (space.locally_owned_dofs.is_element(i))
+            if (flow.space.locally_owned_dofs.is_element(i))
               near_body(i) = 1;
         }
     r.compress(VectorOperation::add);
@@ -265,59 +269,14 @@ namespace permeate
     for (const auto i : r.block(1).locally_owned_elements())
       if (m.block(1)[i] > 0 && near_body.block(1)[i] == 0)
         weak = std::max(weak, std::abs(r.block(1)[i]) / m.block(1)[i]);
-    Utilities::MPI::sum(sums, comm, sums);
+    Utilities::MPI::sum(sums, flow.comm, sums);
     EnergyAndDivergence e;
     e.kinetic_energy      = sums[0];
     e.dissipation         = sums[1];
     e.divergence_l2       = std::sqrt(sums[2]);
-    e.weak_divergence_max = Utilities::MPI::max(weak, comm);
+    e.weak_divergence_max = Utilities::MPI::max(weak, flow.comm);
     return e;
   }
 
-  template <int dim>
-  void
-  NavierStokesSolver<dim>::compute_body_states()
-  {
-    body_states.clear();
-    if (!immersed)
-      return;
-    const auto        &bodies = immersed->bodies();
-    const unsigned int nb     = bodies.size();
-    // Per body: F (dim), T.
-    std::vector<double> sums = fluid_internal::NitscheSurface<dim>::forces(
-      {*space.mapping,
-       *space.fe,
-       nu,
-       immersed_prm.nitsche_penalty,
-       solution,
-       bodies},
-      space.dof_handler,
-      *immersed,
-      rigid);
-    Utilities::MPI::sum(sums, comm, sums);
-    body_states.resize(nb);
-    for (unsigned int b = 0; b < nb; ++b)
-    {
-      auto &st                       = body_states[b];
-      std::tie(st.velocity, st.spin) = rigid.motion(bodies[b], b);
-      for (unsigned int d = 0; d < dim; ++d)
-        st.force[d] = sums[b * (dim + 1) + d];
-      st.torque = sums[b * (dim + 1) + dim];
-    }
-  }
-
-  // The members defined here (the class is instantiated in
-  // navier_stokes.cc).
-  template Tensor<1, 2>
-  NavierStokesSolver<2>::boundary_force(const types::boundary_id id) const;
-  template void
-  NavierStokesSolver<2>::compute_body_states();
-  template double
-  NavierStokesSolver<2>::rigid_motion_functional(
-    const types::boundary_id id,
-    const RigidMotion<2>    &motion) const;
-  template std::array<double, 3>
-  NavierStokesSolver<2>::manufactured_errors() const;
-  template EnergyAndDivergence
-  NavierStokesSolver<2>::energy_and_divergence() const;
+  template class FlowIntegrals<2>;
 } // namespace permeate
