@@ -18,8 +18,9 @@ add_library(permeate_lib STATIC
   fluid/navier_stokes.cc
   fluid/assembly.cc
   fluid/solvers.cc
+  fluid/flow_linear_solver.cc
   fluid/flow_integrals.cc
-  fluid/immersed_assembly.cc
+  fluid/immersed_terms.cc
   fluid/block_schur_solver.cc
   fluid/boundary_terms.cc
   fluid/cell_terms.cc
@@ -27,7 +28,7 @@ add_library(permeate_lib STATIC
   fluid/inactive_dofs.cc
   fluid/nitsche_surface.cc
   fluid/rigid_unknowns.cc
-  fluid/immersed_solver.cc
+  fluid/local_update_solver.cc
   fluid/patch_preconditioner.cc
   fluid/capacitance_preconditioner.cc
   fluid/direct_factorization.cc

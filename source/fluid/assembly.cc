@@ -4,6 +4,7 @@
 #include <permeate/fluid/navier_stokes.h>
 
 #include "flow_assembler.h"
+#include "flow_linear_solver.h"
 #include "local_update_solver.h"
 #include "solver_internals.h"
 
@@ -38,47 +39,50 @@ namespace permeate
   using namespace dealii;
 
 
-  template <int dim>
-  ConvectionTreatment
-  NavierStokesSolver<dim>::effective_convection() const
-  {
-    // A steady problem with convection is solved by Newton's method,
-    // whatever treatment the time stepping will use (and the first stage
-    // of the Reynolds-number continuation without convection).
-    if (steady && stokes_stage)
-      return ConvectionTreatment::off;
-    if (steady && prm.convection != ConvectionTreatment::off)
-      return ConvectionTreatment::implicit;
-    return prm.convection;
-  }
-
-  template <int dim>
-  bool
-  NavierStokesSolver<dim>::jacobian_is_constant() const
-  {
-    const ConvectionTreatment c = effective_convection();
-    return c == ConvectionTreatment::off || c == ConvectionTreatment::explicit_;
-  }
-
-
-  template <int dim>
-  std::vector<std::string>
-  NavierStokesSolver<dim>::term_names() const
-  {
-    std::vector<std::string> names{"Navier-Stokes cells"};
-    for (const auto &term : assembler->boundary_terms)
-      names.push_back(term->name());
-    if (immersed)
-      names.insert(names.end(),
-                   {"Nitsche surface", "ghost penalty", "rigid-body rows"});
-    names.erase(std::remove(names.begin(), names.end(), ""), names.end());
-    return names;
-  }
-
-
 
   namespace fluid_internal
   {
+    template <int dim>
+    ConvectionTreatment
+    FlowAssembler<dim>::effective_convection() const
+    {
+      // A steady problem with convection is solved by Newton's method,
+      // whatever treatment the time stepping will use (and the first stage
+      // of the Reynolds-number continuation without convection).
+      if (flow.steady && flow.stokes_stage)
+        return ConvectionTreatment::off;
+      if (flow.steady && flow.prm.convection != ConvectionTreatment::off)
+        return ConvectionTreatment::implicit;
+      return flow.prm.convection;
+    }
+
+    template <int dim>
+    bool
+    FlowAssembler<dim>::jacobian_is_constant() const
+    {
+      const ConvectionTreatment c = effective_convection();
+      return c == ConvectionTreatment::off
+             || c == ConvectionTreatment::explicit_;
+    }
+
+    template <int dim>
+    bool
+    FlowAssembler<dim>::stress_form() const
+    {
+      const FluidParameters &prm = flow.prm;
+      return prm.viscous_form == "stress"
+             || (prm.viscous_form == "auto"
+                 && (flow.immersed != nullptr || flow.domain.has_particle()));
+    }
+
+    template <int dim>
+    const BlockVector &
+    FlowAssembler<dim>::history_level() const
+    {
+      return flow.interpolated_history ? flow.history_solution
+                                       : flow.older_solution;
+    }
+
     template <int dim>
     void
     FlowAssembler<dim>::make_boundary_terms()
@@ -86,7 +90,7 @@ namespace permeate
       boundary_terms = fluid_internal::make_boundary_terms<dim>(
         flow.prm,
         flow.exact != nullptr,
-        flow.stress_form(),
+        stress_form(),
         flow.prm.inlet_pressure / flow.domain.scaling().pressure());
     }
 
@@ -113,13 +117,13 @@ namespace permeate
                               flow.time,
                               time_derivative(),
                               {flow.extrapolation[0], flow.extrapolation[1]},
-                              flow.effective_convection(),
-                              flow.stress_form(),
+                              effective_convection(),
+                              stress_form(),
                               flow.prm.grad_div,
                               flow.exact.get(),
                               flow.solution,
                               flow.old_solution,
-                              flow.history_level()};
+                              history_level()};
       LocalSystem local{local_matrix, local_mass, local_laplace, local_rhs};
       const CellLocation location = flow.immersed && !ignore_bodies
                                       ? flow.immersed->geometry.location(cell)
@@ -149,9 +153,9 @@ namespace permeate
     void
     FlowAssembler<dim>::assemble(const bool with_matrix)
     {
-      if (flow.local_update_active())
+      if (flow.linear_solver->local_update_active())
       {
-        flow.local_update->assemble(with_matrix);
+        flow.linear_solver->local_update->assemble(with_matrix);
         return;
       }
       if (with_matrix)
@@ -273,7 +277,7 @@ namespace permeate
         time_derivative(),
         flow.solution,
         flow.old_solution,
-        flow.history_level()};
+        history_level()};
       flow.immersed->ghost_penalty.assemble(in,
                                             matrix,
                                             change,
@@ -286,15 +290,16 @@ namespace permeate
     {
       // The refactorising path accumulates the coupling columns in
       // RigidUnknowns, the local update in its own sparse columns.
-      const bool local = flow.local_update_active();
+      const bool local = flow.linear_solver->local_update_active();
       flow.rigid.start_assembly(with_matrix,
                                 !local,
                                 flow.space.owned_partitioning,
                                 flow.comm);
       if (with_matrix && local)
       {
-        flow.local_update->state().rigid_columns.resize(flow.rigid.size());
-        for (auto &c : flow.local_update->state().rigid_columns)
+        flow.linear_solver->local_update->state().rigid_columns.resize(
+          flow.rigid.size());
+        for (auto &c : flow.linear_solver->local_update->state().rigid_columns)
           c.reinit(flow.space.dof_handler.n_dofs());
       }
     }
@@ -309,7 +314,7 @@ namespace permeate
                              time_derivative(),
                              with_matrix,
                              flow.comm);
-      if (with_matrix && !flow.local_update_active())
+      if (with_matrix && !flow.linear_solver->local_update_active())
         flow.rigid.finish_columns([this](const BlockVector             &v,
                                          TrilinosWrappers::MPI::Vector &x)
                                   { flow.space.to_monolithic(v, x); },
@@ -360,14 +365,14 @@ namespace permeate
       const Vector<double>                       &local_column,
       const std::vector<types::global_dof_index> &indices)
     {
-      if (!flow.local_update_active())
+      if (!flow.linear_solver->local_update_active())
       {
         flow.zero_constraints.distribute_local_to_global(
           local_column, indices, flow.rigid.column_assembly(k));
         return;
       }
       // The local update's sparse column, condensed like a vector.
-      auto &column = flow.local_update->state().rigid_columns[k];
+      auto &column = flow.linear_solver->local_update->state().rigid_columns[k];
       for (unsigned int i = 0; i < indices.size(); ++i)
       {
         if (local_column(i) == 0.)
@@ -384,12 +389,4 @@ namespace permeate
     template class FlowAssembler<2>;
   } // namespace fluid_internal
 
-  // The members defined here (the class is instantiated in
-  // navier_stokes.cc).
-  template ConvectionTreatment
-  NavierStokesSolver<2>::effective_convection() const;
-  template bool
-  NavierStokesSolver<2>::jacobian_is_constant() const;
-  template std::vector<std::string>
-  NavierStokesSolver<2>::term_names() const;
 } // namespace permeate

@@ -4,7 +4,7 @@
 // SIAM Rev. 31:221, "Updating the inverse of a matrix").
 //
 // With A0 the factorised particle-free operator and the change C = dA -
-// B D^-1 B^T supported on the DoFs M (source/fluid/immersed_solver.cc),
+// B D^-1 B^T supported on the DoFs M (source/fluid/local_update_solver.cc),
 // A_r = A0 + E_M C E_M^T and, with G = E_M^T A0^-1 E_M (the entries of
 // A0^-1 on M),
 //

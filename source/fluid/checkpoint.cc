@@ -65,9 +65,14 @@ namespace permeate
     matrix_valid    = false;
   }
 
-  template void
-  NavierStokesSolver<2>::save_checkpoint(const std::string &,
-                                         BinaryOut &) const;
-  template void
-  NavierStokesSolver<2>::load_checkpoint(const std::string &, BinaryIn &);
+  // The members defined here, for each dimension the solver is built for
+  // (the class is instantiated in navier_stokes.cc).
+#define PERMEATE_INSTANTIATE(dim)                                             \
+  template void NavierStokesSolver<dim>::save_checkpoint(const std::string &, \
+                                                         BinaryOut &) const;  \
+  template void NavierStokesSolver<dim>::load_checkpoint(const std::string &, \
+                                                         BinaryIn &);
+
+  PERMEATE_INSTANTIATE(2)
+#undef PERMEATE_INSTANTIATE
 } // namespace permeate

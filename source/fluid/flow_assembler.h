@@ -104,10 +104,36 @@ namespace permeate
       TimeDerivative
       time_derivative() const;
 
+      /// The convection treatment of the solve being done: the scene's,
+      /// except that a steady problem with convection is solved by
+      /// Newton's method (implicit), and the first stage of the Reynolds-
+      /// number continuation has none.
+      ConvectionTreatment
+      effective_convection() const;
+      /// Whether the Jacobian is the same in every iteration and step of
+      /// the same Δt (no convection, or explicit convection): assembled and
+      /// factorised once.
+      bool
+      jacobian_is_constant() const;
+
+      /// Whether the viscous term is in the stress form
+      /// 2 nu eps(u) : eps(v) (with a particle, immersed or body-fitted:
+      /// the torque on a rotating body needs the physical traction; the
+      /// gradient form's traction nu du/dn - p n gives half the torque of
+      /// a rotating disk), else the gradient form nu grad u : grad v. Both
+      /// have the same do-nothing outlet condition nu du/dn - p n = 0.
+      bool
+      stress_form() const;
+
       /// The boundary terms, in assembly order.
       std::vector<std::unique_ptr<BoundaryTerm<dim>>> boundary_terms;
 
     private:
+      /// The BDF2 history level u~ (include/permeate/core/clock.h): the
+      /// interpolated one after a change of the step, else u^{n-1}.
+      const BlockVector &
+      history_level() const;
+
       /// A cut cell's coupling column of rigid unknown @p k into B_k (the
       /// refactorising path's vector, or the local update's sparse column).
       void

@@ -142,7 +142,7 @@ namespace permeate
                    "factorised once; each step FGMRES solves the true "
                    "system, preconditioned by that factorisation and "
                    "an exact solve on the patch of cells around the "
-                   "particles (fluid/immersed_solver.cc). refactorise: "
+                   "particles (fluid/local_update_solver.cc). refactorise: "
                    "a new factorisation every step (the reference; "
                    "slower).")
         .add(
@@ -150,7 +150,7 @@ namespace permeate
           &P::particle_preconditioner,
           pattern::selection("auto|capacitance|patch"),
           "local update: the preconditioner of the FGMRES solve around the "
-          "particle-free factorisation A0 (fluid/immersed_solver.cc). "
+          "particle-free factorisation A0 (fluid/local_update_solver.cc). "
           "capacitance: Woodbury's identity on each connected block of the "
           "operator change C, with the inverse entries of A0 on the block's "
           "DoFs from MUMPS (exact for one block: one FGMRES iteration; the "

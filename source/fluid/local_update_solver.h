@@ -1,8 +1,8 @@
 // The local-update solver of the flow with immersed bodies (`Fluid solver/
 // Particle operator = local update'; the method is described at the top of
-// source/fluid/immersed_solver.cc): the particle-free operator A0 factorised
-// once, the bodies' change dA = A - A0 assembled on the cells they modify,
-// and FGMRES preconditioned around A0 (PatchSolver).
+// source/fluid/local_update_solver.cc): the particle-free operator A0
+// factorised once, the bodies' change dA = A - A0 assembled on the cells they
+// modify, and FGMRES preconditioned around A0 (PatchSolver).
 //
 // One job of the flow solver, in its own class: built only for a scene with
 // immersed bodies and the local update (NavierStokesSolver::

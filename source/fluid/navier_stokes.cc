@@ -4,6 +4,8 @@
 #include <permeate/fluid/navier_stokes.h>
 
 #include "flow_assembler.h"
+#include "flow_linear_solver.h"
+#include "immersed_terms.h"
 #include "local_update_solver.h"
 #include "solver_internals.h"
 
@@ -103,6 +105,8 @@ namespace permeate
       , nu(1. / domain.scaling().reynolds_number())
       , exact(create_manufactured_solution<dim>(prm.manufactured_solution))
       , space(comm)
+      , linear_solver(
+          std::make_unique<fluid_internal::FlowLinearSolver<dim>>(*this))
       , assembler(std::make_unique<fluid_internal::FlowAssembler<dim>>(*this))
   {
   }
@@ -146,9 +150,7 @@ namespace permeate
     const auto rank     = Utilities::MPI::this_mpi_process(comm);
 
     // The factorisations refer to the matrices: release them first.
-    direct_solver.reset();
-    if (local_update)
-      local_update->clear();
+    linear_solver->clear();
     monolithic_matrix.clear();
     monolithic_pattern.reset();
     block_matrix.clear();
@@ -159,7 +161,7 @@ namespace permeate
     if (immersed)
       immersed->clear();
     if (prm.linear_solver == LinearSolverType::direct)
-      make_monolithic_pattern();
+      linear_solver->make_monolithic_pattern();
     else
     {
       const auto block_pattern = [&](const Table<2, DoFTools::Coupling> &c)
@@ -205,12 +207,8 @@ namespace permeate
     system_rhs.reinit(space.owned_partitioning, comm);
 
     matrix_valid = false;
-    direct_solver.reset();
-    if (iterative_solver)
-      iterative_solver->reset();
     // A new mesh: the immersed operator's DoF data start afresh.
-    if (local_update)
-      local_update->clear();
+    linear_solver->clear();
     rigid.invalidate_schur();
   }
 
@@ -359,6 +357,59 @@ namespace permeate
     older_solution  = out[2];
     oldest_solution = out[3];
     return true;
+  }
+
+  template <int dim>
+  void
+  NavierStokesSolver<dim>::set_immersed_boundary(
+    const ImmersedBoundary<dim> *ib,
+    const ImmersedParameters    &parameters)
+  {
+    if (ib && prm.linear_solver != LinearSolverType::direct)
+      throw std::runtime_error(
+        "immersed particles need `Fluid solver/Linear solver = direct' (the "
+        "rigid-body unknowns are eliminated with the factorised operator)");
+    matrix_valid = false;
+    // The immersed terms and the local update exist only with bodies.
+    immersed.reset();
+    linear_solver->local_update.reset();
+    if (ib)
+      immersed
+        = std::make_unique<fluid_internal::ImmersedTerms<dim>>(*ib, parameters);
+    if (ib && prm.particle_operator_update)
+      linear_solver->local_update
+        = std::make_unique<fluid_internal::LocalUpdateSolver<dim>>(*this);
+    // The viscous form follows the bodies (FlowAssembler::stress_form()).
+    assembler->make_boundary_terms();
+  }
+
+  template <int dim>
+  const ImmersedBoundary<dim> *
+  NavierStokesSolver<dim>::get_immersed_boundary() const
+  {
+    return immersed ? &immersed->geometry : nullptr;
+  }
+
+  template <int dim>
+  const std::vector<ImmersedBodyState<dim>> &
+  NavierStokesSolver<dim>::immersed_body_states() const
+  {
+    static const std::vector<ImmersedBodyState<dim>> none;
+    return immersed ? immersed->body_states : none;
+  }
+
+  template <int dim>
+  std::vector<std::string>
+  NavierStokesSolver<dim>::term_names() const
+  {
+    std::vector<std::string> names{"Navier-Stokes cells"};
+    for (const auto &term : assembler->boundary_terms)
+      names.push_back(term->name());
+    if (immersed)
+      names.insert(names.end(),
+                   {"Nitsche surface", "ghost penalty", "rigid-body rows"});
+    names.erase(std::remove(names.begin(), names.end(), ""), names.end());
+    return names;
   }
 
   template class NavierStokesSolver<2>;

@@ -1,6 +1,6 @@
 // Small sparse objects on a few global indices, the same on every process:
 // the change of the flow operator near the immersed bodies and the bodies'
-// coupling columns (source/fluid/immersed_solver.cc). They are assembled
+// coupling columns (source/fluid/local_update_solver.cc). They are assembled
 // from the locally owned cells of each process, then merged in a fixed
 // order (process by process, each in the order of assembly), so that the
 // result is the same on every process and from run to run.

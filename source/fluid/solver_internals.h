@@ -135,7 +135,7 @@ namespace permeate
 
   namespace fluid_internal
   {
-    /// The local-update solver's state (fluid/immersed_solver.cc): the
+    /// The local-update solver's state (fluid/local_update_solver.cc): the
     /// factorised particle-free operator A0, the change the bodies make to
     /// it, and the patch or capacitance preconditioner built on them.
     struct PatchSolver

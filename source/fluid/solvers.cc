@@ -4,6 +4,7 @@
 #include <permeate/fluid/navier_stokes.h>
 
 #include "flow_assembler.h"
+#include "flow_linear_solver.h"
 #include "local_update_solver.h"
 #include "solver_internals.h"
 
@@ -45,133 +46,7 @@ namespace permeate
 
   } // namespace
 
-  template <int dim>
-  void
-  NavierStokesSolver<dim>::update_immersed_operator()
-  {
-    // A new geometry: new inactive DoFs and ghost faces, and with them
-    // (when they changed) a new sparsity pattern.
-    if (!immersed || immersed->current())
-      return;
-    TimerOutput::Scope t(timer, "immersed geometry");
-    const bool         changed = immersed->update(space, zero_constraints);
-    // The local-update solver keeps the particle-free pattern of A0.
-    if (!prm.particle_operator_update && (changed || !monolithic_pattern))
-      make_monolithic_pattern();
-    matrix_valid = false;
-  }
 
-  template <int dim>
-  void
-  NavierStokesSolver<dim>::solve_direct(const bool rebuild)
-  {
-    if (rebuild || !direct_solver || !factorization_current)
-    {
-      factorization_current = true;
-      if (!direct_solver)
-        direct_solver = std::make_unique<DirectFactorization>();
-      direct_solver->initialize(monolithic_matrix,
-                                prm.direct_solver_package,
-                                prm.serial_direct_solver);
-      ++stats.preconditioner_builds;
-      rigid.invalidate_schur();
-    }
-    // The direct solver sees one vector in the numbering of the DoF
-    // handler: block 0 is [0, n_u), block 1 is [n_u, n_u + n_p).
-    TrilinosWrappers::MPI::Vector b(space.locally_owned_dofs, comm),
-      x(space.locally_owned_dofs, comm);
-    space.to_monolithic(system_rhs, b);
-    direct_solver->solve(x, b);
-    if (!rigid.empty())
-      rigid.eliminate(x,
-                      *direct_solver,
-                      immersed->geometry.bodies(),
-                      space.locally_owned_dofs,
-                      comm,
-                      timer);
-    space.from_monolithic(x, newton_update);
-    zero_constraints.distribute(newton_update);
-  }
-
-  template <int dim>
-  unsigned int
-  NavierStokesSolver<dim>::solve_linear_system(const bool rebuild)
-  {
-    TimerOutput::Scope t(timer, "linear solve");
-    ++stats.linear_solves;
-    if (local_update_active())
-    {
-      try
-      {
-        return local_update->solve();
-      }
-      catch (const fluid_internal::LocalUpdateFailure &e)
-      {
-        // The fast path never ends a run: this solve is redone with the
-        // whole operator assembled and factorised (the reference path of
-        // `Particle operator = refactorise'), the same residual.
-        if (stats.local_update_fallbacks++ == 0)
-          pcout << "  note: at t = " << time * domain.scaling().time()
-                << " s the local update failed (" << e.what()
-                << "); this solve and any later failing one are redone "
-                   "with a new factorisation (counted in run_summary.txt)"
-                << std::endl;
-        force_refactorise = true;
-        try
-        {
-          make_monolithic_pattern();
-          assembler->assemble(true);
-          solve_direct(true);
-        }
-        catch (...)
-        {
-          force_refactorise = false;
-          throw;
-        }
-        force_refactorise = false;
-        return 0;
-      }
-    }
-    if (prm.linear_solver == LinearSolverType::direct)
-    {
-      solve_direct(rebuild);
-      return 0;
-    }
-
-    if (!iterative_solver)
-    {
-      fluid_internal::BlockSchurSolver::Settings settings;
-      settings.velocity_preconditioner = prm.velocity_preconditioner;
-      settings.ilu_fill                = prm.ilu_fill;
-      settings.max_iterations          = prm.linear_max_iterations;
-      settings.tolerance               = prm.linear_tolerance;
-      iterative_solver
-        = std::make_unique<fluid_internal::BlockSchurSolver>(settings);
-    }
-    if (rebuild || !iterative_solver->built() || !factorization_current)
-    {
-      TimerOutput::Scope t2(timer, "preconditioner setup");
-      factorization_current = true;
-      iterative_solver->build(block_matrix,
-                              pressure_mass_matrix,
-                              pressure_laplace_matrix,
-                              space.dof_handler,
-                              *space.fe,
-                              jacobian_is_constant(),
-                              steady);
-      ++stats.preconditioner_builds;
-    }
-    newton_update = 0;
-    const unsigned int iterations
-      = iterative_solver->solve(block_matrix,
-                                newton_update,
-                                system_rhs,
-                                nu + prm.grad_div,
-                                steady ? 0. : bdf_a[0] / dt);
-    zero_constraints.distribute(newton_update);
-    stats.linear_iterations += iterations;
-    return iterations;
-  }
 
   template <int dim>
   void
@@ -185,7 +60,7 @@ namespace permeate
     solution = owned;
     if (immersed)
     {
-      update_immersed_operator();
+      linear_solver->update_immersed_operator();
       rigid.reset(immersed->geometry.bodies());
       immersed->inactive_dofs.set_to_rigid_motion(*space.mapping,
                                                   space.dof_handler,
@@ -208,7 +83,7 @@ namespace permeate
     // With implicit convection the problem is nonlinear; otherwise one
     // iteration solves it (to the accuracy of the linear solver).
     const bool nonlinear
-      = effective_convection() == ConvectionTreatment::implicit;
+      = assembler->effective_convection() == ConvectionTreatment::implicit;
     // Modified Newton: with `Jacobian reuse', the factorised (or
     // preconditioned) Jacobian of an earlier iteration -- or time step --
     // is kept while the residual falls by at least a factor 4 per
@@ -232,8 +107,8 @@ namespace permeate
         = std::abs(matrix_time_coeff - time_coefficient)
           > 1e-14 * std::abs(time_coefficient);
       bool rebuild = !matrix_valid || time_coefficient_changed
-                     || (!jacobian_is_constant() && !may_reuse);
-      if (!jacobian_is_constant() && !may_reuse)
+                     || (!assembler->jacobian_is_constant() && !may_reuse);
+      if (!assembler->jacobian_is_constant() && !may_reuse)
         jacobian_stale = true;
       assembler->assemble(rebuild);
       if (rebuild)
@@ -292,7 +167,7 @@ namespace permeate
       previous = residual;
       if (may_reuse)
         last_iterate = {solution, rigid.values()};
-      solve_linear_system(rebuild);
+      linear_solver->solve(rebuild);
       BlockVector owned(space.owned_partitioning, comm);
       owned = solution;
       owned.add(1., newton_update);
@@ -323,7 +198,7 @@ namespace permeate
   {
     steady = true;
     make_constraints(nonzero_constraints, false);
-    if (effective_convection() != ConvectionTreatment::implicit)
+    if (assembler->effective_convection() != ConvectionTreatment::implicit)
       return newton();
     // Newton from the current solution (u = 0 with the boundary data, or
     // the last solution): enough at the low Reynolds numbers of
@@ -624,7 +499,7 @@ namespace permeate
          "velocity scale), "
       << velocity_limit / 1e3 * sc.velocity
       << " m/s, far above any stable flow of the scene. ";
-    if (effective_convection() == ConvectionTreatment::explicit_)
+    if (assembler->effective_convection() == ConvectionTreatment::explicit_)
       s << "Explicit convection is stable only for time steps well below "
            "the convective time h/|u| of the mesh; use `Fluid solver/"
            "Convection = implicit' (or semi-implicit), or reduce `Time "
@@ -634,30 +509,21 @@ namespace permeate
     throw std::runtime_error(s.str());
   }
 
-  // The members defined here (the class is instantiated in
-  // navier_stokes.cc).
-  template void
-  NavierStokesSolver<2>::update_immersed_operator();
-  template void
-  NavierStokesSolver<2>::solve_direct(const bool rebuild);
-  template unsigned int
-  NavierStokesSolver<2>::solve_linear_system(const bool rebuild);
-  template unsigned int
-  NavierStokesSolver<2>::newton(const bool stop_on_failure);
-  template unsigned int
-  NavierStokesSolver<2>::solve_steady();
-  template unsigned int
-  NavierStokesSolver<2>::solve_steady_by_continuation();
-  template void
-  NavierStokesSolver<2>::start_time_stepping(const double t0);
-  template void
-  NavierStokesSolver<2>::advance(const Clock &);
-  template double
-  NavierStokesSolver<2>::step_error(const Clock &) const;
-  template NavierStokesSolver<2>::StepState
-  NavierStokesSolver<2>::save_step() const;
-  template void
-  NavierStokesSolver<2>::restore_step(const StepState &);
-  template void
-  NavierStokesSolver<2>::check_velocity_bounded() const;
+  // The members defined here, for each dimension the solver is built for
+  // (the class is instantiated in navier_stokes.cc).
+#define PERMEATE_INSTANTIATE(dim)                                           \
+  template unsigned int NavierStokesSolver<dim>::newton(bool);              \
+  template unsigned int NavierStokesSolver<dim>::solve_steady();            \
+  template unsigned int                                                     \
+                  NavierStokesSolver<dim>::solve_steady_by_continuation();  \
+  template void   NavierStokesSolver<dim>::start_time_stepping(double);     \
+  template void   NavierStokesSolver<dim>::advance(const Clock &);          \
+  template double NavierStokesSolver<dim>::step_error(const Clock &) const; \
+  template typename NavierStokesSolver<dim>::StepState                      \
+                NavierStokesSolver<dim>::save_step() const;                 \
+  template void NavierStokesSolver<dim>::restore_step(const StepState &);   \
+  template void NavierStokesSolver<dim>::check_velocity_bounded() const;
+
+  PERMEATE_INSTANTIATE(2)
+#undef PERMEATE_INSTANTIATE
 } // namespace permeate

@@ -1,6 +1,6 @@
 // A sparse LU factorisation of a small matrix held by one process
 // (UMFPACK, Davis 2004, ACM TOMS 30:196), for the local update's patch
-// systems (source/fluid/immersed_solver.cc). Unlike deal.II's
+// systems (source/fluid/local_update_solver.cc). Unlike deal.II's
 // SparseDirectUMFPACK it keeps the symbolic analysis while the pattern is
 // unchanged, and solves without UMFPACK's iterative refinement (the patch
 // solve is a preconditioner inside FGMRES: the refinement's two extra

@@ -1,5 +1,5 @@
 """Energy balance of the coupled scheme (cut-cell particle with Nitsche's
-method, fluid/immersed_assembly.cc): a particle released at 1 m/s in fluid
+method, fluid/nitsche_surface.cc): a particle released at 1 m/s in fluid
 at rest (tests/coupling/released_particle.prm), for density ratios 0.5, 1
 and 10.
 

@@ -16,7 +16,7 @@
 //      are the particles' momentum balance (BDF as the fluid),
 //        M (a0 V^{n+1} + a1 V^n + a2 V^{n-1}) / dt = F_h^{n+1} + F_DEM,
 //      with F_h the consistent surface flux of the solution. [NavierStokes
-//      Solver::advance, fluid/immersed_assembly.cc]
+//      Solver::advance, fluid/immersed_terms.h]
 //   4. correct: the particles take V^{n+1}, omega^{n+1} and F_h^{n+1}.
 // Rigidity, pressure and force come from one solve; there is no
 // sub-iteration and no explicit added-mass term, so the scheme is stable at

@@ -24,7 +24,7 @@ namespace permeate
     /// one diameter (resolved into dem.feed.outlet_x by Parameters).
     double outlet_removal_distance = -1;
 
-    // The cut-cell immersed boundary (fluid/immersed_assembly.cc).
+    // The cut-cell immersed boundary (fluid/nitsche_surface.cc).
     double nitsche_penalty        = 30;
     double ghost_penalty_velocity = 0.3;
     double ghost_penalty_pressure = 0.3;

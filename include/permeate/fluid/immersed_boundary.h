@@ -11,7 +11,7 @@
 // imposed by Nitsche's method (a consistent surface penalty), a ghost
 // penalty on the faces of cut cells for stability whatever the cut, and the
 // velocities V, omega of free bodies as unknowns of the same system
-// (source/fluid/immersed_assembly.cc has the equations).
+// (source/fluid/nitsche_surface.cc has the equations).
 //
 // Cell locations (d(x) the signed distance to Gamma, > 0 in the fluid):
 //   fluid      no body meets the cell
@@ -43,7 +43,7 @@ namespace permeate
   /// A contact of a free body at the end of the DEM's step: the normal
   /// component of the body's velocity relative to its partner (another
   /// body, or a wall at rest) is prescribed, the DEM's value; the other
-  /// components stay free (source/fluid/immersed_assembly.cc,
+  /// components stay free (source/fluid/nitsche_surface.cc,
   /// finish_rigid_rows()).
   template <int dim>
   struct ContactConstraint

@@ -96,6 +96,8 @@ namespace permeate
     template <int dim>
     class BoundaryTerm;
     class BlockSchurSolver;
+    template <int dim>
+    class FlowLinearSolver;
   } // namespace fluid_internal
 
   /// Counters of the work done, for the run summary and the benchmarks.
@@ -116,7 +118,7 @@ namespace permeate
   };
 
   /// Constants of the immersed-boundary terms (CutFEM, see
-  /// source/fluid/immersed_assembly.cc); non-dimensional.
+  /// source/fluid/nitsche_surface.cc); non-dimensional.
   struct ImmersedParameters
   {
     /// Nitsche penalty gamma_N in gamma_N nu / h: above the constant of
@@ -210,7 +212,7 @@ namespace permeate
     /// Immersed rigid bodies (nullptr: none). From now on every solve
     /// is on the fluid part of the mesh the geometry describes, with the
     /// bodies' rigid motion imposed on their surfaces and free bodies'
-    /// velocities solved for (source/fluid/immersed_assembly.cc). The
+    /// velocities solved for (source/fluid/nitsche_surface.cc). The
     /// geometry is read at each assembly; when its generation() changes,
     /// the operator is rebuilt.
     void
@@ -291,19 +293,6 @@ namespace permeate
     std::vector<std::string>
     term_names() const;
 
-    /// Whether the viscous term is in the stress form 2 nu eps(u) : eps(v)
-    /// (with a particle, immersed or body-fitted: the torque on a rotating
-    /// body needs the physical traction; the gradient form's traction
-    /// nu du/dn - p n gives half the torque of a rotating disk), else the
-    /// gradient form nu grad u : grad v. Both have the same do-nothing
-    /// outlet condition nu du/dn - p n = 0.
-    bool
-    stress_form() const
-    {
-      return prm.viscous_form == "stress"
-             || (prm.viscous_form == "auto"
-                 && (immersed != nullptr || domain.has_particle()));
-    }
 
   private:
     void
@@ -312,13 +301,6 @@ namespace permeate
     make_constraints(dealii::AffineConstraints<double> &c,
                      bool                               homogeneous) const;
 
-    /// Solve J du = -R for newton_update. Returns iterations (0: direct).
-    unsigned int
-    solve_linear_system(bool rebuild_preconditioner);
-    /// The direct solve of J du = -R (factorised when @p rebuild or stale;
-    /// the rigid unknowns eliminated).
-    void
-    solve_direct(bool rebuild);
     /// Newton iterations from the current solution at the current time and
     /// step coefficients. Returns the number of iterations. When Newton
     /// does not converge (or its residual is not finite) it throws, or,
@@ -340,27 +322,7 @@ namespace permeate
     /// The steady Navier-Stokes solution by continuation in the Reynolds
     /// number: Stokes, then Newton at increasing Re up to the scene's.
     unsigned int
-    solve_steady_by_continuation();
-    bool
-    jacobian_is_constant() const;
-    ConvectionTreatment
-    effective_convection() const;
-    // The immersed boundary (source/fluid/immersed_assembly.cc).
-    /// The operator's sparsity: cell couplings plus those of the ghost
-    /// faces.
-    void
-    make_monolithic_pattern();
-    /// After the immersed geometry changed: inactive DoFs, ghost faces,
-    /// the sparsity pattern; marks the operator for rebuilding.
-    void
-    update_immersed_operator();
-    /// Whether this solve uses the local update (immersed bodies, `Particle
-    /// operator = local update', and not falling back).
-    bool
-    local_update_active() const
-    {
-      return immersed && prm.particle_operator_update && !force_refactorise;
-    }
+                                solve_steady_by_continuation();
     const FluidParameters      &prm;
     const Domain<dim>          &domain;
     MPI_Comm                    comm;
@@ -394,23 +356,18 @@ namespace permeate
     // u^{n}, u^{n-1}, u^{n-2} (the last for the error estimate), ghosted.
     BlockVector solution, old_solution, older_solution, oldest_solution;
     // The BDF2 history level u~ at t^n - dt after a change of the step
-    // (include/permeate/core/clock.h), ghosted; history_level() is
-    // older_solution itself for constant steps.
+    // (include/permeate/core/clock.h), ghosted; FlowAssembler::history_level()
+    // is older_solution itself for constant steps.
     BlockVector history_solution;
     bool        interpolated_history = false;
-    const BlockVector &
-    history_level() const
-    {
-      return interpolated_history ? history_solution : older_solution;
-    }
     BlockVector newton_update, system_rhs; // owned
 
     std::unique_ptr<dealii::TrilinosWrappers::SparsityPattern>
-                                         monolithic_pattern;
-    std::unique_ptr<DirectFactorization> direct_solver;
-    /// The iterative solver (`Linear solver = iterative'), built on first
-    /// use.
-    std::unique_ptr<fluid_internal::BlockSchurSolver> iterative_solver;
+      monolithic_pattern;
+    /// The linear solver of the Newton step (source/fluid/
+    /// flow_linear_solver.h: direct, iterative or the local update).
+    std::unique_ptr<fluid_internal::FlowLinearSolver<dim>> linear_solver;
+    friend class fluid_internal::FlowLinearSolver<dim>;
 
     // Time discretisation: du/dt ~ (a0 u + a1 u_old + a2 u_older) / dt.
     bool         steady        = true;
@@ -444,12 +401,6 @@ namespace permeate
     friend class FlowIntegrals<dim>;
     /// Newton wants a fresh Jacobian (the local-update solver's A0).
     bool jacobian_stale = false;
-    /// The local update failed on this solve: it is redone with the whole
-    /// operator factorised.
-    bool force_refactorise = false;
-    /// The local-update solver (source/fluid/local_update_solver.h); with
-    /// immersed bodies and `Particle operator = local update' only.
-    std::unique_ptr<fluid_internal::LocalUpdateSolver<dim>> local_update;
     friend class fluid_internal::LocalUpdateSolver<dim>;
     RigidMotion<dim> particle_motion; ///< on BoundaryIds::particle
   };

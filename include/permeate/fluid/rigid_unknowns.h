@@ -6,7 +6,7 @@
 //
 // K the fluid operator, W the bodies' velocities and spins (dim + 1 per
 // free body in 2D), B their coupling columns (the Nitsche terms of the
-// surface, source/fluid/immersed_assembly.cc), D the rigid block (the
+// surface, source/fluid/nitsche_surface.cc), D the rigid block (the
 // Nitsche penalty's and the inertia's part, the contact penalty) and g the
 // bodies' momentum residual. This class owns W, g, D and B, adds the rows'
 // inertia and external forces, imposes the DEM's contact constraints and
