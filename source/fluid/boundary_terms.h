@@ -5,6 +5,7 @@
 // (source/fluid/boundary_terms.cc, where each term is defined).
 #pragma once
 
+#include <permeate/fluid/flow_space.h>
 #include <permeate/fluid/fluid_parameters.h>
 #include <permeate/fluid/manufactured_solution.h>
 #include <permeate/fluid/time_derivative.h>
@@ -30,8 +31,7 @@ namespace permeate
     class BoundaryTerm
     {
     public:
-      using CellIterator =
-        typename dealii::DoFHandler<dim>::active_cell_iterator;
+      using CellIterator      = FlowCell<dim>;
       virtual ~BoundaryTerm() = default;
       /// The term's name in the run summary.
       virtual std::string

@@ -6,6 +6,8 @@
 // include/permeate/fluid/navier_stokes.h). Every scene has them.
 #pragma once
 
+#include <permeate/fluid/flow_space.h>
+
 #include <deal.II/dofs/dof_handler.h>
 
 #include <deal.II/fe/fe_values.h>
@@ -21,8 +23,7 @@ namespace permeate
     class CellTerms
     {
     public:
-      using CellIterator =
-        typename dealii::DoFHandler<dim>::active_cell_iterator;
+      using CellIterator = FlowCell<dim>;
 
       /// -R_K on the quadrature of @p fv (the cell's, or the fluid part of a
       /// cut cell, already reinit'ed on @p cell) into @p local, and the

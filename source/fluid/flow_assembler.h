@@ -33,8 +33,7 @@ namespace permeate
     class FlowAssembler
     {
     public:
-      using CellIterator =
-        typename dealii::DoFHandler<dim>::active_cell_iterator;
+      using CellIterator = FlowCell<dim>;
 
       explicit FlowAssembler(NavierStokesSolver<dim> &flow)
           : flow(flow)

@@ -4,6 +4,7 @@
 // bodies.
 #pragma once
 
+#include <permeate/fluid/flow_space.h>
 #include <permeate/fluid/immersed_boundary.h>
 #include <permeate/fluid/time_derivative.h>
 
@@ -45,9 +46,8 @@ namespace permeate
     class GhostPenalty
     {
     public:
-      using CellIterator =
-        typename dealii::DoFHandler<dim>::active_cell_iterator;
-      using BlockVector = dealii::TrilinosWrappers::MPI::BlockVector;
+      using CellIterator = FlowCell<dim>;
+      using BlockVector  = dealii::TrilinosWrappers::MPI::BlockVector;
 
       /// An interior face between two active cells (not inactive), at least
       /// one of them cut or extension (or, with a band, near a surface).

@@ -33,8 +33,7 @@ namespace permeate
     class ImmersedTerms
     {
     public:
-      using CellIterator =
-        typename dealii::DoFHandler<dim>::active_cell_iterator;
+      using CellIterator = FlowCell<dim>;
 
       ImmersedTerms(const ImmersedBoundary<dim> &geometry,
                     const ImmersedParameters    &parameters)

@@ -187,21 +187,13 @@ namespace permeate
       pressure_laplace_matrix.reinit(psp);
     }
 
-    solution.reinit(space.owned_partitioning,
-                    space.relevant_partitioning,
-                    comm);
-    old_solution.reinit(space.owned_partitioning,
-                        space.relevant_partitioning,
-                        comm);
-    older_solution.reinit(space.owned_partitioning,
-                          space.relevant_partitioning,
-                          comm);
-    oldest_solution.reinit(space.owned_partitioning,
-                           space.relevant_partitioning,
-                           comm);
-    history_solution.reinit(space.owned_partitioning,
-                            space.relevant_partitioning,
-                            comm);
+    // The time levels, ghosted.
+    for (BlockVector *v : {&solution,
+                           &old_solution,
+                           &older_solution,
+                           &oldest_solution,
+                           &history_solution})
+      v->reinit(space.owned_partitioning, space.relevant_partitioning, comm);
     interpolated_history = false;
     newton_update.reinit(space.owned_partitioning, comm);
     system_rhs.reinit(space.owned_partitioning, comm);

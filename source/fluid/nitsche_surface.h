@@ -4,6 +4,7 @@
 // only when the scene has immersed bodies.
 #pragma once
 
+#include <permeate/fluid/flow_space.h>
 #include <permeate/fluid/immersed_boundary.h>
 #include <permeate/fluid/rigid_unknowns.h>
 
@@ -27,9 +28,8 @@ namespace permeate
     class NitscheSurface
     {
     public:
-      using CellIterator =
-        typename dealii::DoFHandler<dim>::active_cell_iterator;
-      using BlockVector = dealii::TrilinosWrappers::MPI::BlockVector;
+      using CellIterator = FlowCell<dim>;
+      using BlockVector  = dealii::TrilinosWrappers::MPI::BlockVector;
       /// A cut cell's coupling column of rigid unknown k (the cell's DoFs).
       using AddColumn
         = std::function<void(unsigned int k, const dealii::Vector<double> &)>;

@@ -33,6 +33,11 @@ namespace permeate
 {
   using BlockVector = dealii::TrilinosWrappers::MPI::BlockVector;
 
+  /// An active cell of the flow's DoF handler, the cell every term is
+  /// assembled on.
+  template <int dim>
+  using FlowCell = typename dealii::DoFHandler<dim>::active_cell_iterator;
+
   template <int dim>
   class FlowSpace
   {
