@@ -1,25 +1,25 @@
 #!/usr/bin/python3
 """Plain code measures for permeate (issue 10).
 
-Checks two limits over include/permeate/**/*.h, source/**/*.cc and
+Checks three limits over include/permeate/**/*.h, source/**/*.cc and
 source/**/*.h:
 
   * no source file longer than --max-file lines (default 800, wc -l count);
   * no function longer than --max-function lines (default 120), counted
     from the first line of its signature (template<...> line included) to
-    the line of its closing brace, both inclusive.
+    the line of its closing brace, both inclusive;
+  * no class with more than --max-members member functions (default 30,
+    issue 17; counted as below).
 
 Functions are free functions, member functions (defined in or out of the
 class body), constructors/destructors, operators and templates.  Lambdas
 are part of their enclosing function and are not counted separately.
 
-It also reports the classes with the most member functions (issue 17's
-limit is 30): every function a class or struct declares in its body in
-include/permeate/**/*.h and source/**/*.h (constructors, destructor and
-operators included, deleted ones not; overloads of one name count once;
-the members of a nested class count for the nested class). The limit
---max-members (default 30) is reported, not enforced: the exit code
-depends on the two limits above only.
+It also lists the classes with the most member functions: every function
+a class or struct declares in its body in include/permeate/**/*.h and
+source/**/*.h (constructors, destructor and operators included, deleted
+ones not; overloads of one name count once; the members of a nested class
+count for the nested class).
 
 Usage: code_measures.py [ROOT] [--max-function N] [--max-file N]
                         [--max-members N]
@@ -597,8 +597,11 @@ def main(argv):
     bad_files = [f for f in file_lengths if f[0] > args.max_file]
     bad_funcs = [f for f in functions if f[0] > args.max_function]
     print("Violations:")
-    if not bad_files and not bad_funcs:
+    if not bad_files and not bad_funcs and not over:
         print("  none")
+    for members, rel, line, name in over:
+        print("  class     %-*s  %5d member functions > %d  %s"
+              % (w, loc(rel, line), members, args.max_members, name))
     for length, rel in bad_files:
         print("  file      %-*s  %5d lines > %d"
               % (w, rel, length, args.max_file))
@@ -617,7 +620,7 @@ def main(argv):
           "longest function: %s; longest file: %s (%d lines)"
           % (args.max_file, len(bad_files), args.max_function,
              len(bad_funcs), longest_func, lfile[1], lfile[0]))
-    return 1 if bad_files or bad_funcs else 0
+    return 1 if bad_files or bad_funcs or over else 0
 
 
 if __name__ == "__main__":

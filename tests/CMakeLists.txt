@@ -102,7 +102,8 @@ add_test(NAME architecture.include_graph
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/include_graph.py
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(architecture.include_graph PROPERTIES LABELS quick)
-# No source file over 800 lines, no function over 120 lines
+# No source file over 800 lines, no function over 120 lines, no class with
+# more than 30 member functions
 # (scripts/code_measures.py prints the longest and every violation).
 add_test(NAME architecture.code_measures
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/code_measures.py

@@ -29,7 +29,7 @@
 //
 // When FGMRES does not converge (fluid_internal::LocalUpdateFailure), the
 // step falls back to a new factorisation of the whole operator
-// (solve_linear_system); the run summary counts the fallbacks.
+// (FlowLinearSolver::solve()); the run summary counts the fallbacks.
 #include <permeate/fluid/navier_stokes.h>
 
 #include "flow_assembler.h"

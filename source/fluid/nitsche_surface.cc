@@ -6,7 +6,7 @@
 // (include/permeate/fluid/rigid_unknowns.h).
 //
 // Non-dimensional (core/scaling.h), nu = 1/Re, sigma(u, p) = 2 nu eps(u) - p I
-// (the stress form of the viscous term, see NavierStokesSolver::stress_form),
+// (the stress form of the viscous term, see FlowAssembler::stress_form),
 // Omega_f the fluid part of the mesh, Gamma the body surfaces with the normal
 // n pointing out of the fluid, w = V + omega e_z x (x - X) a body's rigid
 // velocity, y = Y + theta e_z x (x - X) its test function, h the cell size.

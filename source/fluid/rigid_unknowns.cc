@@ -222,7 +222,7 @@ namespace permeate
     // whatever it takes), the Jacobian gets the penalty kappa C^T C (kappa
     // 1e8 times the largest entry of the rigid block: the update then
     // violates C dW = 0 by ~1e-8), and the update is projected exactly
-    // (eliminate(), NavierStokesSolver::solve_with_local_update()). The
+    // (eliminate(), LocalUpdateSolver::solve()). The
     // initial rigid unknowns are the DEM's velocities, which satisfy the
     // constraint: so do all iterates.
     const auto basis = contact_constraint_basis(bodies);

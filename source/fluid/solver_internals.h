@@ -53,7 +53,7 @@ namespace permeate
   namespace fluid_internal
   {
     /// The local update's FGMRES did not converge: the solve is redone
-    /// with the whole operator factorised (solve_linear_system()).
+    /// with the whole operator factorised (FlowLinearSolver::solve()).
     class LocalUpdateFailure : public std::runtime_error
     {
     public:

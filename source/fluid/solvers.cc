@@ -1,6 +1,7 @@
-// The flow solver's linear solvers and preconditioners, Newton and the Re
-// continuation, and BDF time stepping; see
-// include/permeate/fluid/navier_stokes.h.
+// The flow solver's core steps: Newton, the steady solve with its Re
+// continuation, and BDF time stepping with its error estimate; see
+// include/permeate/fluid/navier_stokes.h (the linear solvers are in
+// flow_linear_solver.cc).
 #include <permeate/fluid/navier_stokes.h>
 
 #include "flow_assembler.h"

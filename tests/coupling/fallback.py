@@ -1,9 +1,9 @@
 """The fast path never ends a run (Fluid solver/Particle operator = local
-update; source/fluid/solvers.cc, solve_linear_system): when FGMRES of the
-local update does not converge, the solve is redone with the whole operator
-assembled and factorised, and the run goes on. Forced here: the patch
-preconditioner (4-5 FGMRES iterations per step on this mesh) with `Linear
-max iterations = 2', so that every solve of the local update fails.
+update; source/fluid/flow_linear_solver.cc, FlowLinearSolver::solve): when
+FGMRES of the local update does not converge, the solve is redone with the
+whole operator assembled and factorised, and the run goes on. Forced here:
+the patch preconditioner (4-5 FGMRES iterations per step on this mesh) with
+`Linear max iterations = 2', so that every solve of the local update fails.
 
 Scene: the single-particle passage's first 12 steps (one free particle with
 DEM contact and DLVO, d/h = 4). Checked: the run completes; run_summary.txt

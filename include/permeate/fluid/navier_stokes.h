@@ -23,24 +23,30 @@
 // Trilinos block vectors; a distributed direct solver (MUMPS via Amesos) or
 // FGMRES with a block-triangular Schur complement preconditioner.
 //
-// This class owns the space, the time levels, Newton and the assembly
-// loops; the terms and solvers that a scene may or may not need are
-// objects of their own, built only when it needs them (run_summary.txt,
-// `flow terms:', lists them):
-//   cell terms          fluid_internal::CellTerms (cell_terms.cc; always)
-//   boundary terms      fluid_internal::BoundaryTerm (boundary_terms.cc)
-//   immersed bodies     fluid_internal::NitscheSurface (surface terms and
-//                       forces), fluid_internal::GhostPenalty,
-//                       fluid_internal::InactiveDofs, RigidUnknowns
-//                       (rigid_unknowns.h: rows, contacts, elimination)
-//   linear solvers      DirectFactorization, fluid_internal::
-//                       BlockSchurSolver (iterative), fluid_internal::
-//                       PatchSolver (the local update with particles)
+// This class is the core: the time levels, the BDF step, Newton and the
+// steady solve, the boundary data and the mesh changes. Each other job is a
+// class of its own (source/fluid/; the internal ones read the core as
+// friends, as ASPECT's plugins read the simulator through SimulatorAccess),
+// and what a scene does not need is not built (run_summary.txt, `flow
+// terms:', lists the terms):
+//   space            FlowSpace (flow_space.h: mesh, element, mapping, DoFs)
+//   equations        fluid_internal::FlowAssembler (flow_assembler.h: the
+//                    global loop, the cell terms fluid_internal::CellTerms
+//                    and the boundary terms fluid_internal::BoundaryTerm,
+//                    the convection and viscous forms of the solve)
+//   immersed bodies  fluid_internal::ImmersedTerms (immersed_terms.h:
+//                    Nitsche surface, ghost penalty, inactive DoFs, the
+//                    bodies' forces; only with bodies), RigidUnknowns
+//                    (rigid_unknowns.h: rows, contacts, elimination)
+//   linear solvers   fluid_internal::FlowLinearSolver (flow_linear_solver.h:
+//                    DirectFactorization, fluid_internal::BlockSchurSolver,
+//                    and fluid_internal::LocalUpdateSolver only with bodies)
+//   integrals        FlowIntegrals (flow_integrals.h: forces, errors,
+//                    energy)
 #pragma once
 
 #include <permeate/core/binary_stream.h>
 #include <permeate/core/clock.h>
-#include <permeate/fluid/direct_factorization.h>
 #include <permeate/fluid/flow_space.h>
 #include <permeate/fluid/fluid_parameters.h>
 #include <permeate/fluid/immersed_boundary.h>
@@ -49,11 +55,9 @@
 #include <permeate/fluid/time_derivative.h>
 #include <permeate/geometry/domain.h>
 
-#include <deal.II/base/bounding_box.h>
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/function.h>
 #include <deal.II/base/index_set.h>
-#include <deal.II/base/quadrature.h>
 #include <deal.II/base/timer.h>
 
 #include <deal.II/distributed/tria.h>
@@ -68,8 +72,6 @@
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/trilinos_block_sparse_matrix.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
-#include <deal.II/lac/trilinos_precondition.h>
-#include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
@@ -83,19 +85,12 @@ namespace permeate
 {
   namespace fluid_internal
   {
-    class ReplicatedSparseMatrix;
-    struct PatchSolver;
     template <int dim>
     class ImmersedTerms;
     template <int dim>
     class LocalUpdateSolver;
     template <int dim>
     class FlowAssembler;
-    template <int dim>
-    struct CellScratch;
-    template <int dim>
-    class BoundaryTerm;
-    class BlockSchurSolver;
     template <int dim>
     class FlowLinearSolver;
   } // namespace fluid_internal
