@@ -1,56 +1,54 @@
-"""Overrides of a deal.II parameter file: permeate refuses an entry set
-twice, so an override of an entry the base file already sets replaces that
-line in place; the other overrides are appended in their subsections."""
+"""Overrides of a deal.II parameter file, applied by the program's own
+reader of parameter-file text (include/permeate/simulator/prm_text.h, as the
+small tool build/permeate-prm; no second reader here): permeate refuses an
+entry set twice, so an override of an entry the base file already sets
+replaces that line in place; the other overrides are appended in their
+subsections.
+
+The tool is found as $PERMEATE_PRM, else next to $PERMEATE (the tests) or
+$PERMEATE_BINARY (the scripts), else in build/ of this checkout."""
+import os
+import subprocess
 
 
-def _entries(lines):
-    """(line, its code without the comment, 'Subsection/.../Entry' or None,
-    the subsection path) for each line of a parameter file: comments after
-    `#' dropped, names with their whitespace collapsed."""
-    path = []
-    for line in lines:
-        code = line.split("#", 1)[0].strip()
-        key = None
-        if code.startswith("subsection "):
-            path.append(" ".join(code[len("subsection "):].split()))
-        elif code == "end":
-            if path:
-                path.pop()
-        elif code.startswith("set ") and "=" in code:
-            name = " ".join(code[4:code.index("=")].split())
-            key = "/".join(path + [name])
-        yield line, code, key, path
+def _tool():
+    if os.environ.get("PERMEATE_PRM"):
+        return os.environ["PERMEATE_PRM"]
+    for var in ("PERMEATE", "PERMEATE_BINARY"):
+        if os.environ.get(var):
+            candidate = os.path.join(os.path.dirname(os.environ[var]),
+                                     "permeate-prm")
+            if os.path.exists(candidate):
+                return candidate
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    candidate = os.path.join(root, "build", "permeate-prm")
+    if not os.path.exists(candidate):
+        raise RuntimeError("permeate-prm not found (build it: cmake --build "
+                           "build --target permeate-prm, or set PERMEATE_PRM)")
+    return candidate
+
+
+def _run(args, text):
+    p = subprocess.run([_tool()] + args, input=text, capture_output=True,
+                       text=True)
+    if p.returncode != 0:
+        raise RuntimeError("permeate-prm %s failed: %s"
+                           % (args[0], p.stderr.strip()))
+    return p.stdout
 
 
 def read_entries(text):
     """The entries TEXT sets, as 'Subsection/.../Entry' -> value text."""
-    return {key: code[code.index("=") + 1:].strip()
-            for _, code, key, _ in _entries(text.splitlines()) if key}
+    entries = {}
+    for line in _run(["entries", "-"], text).splitlines():
+        key, value = line.split("\t", 1)
+        entries[key] = value
+    return entries
 
 
 def apply_overrides(text, overrides):
     """TEXT with each 'Subsection/.../Entry' (or 'Entry') of OVERRIDES set
-    (a value None removes the line)."""
-    pending = dict(overrides)
-    out = []
-    for line, code, key, _ in _entries(text.splitlines(keepends=True)):
-        if key in pending and pending[key] is None:
-            del pending[key]  # None: drop the line (the default holds)
-            continue
-        if key in pending:
-            indent = line[:len(line) - len(line.lstrip())]
-            name = key.split("/")[-1]
-            out.append(f"{indent}set {name} = {pending.pop(key)}\n")
-            continue
-        out.append(line)
-    if out and not out[-1].endswith("\n"):
-        out.append("\n")
-    pending = {k: v for k, v in pending.items() if v is not None}
-    if pending:
-        out.append("# overrides\n")
-    for key, value in pending.items():
-        parts = key.split("/")
-        out += [f"subsection {s}\n" for s in parts[:-1]]
-        out.append(f"  set {parts[-1]} = {value}\n")
-        out.append("end\n" * (len(parts) - 1))
-    return "".join(out)
+    (a value None removes the line: the default holds)."""
+    args = [key if value is None else "%s=%s" % (key, value)
+            for key, value in overrides.items()]
+    return _run(["override", "-"] + args, text)

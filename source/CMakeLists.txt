@@ -62,6 +62,14 @@ target_link_libraries(permeate_lib "$<LINK_LIBRARY:WHOLE_ARCHIVE,permeate_dem>"
                       ${MUMPS_DMUMPS_LIBRARY} ${MUMPS_COMMON_LIBRARY})
 deal_ii_setup_target(permeate_lib)
 
+# permeate-prm: the parameter-file reader (simulator/prm_text.cc) as a
+# tool without deal.II, for scripts/prm_overrides.py; next to build/permeate.
+add_executable(permeate-prm simulator/prm_tool.cc simulator/prm_text.cc)
+target_include_directories(permeate-prm PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_compile_features(permeate-prm PRIVATE cxx_std_17)
+set_target_properties(permeate-prm PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                                              ${CMAKE_BINARY_DIR})
+
 add_executable(permeate simulator/main.cc)
 # build/permeate, where the README says it is.
 set_target_properties(permeate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -34,6 +34,8 @@ permeate_scene_test(program.bad_input program/bad_input.py quick)
 # Every .prm under tests/ is accepted by the input reader (no run).
 permeate_scene_test(program.test_scenes program/test_scenes.py quick)
 permeate_scene_test(program.flow_terms program/flow_terms.py quick)
+# Scene overrides through the program's reader of parameter files (permeate-prm).
+permeate_scene_test(program.prm_tool program/prm_tool.py quick)
 # Input fuzzing (tests/program/fuzz_corpus.py): the whole corpus, and a small
 # deterministic subset in the quick suite.
 permeate_scene_test(program.fuzz program/fuzz.py fuzz)

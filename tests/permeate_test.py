@@ -137,10 +137,10 @@ def read_pvtu(path):
 
 
 def prm_entries(text):
-    """The entries a deal.II parameter file TEXT sets (read as
-    scripts/prm_overrides.py reads it: comments after `#' dropped, names
-    with their whitespace collapsed), as 'Subsection/.../Entry' -> value
-    text."""
+    """The entries a deal.II parameter file TEXT sets (read by the
+    program's own reader through scripts/prm_overrides.py: comments after
+    `#' dropped, continuation lines joined, names with their whitespace
+    collapsed), as 'Subsection/.../Entry' -> value text."""
     from prm_overrides import read_entries
     return read_entries(text)
 
