@@ -342,20 +342,17 @@ namespace permeate
                      local_rhs);
       cell->get_dof_indices(indices);
       if (location == CellLocation::cut)
-        NitscheSurface<dim>::assemble(
-          {*flow.space.mapping,
-           *flow.space.fe,
-           flow.nu,
-           flow.immersed->parameters.nitsche_penalty,
-           flow.solution,
-           flow.immersed->geometry.bodies()},
-          cell,
-          flow.immersed->geometry.cut_cell(cell),
-          flow.rigid,
-          local_matrix,
-          local_rhs,
-          [&](const unsigned int k, const Vector<double> &column)
-          { add_rigid_column(k, column, indices); });
+        flow.immersed->assemble_surface(flow.space,
+                                        flow.nu,
+                                        flow.solution,
+                                        cell,
+                                        flow.rigid,
+                                        local_matrix,
+                                        local_rhs,
+                                        [&](const unsigned int    k,
+                                            const Vector<double> &column) {
+                                          add_rigid_column(k, column, indices);
+                                        });
     }
 
     template <int dim>
