@@ -224,8 +224,6 @@ namespace permeate
     const std::vector<ImmersedBodyState<dim>> &
     immersed_body_states() const;
 
-    /// Adaptive refinement by the Kelly indicator of the velocity; the
-    /// solution is transferred to the new mesh (steady runs).
     /// Checkpoint (source/fluid/checkpoint.cc): the mesh with the solution
     /// and its two older time levels into @p mesh_file (collective; any
     /// rank count can read it), the time-stepping state into @p state.
@@ -238,6 +236,8 @@ namespace permeate
     void
     load_checkpoint(const std::string &mesh_file, BinaryIn &state);
 
+    /// Adaptive refinement by the Kelly indicator of the velocity; the
+    /// solution is transferred to the new mesh (steady runs).
     void
     refine_adaptively();
 
@@ -288,7 +288,6 @@ namespace permeate
     std::vector<std::string>
     term_names() const;
 
-
   private:
     void
     setup_dofs();
@@ -317,7 +316,8 @@ namespace permeate
     /// The steady Navier-Stokes solution by continuation in the Reynolds
     /// number: Stokes, then Newton at increasing Re up to the scene's.
     unsigned int
-                                solve_steady_by_continuation();
+    solve_steady_by_continuation();
+
     const FluidParameters      &prm;
     const Domain<dim>          &domain;
     MPI_Comm                    comm;
@@ -362,7 +362,6 @@ namespace permeate
     /// The linear solver of the Newton step (source/fluid/
     /// flow_linear_solver.h: direct, iterative or the local update).
     std::unique_ptr<fluid_internal::FlowLinearSolver<dim>> linear_solver;
-    friend class fluid_internal::FlowLinearSolver<dim>;
 
     // Time discretisation: du/dt ~ (a0 u + a1 u_old + a2 u_older) / dt.
     bool         steady        = true;
@@ -392,11 +391,16 @@ namespace permeate
     RigidUnknowns<dim> rigid;
     /// The discrete equations (source/fluid/flow_assembler.h).
     std::unique_ptr<fluid_internal::FlowAssembler<dim>> assembler;
-    friend class fluid_internal::FlowAssembler<dim>;
-    friend class FlowIntegrals<dim>;
     /// Newton wants a fresh Jacobian (the local-update solver's A0).
-    bool jacobian_stale = false;
-    friend class fluid_internal::LocalUpdateSolver<dim>;
+    bool             jacobian_stale = false;
     RigidMotion<dim> particle_motion; ///< on BoundaryIds::particle
+
+    // The solver's other jobs read its state as friends, as ASPECT's
+    // plugins read the simulator through SimulatorAccess
+    // (doc/architecture.md, "The flow solver's classes").
+    friend class fluid_internal::FlowAssembler<dim>;
+    friend class fluid_internal::FlowLinearSolver<dim>;
+    friend class fluid_internal::LocalUpdateSolver<dim>;
+    friend class FlowIntegrals<dim>;
   };
 } // namespace permeate
