@@ -1,6 +1,8 @@
-// The flow solver's assembly loops: a cell's terms (source/fluid/
-// cell_terms.cc, boundary_terms.cc, nitsche_surface.cc) and the global loop;
-// see include/permeate/fluid/navier_stokes.h.
+// The discrete equations of the flow (fluid_internal::FlowAssembler,
+// source/fluid/flow_assembler.h): a cell's terms (cell_terms.cc,
+// boundary_terms.cc, and through ImmersedTerms nitsche_surface.cc and
+// ghost_penalty.cc), the global loop, the rigid rows and columns. The weak
+// form is in include/permeate/fluid/navier_stokes.h.
 #include <permeate/fluid/navier_stokes.h>
 
 #include "flow_assembler.h"

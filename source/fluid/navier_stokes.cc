@@ -1,6 +1,7 @@
 // Taylor-Hood Navier-Stokes solver (the equations and the choices are
 // described in include/permeate/fluid/navier_stokes.h): set-up, boundary
-// data and constraints, and the mesh changes (adaptive refinement, remesh).
+// data and constraints, the mesh changes (adaptive refinement, remesh), the
+// immersed bodies handed to the solver, and the list of its terms.
 #include <permeate/fluid/navier_stokes.h>
 
 #include "flow_assembler.h"
