@@ -24,7 +24,7 @@ namespace permeate
       TimeDerivative derivative;
       /// u* = e[0] u^n + e[1] u~, the extrapolated convecting velocity.
       double extrapolation[2];
-      /// The treatment of this solve (NavierStokesSolver::
+      /// The treatment of this solve (FlowAssembler::
       /// effective_convection()).
       ConvectionTreatment convection;
       bool                stress_form;

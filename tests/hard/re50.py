@@ -5,8 +5,8 @@ Before: the steady start's Newton iteration diverged (residual 4e9 after
 25 iterations) and the run from rest blew up within 100 steps: the jet
 leaves the pore at ~200 m/s, its recirculation reaches the open outlet,
 and the do-nothing condition lets energy in where fluid enters there. Now
-the outlet carries the backflow stabilisation of
-NavierStokesSolver::assemble_outlet_backflow() (zero where the flow
+the outlet carries a backflow stabilisation (the boundary term
+OutletBackflow, source/fluid/boundary_terms.cc; zero where the flow
 leaves), and a steady Newton iteration that does not converge falls back
 to continuation in Re from the Stokes solution
 (NavierStokesSolver::solve_steady_by_continuation()).

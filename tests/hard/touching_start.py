@@ -17,7 +17,7 @@ solve, with the whole velocity the DEM gave it (explicit coupling), and
 the fluid's resistance to the two particles squeezed in the pore exceeds
 twice their mass per step. Now the contacts only constrain the normal
 velocity (ParticleCoupling::add_wall_contacts / add_pair_contacts,
-NavierStokesSolver::add_contact_constraints); sliding and spin are solved
+RigidUnknowns::add_contact_constraints); sliding and spin are solved
 with the fluid.
 
 Checked:

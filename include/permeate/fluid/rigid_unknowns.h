@@ -63,7 +63,7 @@ namespace permeate
     using BlockVector    = dealii::TrilinosWrappers::MPI::BlockVector;
     using TrilinosVector = dealii::TrilinosWrappers::MPI::Vector;
     /// A block vector of the DoF handler's numbering into the direct
-    /// solver's one (NavierStokesSolver::to_monolithic()).
+    /// solver's one (FlowSpace::to_monolithic()).
     using ToMonolithic
       = std::function<void(const BlockVector &, TrilinosVector &)>;
 

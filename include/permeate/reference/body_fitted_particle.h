@@ -7,7 +7,7 @@
 // particle at any position in seconds.
 //
 // Force and torque of the fluid on the particle (SI per unit depth: N/m and
-// N m/m) in the volume ("residual") form of NavierStokesSolver::
+// N m/m) in the volume ("residual") form of FlowIntegrals::
 // boundary_force: F.e_x, F.e_y and T = -R(u_h, p_h; w) with the test fields
 // w = e_x, e_y and e_z x (x - X) on the particle surface, zero elsewhere.
 //
