@@ -301,9 +301,13 @@ namespace permeate
     }
   }
 
-  template bool
-  plane_is_meshed<2>(const Domain<2> &, double);
-  template void
-  create_particle_mesh<2>(const Domain<2> &,
-                          parallel::distributed::Triangulation<2, 2> &);
+  // The functions defined here, for each dimension the flow solver is built
+  // for.
+#define PERMEATE_INSTANTIATE(dim)                                  \
+  template bool plane_is_meshed<dim>(const Domain<dim> &, double); \
+  template void create_particle_mesh<dim>(                         \
+    const Domain<dim> &, parallel::distributed::Triangulation<dim, dim> &);
+
+  PERMEATE_INSTANTIATE(2)
+#undef PERMEATE_INSTANTIATE
 } // namespace permeate

@@ -618,17 +618,22 @@ namespace permeate
     }
   }
 
-  template BodyFittedResult
-  solve_body_fitted_particle<2>(const BodyFittedScene &,
-                                MPI_Comm,
-                                TimerOutput &,
-                                ConditionalOStream &,
-                                FieldWriter<2> *,
-                                double);
-  template void
-  run_body_fitted_particle<2>(const BodyFittedScene &,
-                              const std::string &,
-                              MPI_Comm,
-                              TimerOutput &,
-                              ConditionalOStream &);
+  // The functions defined here, for each dimension the flow solver is built
+  // for.
+#define PERMEATE_INSTANTIATE(dim)                                      \
+  template BodyFittedResult solve_body_fitted_particle<dim>(           \
+    const BodyFittedScene &,                                           \
+    MPI_Comm,                                                          \
+    TimerOutput &,                                                     \
+    ConditionalOStream &,                                              \
+    FieldWriter<dim> *,                                                \
+    double);                                                           \
+  template void run_body_fitted_particle<dim>(const BodyFittedScene &, \
+                                              const std::string &,     \
+                                              MPI_Comm,                \
+                                              TimerOutput &,           \
+                                              ConditionalOStream &);
+
+  PERMEATE_INSTANTIATE(2)
+#undef PERMEATE_INSTANTIATE
 } // namespace permeate
