@@ -30,8 +30,9 @@ namespace permeate
     bool
     FlowLinearSolver<dim>::local_update_active() const
     {
-      return local_update && flow.immersed && flow.prm.particle_operator_update
-             && !force_refactorise;
+      // local_update exists only with bodies and `Particle operator =
+      // local update' (NavierStokesSolver::set_immersed_boundary()).
+      return local_update && !force_refactorise;
     }
 
     template <int dim>

@@ -150,7 +150,8 @@ namespace permeate
     const auto coupling = fluid_internal::flow_coupling<dim>();
     const auto rank     = Utilities::MPI::this_mpi_process(comm);
 
-    // The factorisations refer to the matrices: release them first.
+    // The factorisations refer to the matrices: release them first (a new
+    // mesh: the local update's operator data start afresh too).
     linear_solver->clear();
     monolithic_matrix.clear();
     monolithic_pattern.reset();
@@ -200,8 +201,6 @@ namespace permeate
     system_rhs.reinit(space.owned_partitioning, comm);
 
     matrix_valid = false;
-    // A new mesh: the immersed operator's DoF data start afresh.
-    linear_solver->clear();
     rigid.invalidate_schur();
   }
 
@@ -401,7 +400,6 @@ namespace permeate
     if (immersed)
       names.insert(names.end(),
                    {"Nitsche surface", "ghost penalty", "rigid-body rows"});
-    names.erase(std::remove(names.begin(), names.end(), ""), names.end());
     return names;
   }
 
