@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace permeate
 {
@@ -57,9 +58,8 @@ namespace permeate
       Tensor<1, dim>
       gradient(const Point<dim> &xi, const unsigned int = 0) const override
       {
-        const Tensor<1, dim> y = x_minus_c(xi);
-        const double         n = std::max(y.norm(), 1e-300);
-        Tensor<1, dim>       g;
+        const auto [y, n] = offset_and_distance(xi);
+        Tensor<1, dim> g;
         for (unsigned int d = 0; d < dim; ++d)
           g[d] = y[d] / n * h[d];
         return g;
@@ -67,8 +67,7 @@ namespace permeate
       SymmetricTensor<2, dim>
       hessian(const Point<dim> &xi, const unsigned int = 0) const override
       {
-        const Tensor<1, dim>    y = x_minus_c(xi);
-        const double            n = std::max(y.norm(), 1e-300);
+        const auto [y, n] = offset_and_distance(xi);
         SymmetricTensor<2, dim> H;
         for (unsigned int i = 0; i < dim; ++i)
           for (unsigned int j = i; j < dim; ++j)
@@ -85,6 +84,13 @@ namespace permeate
         for (unsigned int d = 0; d < dim; ++d)
           y[d] = lo[d] + xi[d] * h[d] - c[d];
         return y;
+      }
+      /// x - c and |x - c|, the latter kept away from 0 for the derivatives.
+      std::pair<Tensor<1, dim>, double>
+      offset_and_distance(const Point<dim> &xi) const
+      {
+        const Tensor<1, dim> y = x_minus_c(xi);
+        return {y, std::max(y.norm(), 1e-300)};
       }
       Point<dim>     lo;
       Point<dim>     c;

@@ -18,6 +18,18 @@ namespace permeate
 
   namespace
   {
+    /// Calls @p f on each of the velocity and spin levels of a particle's
+    /// history, in the order of the checkpoint.
+    template <typename History, typename F>
+    void
+    for_each_level(History &h, F &&f)
+    {
+      for (auto *v : {&h.velocity_old, &h.velocity_older, &h.velocity_oldest})
+        f(*v);
+      for (auto *w : {&h.spin_old, &h.spin_older, &h.spin_oldest})
+        f(*w);
+    }
+
     dem::MembraneGeometry<2>
     membrane_geometry(const GeometryParameters &prm, const Domain<2> &domain)
     {
@@ -228,19 +240,11 @@ namespace permeate
     for (const auto &[id, h] : history)
     {
       out.put(id);
-      out.put_doubles(h.velocity_old.data(), h.velocity_old.size());
-      out.put_doubles(h.velocity_older.data(), h.velocity_older.size());
-      out.put_doubles(h.velocity_oldest.data(), h.velocity_oldest.size());
-      out.put_doubles(h.spin_old.data(), h.spin_old.size());
-      out.put_doubles(h.spin_older.data(), h.spin_older.size());
-      out.put_doubles(h.spin_oldest.data(), h.spin_oldest.size());
+      for_each_level(h,
+                     [&](const auto &v)
+                     { out.put_doubles(v.data(), v.size()); });
     }
-    out.put<std::uint64_t>(budget.size());
-    for (const auto &[name, value] : budget)
-    {
-      out.put(name);
-      out.put(value);
-    }
+    out.put(budget);
   }
 
   template <int dim>
@@ -256,20 +260,10 @@ namespace permeate
     {
       const auto id = in.get<dem::ParticleId>();
       History    h;
-      in.get_doubles(h.velocity_old.data(), h.velocity_old.size());
-      in.get_doubles(h.velocity_older.data(), h.velocity_older.size());
-      in.get_doubles(h.velocity_oldest.data(), h.velocity_oldest.size());
-      in.get_doubles(h.spin_old.data(), h.spin_old.size());
-      in.get_doubles(h.spin_older.data(), h.spin_older.size());
-      in.get_doubles(h.spin_oldest.data(), h.spin_oldest.size());
+      for_each_level(h, [&](auto &v) { in.get_doubles(v.data(), v.size()); });
       history[id] = h;
     }
-    budget.resize(in.get<std::uint64_t>());
-    for (auto &[name, value] : budget)
-    {
-      in.get(name);
-      in.get(value);
-    }
+    in.get(budget);
     update_geometry(true);
   }
 

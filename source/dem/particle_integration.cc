@@ -17,6 +17,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace permeate
 {
@@ -176,21 +177,18 @@ namespace permeate
         // and the first non-finite quantity.
         for (const auto &P : particle_list)
         {
+          const std::pair<const char *, bool> finite[]
+            = {{"DEM force", P.dem_force.allFinite()},
+               {"hydrodynamic force", P.hydrodynamic_force.allFinite()},
+               {"DEM torque", P.dem_torque.allFinite()},
+               {"hydrodynamic torque", P.hydrodynamic_torque.allFinite()},
+               {"velocity", P.velocity.allFinite()},
+               {"angular velocity", P.angular_velocity.allFinite()},
+               {"position", P.position.allFinite()}};
           const char *what = nullptr;
-          if (!P.dem_force.allFinite())
-            what = "DEM force";
-          else if (!P.hydrodynamic_force.allFinite())
-            what = "hydrodynamic force";
-          else if (!P.dem_torque.allFinite())
-            what = "DEM torque";
-          else if (!P.hydrodynamic_torque.allFinite())
-            what = "hydrodynamic torque";
-          else if (!P.velocity.allFinite())
-            what = "velocity";
-          else if (!P.angular_velocity.allFinite())
-            what = "angular velocity";
-          else if (!P.position.allFinite())
-            what = "position";
+          for (const auto &[name, ok] : finite)
+            if (!ok && !what)
+              what = name;
           if (what)
           {
             std::ostringstream s;

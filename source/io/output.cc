@@ -205,12 +205,7 @@ namespace permeate
   FieldWriter<dim>::save_state(BinaryOut &out) const
   {
     out.put(counter);
-    out.put<std::uint64_t>(pvd_records.size());
-    for (const auto &[t, name] : pvd_records)
-    {
-      out.put(t);
-      out.put(name);
-    }
+    out.put(pvd_records);
     std::ostringstream              xdmf;
     boost::archive::binary_oarchive archive(xdmf);
     archive << xdmf_entries;
@@ -222,12 +217,7 @@ namespace permeate
   FieldWriter<dim>::load_state(BinaryIn &in)
   {
     in.get(counter);
-    pvd_records.resize(in.get<std::uint64_t>());
-    for (auto &[t, name] : pvd_records)
-    {
-      in.get(t);
-      in.get(name);
-    }
+    in.get(pvd_records);
     std::string bytes;
     in.get(bytes);
     std::istringstream              xdmf(bytes);
@@ -337,12 +327,7 @@ namespace permeate
   ParticleWriter<dim>::save_state(BinaryOut &out) const
   {
     out.put(counter);
-    out.put<std::uint64_t>(pvd_records.size());
-    for (const auto &[t, name] : pvd_records)
-    {
-      out.put(t);
-      out.put(name);
-    }
+    out.put(pvd_records);
   }
 
   template <int dim>
@@ -350,12 +335,7 @@ namespace permeate
   ParticleWriter<dim>::load_state(BinaryIn &in)
   {
     in.get(counter);
-    pvd_records.resize(in.get<std::uint64_t>());
-    for (auto &[t, name] : pvd_records)
-    {
-      in.get(t);
-      in.get(name);
-    }
+    in.get(pvd_records);
   }
 
   template class ParticleWriter<2>;

@@ -11,13 +11,15 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace permeate
 {
   /// Appends values to a byte buffer. Arithmetic types, enums and arrays of
   /// them are stored as their bytes (checkpoints are read back on the same
-  /// kind of machine); strings and vectors with their length first.
+  /// kind of machine); strings and vectors with their length first, pairs as
+  /// their two members.
   class BinaryOut
   {
   public:
@@ -36,6 +38,14 @@ namespace permeate
     {
       put<std::uint64_t>(s.size());
       buffer.append(s);
+    }
+
+    template <typename A, typename B>
+    void
+    put(const std::pair<A, B> &p)
+    {
+      put(p.first);
+      put(p.second);
     }
 
     template <typename T>
@@ -91,6 +101,14 @@ namespace permeate
       check(n);
       s.assign(buffer, position, n);
       position += n;
+    }
+
+    template <typename A, typename B>
+    void
+    get(std::pair<A, B> &p)
+    {
+      get(p.first);
+      get(p.second);
     }
 
     template <typename T>
