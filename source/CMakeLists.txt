@@ -2,11 +2,14 @@
 #
 # Plugins (core/plugin_registry.h) register themselves from static
 # initialisers in their own files: the flow postprocessors are every .cc file
-# of source/postprocess/ (a new one is picked up without editing this file),
+# of source/postprocess/ and the inflow profiles every .cc file of
+# source/fluid/inflow/ (a new one is picked up without editing this file),
 # and both libraries are linked whole into the program, so that a plugin
 # file nothing else refers to is not dropped by the linker.
 file(GLOB permeate_postprocessor_sources CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/postprocess/*.cc)
+file(GLOB permeate_inflow_profile_sources CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/fluid/inflow/*.cc)
 add_library(permeate_lib STATIC
   core/clock.cc
   geometry/geometry_parameters.cc
@@ -35,6 +38,7 @@ add_library(permeate_lib STATIC
   fluid/replicated_sparse.cc
   fluid/sparse_lu.cc
   fluid/checkpoint.cc
+  ${permeate_inflow_profile_sources}
   ${permeate_postprocessor_sources}
   io/output_parameters.cc
   io/output.cc

@@ -31,18 +31,14 @@ namespace permeate
     add_inflow_entries(ParameterTable<P> &t)
     {
       t.in("Inflow")
-        .add("Profile",
-             &P::inflow_profile,
-             "Velocity profile at the inlet x = 0: uniform "
-             "(constant flux, the paper's condition), "
-             "parabolic with the given mean, or shear: simple "
-             "shear (plane Couette) flow u = U (2y/H - 1) with "
-             "the lateral walls moving at -U (y = 0) and +U "
-             "(y = H), U = Mean velocity here (channel scene, "
-             "no-slip sides), or plug: u = U at the inlet and on "
-             "the lateral walls, which move at U (channel scene, "
-             "no-slip sides): the frame of a body moving at -U "
-             "between walls at rest, for its terminal velocity.")
+        .add(
+          "Profile",
+          &P::inflow_profile,
+          pattern::selection(
+            PluginRegistry<InflowProfilePlugin>::instance().names("|")),
+          "Velocity profile at the inlet x = 0 (a registered plugin, "
+          "source/fluid/inflow/; U = Mean velocity):"
+            + PluginRegistry<InflowProfilePlugin>::instance().documentation())
         .add("Mean velocity",
              &P::mean_inflow_velocity,
              pattern::real(0),
@@ -376,8 +372,7 @@ namespace permeate
   {
     outlet_backflow_stabilization
       = outlet_backflow == "on"
-        || (outlet_backflow == "auto"
-            && inflow_profile != InflowProfile::shear);
+        || (outlet_backflow == "auto" && inflow().outlet_backflow_by_default);
     // 0: relative to the time step.
     if (minimum_time_step == 0)
       minimum_time_step = time_step / 1024;

@@ -42,11 +42,11 @@ namespace permeate
   namespace
   {
     /// Velocity data on the Dirichlet boundaries, as a (dim+1)-component
-    /// function: the inflow profile (uniform, parabolic 6 y (H - y) / H^2,
-    /// shear 2 y / H - 1 or plug 1, also the moving walls' velocity,
-    /// scaled by U_in / U, the mean inflow velocity in units of the
-    /// velocity scale; 1 unless a reference velocity is set) times the time
-    /// factor, or the manufactured solution.
+    /// function: the inflow profile of `Inflow/Profile'
+    /// (fluid/inflow_profile.h; on the lateral walls too where it moves
+    /// them) for U_in / U, the mean inflow velocity in units of the velocity
+    /// scale (1 unless a reference velocity is set), times the time factor;
+    /// or the manufactured solution.
     template <int dim>
     class BoundaryVelocity : public Function<dim>
     {
@@ -76,17 +76,12 @@ namespace permeate
         if (prm.inflow_time_dependence == "sine")
           factor *= std::sin(2 * numbers::PI * t * domain.scaling().time()
                              / prm.inflow_period);
-        if (prm.inflow_profile == InflowProfile::uniform
-            || prm.inflow_profile == InflowProfile::plug)
-          return factor;
-        if (prm.inflow_profile == InflowProfile::shear)
-          return factor * (2 * p[1] / domain.height - 1);
-        const double H = domain.height, y = p[1];
-        return factor * 6 * y * (H - y) / (H * H);
+        return profile.velocity(factor, p[1], domain.height);
       }
 
     private:
       const FluidParameters           &prm;
+      const InflowProfilePlugin       &profile = prm.inflow();
       const Domain<dim>               &domain;
       const ManufacturedSolution<dim> *exact;
     };

@@ -392,8 +392,9 @@ namespace permeate
              ": the pressure drop is held constant in time");
       if (moving_walls())
         fail("Inflow/Profile",
-             "shear and plug move the lateral walls with the inflow "
-             "velocity; they need Inflow/Driving = flux");
+             "'" + inflow_profile
+               + "' moves the lateral walls with the inflow velocity; it "
+                 "needs Inflow/Driving = flux");
       if (has_manufactured_solution())
         fail("Inflow/Driving",
              "must be flux with a manufactured solution (its exact "
@@ -459,8 +460,9 @@ namespace permeate
         && (geometry_type != GeometryType::channel
             || lateral_boundary != LateralBoundary::no_slip))
       fail("Inflow/Profile",
-           "the shear and plug profiles move the channel walls: they need "
-           "Geometry/Type = channel and Geometry/Lateral boundary = no-slip");
+           "'" + inflow_profile
+             + "' moves the channel walls: it needs Geometry/Type = channel "
+               "and Geometry/Lateral boundary = no-slip");
 
     if (geometry_type == GeometryType::cylinder_in_channel
         && lateral_boundary != LateralBoundary::no_slip)

@@ -145,7 +145,7 @@ namespace permeate
       if (prm.pressure_driven)
         s << "constant pressure, pressure drop " << prm.inlet_pressure << " Pa";
       else
-        s << "constant flux, " << name_of(prm.inflow_profile) << " profile";
+        s << "constant flux, " << prm.inflow().name << " profile";
       return s.str();
     }
 

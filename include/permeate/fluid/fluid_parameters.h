@@ -9,20 +9,13 @@
 #include <permeate/core/parameter_table.h>
 
 #include <permeate/core/scaling.h>
+#include <permeate/fluid/inflow_profile.h>
 #include <permeate/geometry/geometry_parameters.h>
 
 #include <string>
 
 namespace permeate
 {
-  enum class InflowProfile
-  {
-    uniform,
-    parabolic,
-    shear, ///< u = U (2y/H - 1), lateral walls moving at -U and +U
-    plug   ///< u = U everywhere, lateral walls moving at U
-  };
-
   enum class ConvectionTreatment
   {
     implicit,      ///< Newton on the full convection term
@@ -36,18 +29,6 @@ namespace permeate
     direct,
     iterative
   };
-
-  /// `Inflow/Profile'.
-  inline const EnumNames<InflowProfile> &
-  enum_names(InflowProfile)
-  {
-    static const EnumNames<InflowProfile> names{
-      {InflowProfile::uniform, "uniform"},
-      {InflowProfile::parabolic, "parabolic"},
-      {InflowProfile::shear, "shear"},
-      {InflowProfile::plug, "plug"}};
-    return names;
-  }
 
   /// `Fluid solver/Convection'.
   inline const EnumNames<ConvectionTreatment> &
@@ -78,13 +59,19 @@ namespace permeate
     double kinematic_viscosity = 1e-6;
 
     // Inflow
-    InflowProfile inflow_profile = InflowProfile::uniform;
+    /// The name of a registered profile (fluid/inflow_profile.h).
+    std::string inflow_profile = "uniform";
+    /// The profile's plugin.
+    const InflowProfilePlugin &
+    inflow() const
+    {
+      return permeate::inflow_profile(inflow_profile);
+    }
     /// Whether the inflow profile moves the lateral walls (shear, plug).
     bool
     moving_walls() const
     {
-      return inflow_profile == InflowProfile::shear
-             || inflow_profile == InflowProfile::plug;
+      return inflow().moves_lateral_walls;
     }
     double      mean_inflow_velocity   = 1;
     double      reference_velocity     = 0; // 0: the mean inflow velocity
