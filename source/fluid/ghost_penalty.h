@@ -47,7 +47,6 @@ namespace permeate
     {
     public:
       using CellIterator = FlowCell<dim>;
-      using BlockVector  = dealii::TrilinosWrappers::MPI::BlockVector;
 
       /// An interior face between two active cells (not inactive), at least
       /// one of them cut or extension (or, with a band, near a surface).

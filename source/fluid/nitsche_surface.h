@@ -29,7 +29,6 @@ namespace permeate
     {
     public:
       using CellIterator = FlowCell<dim>;
-      using BlockVector  = dealii::TrilinosWrappers::MPI::BlockVector;
       /// A cut cell's coupling column of rigid unknown k (the cell's DoFs).
       using AddColumn
         = std::function<void(unsigned int k, const dealii::Vector<double> &)>;
