@@ -10,6 +10,11 @@ pore clogged within the run and how many particles passed before it did
       [--phi 0.15] [--speed 1] [--steps 1500] [--jobs 2]
       [--csv doc/data/clogging.csv] [--plot doc/figures/clogging.png]
       [--snapshots out.png --snapshot-runs name,name] [--analyse-only]
+      [--merge earlier.csv]
+
+--merge adds the rows of a CSV this script wrote earlier (other seeds; the
+runs themselves need not be present) to the summary, the CSV and the plot;
+a case run now replaces the merged row of the same W/d, seed, phi and U.
 
 --phi and --speed take lists (the feed's volume fraction; the mean velocity
 U the pressure drop is set for, with the time step 1.88e-8 s / U so that a
@@ -130,6 +135,24 @@ def analyse(name, ratio, seed, phi=PHI, speed=U):
             "at_rest_end": int(ts[-1]["particles_at_rest"])}
 
 
+def merged(rows, path):
+    """@p rows with those of the CSV @p path that this run did not redo,
+    typed as analyse() types them, sorted by W/d, phi, U and seed."""
+    key = lambda r: (r["W/d"], r["phi"], r["U"], r["seed"])  # noqa: E731
+    done = {key(r) for r in rows}
+    out = list(rows)
+    for r in csv.DictReader(open(path)):
+        typed = dict(r)
+        for k in ("W/d", "phi", "U"):
+            typed[k] = float(r[k])
+        for k in ("seed", "steps", "fed", "passages", "clogged", "at_rest_end"):
+            typed[k] = int(r[k])
+        typed["N_star"] = int(r["N_star"]) if r["N_star"] else ""
+        if key(typed) not in done:
+            out.append(typed)
+    return sorted(out, key=key)
+
+
 def wilson(fraction, n, z=1.96):
     """The Wilson 95% interval of a binomial fraction from n trials."""
     centre = (fraction + z * z / (2 * n)) / (1 + z * z / n)
@@ -212,6 +235,9 @@ def main():
     else:
         with ThreadPoolExecutor(jobs) as pool:
             rows = list(pool.map(lambda c: run_one(c[0], c[1], steps, c[2], c[3]), cases))
+    if arg("--merge", ""):
+        rows = merged(rows, arg("--merge", ""))
+        ratios = sorted({r["W/d"] for r in rows})
     keys = list(rows[0].keys())
     print(",".join(keys))
     for r in rows:

@@ -13,6 +13,9 @@
   of the rows: not clogged.
 * A run whose flux is low but with no disk in the pore or at the face (the
   criterion's second half): not clogged.
+* --merge: the rows of an earlier CSV (written as the script writes it)
+  join those of the runs, typed as analyse() types them and sorted by W/d
+  and seed; a case the runs redo replaces the earlier row.
 * The pressure for a pore width: U H mu (32/(pi W^2) + 12 T/W^3), at
   W = 1.25 um the value of tests/coupling/clog.prm (112841.918814 Pa)."""
 import csv
@@ -74,4 +77,17 @@ check_true("flux back above 0.25 J0 in the last 10%: not clogged", r["clogged"] 
 write_run("nothing_in_pore", clog_flux, [0] * T, places)
 r = cs.analyse("nothing_in_pore", 1.25, 1)
 check_true("no disk in the pore or at the face: not clogged", r["clogged"] == 0)
+# --merge: an earlier CSV of two rows, one of them (W/d 1.25, seed 1) redone.
+earlier = cs.analyse("reopened", 1.25, 1)
+with open("earlier.csv", "w", newline="") as f:
+    w = csv.DictWriter(f, list(earlier.keys()))
+    w.writeheader()
+    w.writerow(earlier)
+    w.writerow(dict(earlier, **{"W/d": 1.5, "seed": 2}))
+rows = cs.merged([cs.analyse("clogged", 1.25, 1)], "earlier.csv")
+check_true("--merge: the redone case replaces the earlier row, the other joins, "
+           "sorted, typed",
+           [(r["W/d"], r["seed"], r["clogged"], r["N_star"]) for r in rows]
+           == [(1.25, 1, 1, 2), (1.5, 2, 0, "")],
+           str([(r["W/d"], r["seed"], r["clogged"], r["N_star"]) for r in rows]))
 finish()
