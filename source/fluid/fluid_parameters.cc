@@ -30,15 +30,14 @@ namespace permeate
     void
     add_inflow_entries(ParameterTable<P> &t)
     {
+      const auto &profiles = PluginRegistry<InflowProfilePlugin>::instance();
       t.in("Inflow")
-        .add(
-          "Profile",
-          &P::inflow_profile,
-          pattern::selection(
-            PluginRegistry<InflowProfilePlugin>::instance().names("|")),
-          "Velocity profile at the inlet x = 0 (a registered plugin, "
-          "source/fluid/inflow/; U = Mean velocity):"
-            + PluginRegistry<InflowProfilePlugin>::instance().documentation())
+        .add("Profile",
+             &P::inflow_profile,
+             pattern::selection(profiles.names("|")),
+             "Velocity profile at the inlet x = 0 (a registered plugin, "
+             "source/fluid/inflow/; U = Mean velocity):"
+               + profiles.documentation())
         .add("Mean velocity",
              &P::mean_inflow_velocity,
              pattern::real(0),
