@@ -33,10 +33,31 @@ namespace permeate
     class Capture : public FlowPostprocessor<dim>
     {
     public:
-      Capture(const unsigned int n_pores, const double rest_speed)
-          : n_pores(n_pores)
-          , rest_speed(rest_speed)
+      static void
+      declare_parameters(dealii::ParameterHandler &prm)
       {
+        prm.declare_entry("Rest speed",
+                          "1e-3",
+                          dealii::Patterns::Double(0),
+                          "A particle (not passed) slower than this [m/s], "
+                          "> 0, counts as at rest (particles_at_rest). "
+                          "Default: 1e-3 of the paper's 1 m/s.");
+      }
+
+      void
+      parse_parameters(dealii::ParameterHandler &prm,
+                       const PostprocessorScene &s)
+      {
+        n_pores    = s.n_pores;
+        rest_speed = prm.get_double("Rest speed");
+        if (!(rest_speed > 0))
+          input::fail("Output/capture/Rest speed", "must be > 0 m/s");
+      }
+
+      static std::string
+      refuses(const PostprocessorScene &s)
+      {
+        return needs_particles_at_a_membrane(s);
       }
 
       std::vector<std::string>
@@ -106,41 +127,16 @@ namespace permeate
       }
 
     private:
-      const unsigned int n_pores;
-      const double       rest_speed;
+      unsigned int n_pores    = 1;
+      double       rest_speed = 1e-3; // [m/s]
     };
 
-    FlowPostprocessorPlugin<2>
-    capture_plugin()
-    {
-      FlowPostprocessorPlugin<2> p;
-      p.name = "capture";
-      p.description
-        = "particles_suspended, particles_at_face, particles_passed, "
-          "particles_at_rest, particles_in_pore_k, open_fraction_k of each "
-          "pore k = 1 .. N (no unit; membrane pore with particles)";
-      p.declare_parameters = [](dealii::ParameterHandler &prm)
-      {
-        prm.declare_entry("Rest speed",
-                          "1e-3",
-                          dealii::Patterns::Double(0),
-                          "A particle (not passed) slower than this [m/s], "
-                          "> 0, counts as at rest (particles_at_rest). "
-                          "Default: 1e-3 of the paper's 1 m/s.");
-      };
-      p.create = [](dealii::ParameterHandler &prm, const PostprocessorScene &s)
-      {
-        const double rest = prm.get_double("Rest speed");
-        if (!(rest > 0))
-          input::fail("Output/capture/Rest speed", "must be > 0 m/s");
-        return std::make_unique<Capture<2>>(s.n_pores, rest);
-      };
-      p.refuses = needs_particles_at_a_membrane;
-      return p;
-    }
   } // namespace
-} // namespace permeate
 
-PERMEATE_REGISTER_PLUGIN(permeate::FlowPostprocessorPlugin<2>,
-                         capture,
-                         permeate::capture_plugin())
+  PERMEATE_REGISTER_POSTPROCESSOR(
+    Capture,
+    "capture",
+    "particles_suspended, particles_at_face, particles_passed, "
+    "particles_at_rest, particles_in_pore_k, open_fraction_k of each pore "
+    "k = 1 .. N (no unit; membrane pore with particles)")
+} // namespace permeate

@@ -10,6 +10,13 @@ namespace permeate
     class ChannelDiagnostics : public FlowPostprocessor<dim>
     {
     public:
+      static bool
+      built_automatically(const PostprocessorScene &s)
+      {
+        return s.geometry == GeometryType::channel;
+      }
+      static constexpr int column_group = 0;
+
       std::vector<std::string>
       names() const override
       {
@@ -25,14 +32,9 @@ namespace permeate
     };
 
   } // namespace
-} // namespace permeate
 
-PERMEATE_REGISTER_PLUGIN(
-  permeate::FlowPostprocessorPlugin<2>,
-  channel,
-  permeate::postprocessor_plugin<permeate::ChannelDiagnostics<2>>(
+  PERMEATE_REGISTER_POSTPROCESSOR(
+    ChannelDiagnostics,
     "channel",
-    "dp_total [Pa], flux through the outlet [m^2/s] "
-    "(channel)",
-    [](const permeate::PostprocessorScene &s)
-    { return s.geometry == permeate::GeometryType::channel; }))
+    "dp_total [Pa], flux through the outlet [m^2/s] (channel)")
+} // namespace permeate

@@ -12,6 +12,13 @@ namespace permeate
     class CylinderDiagnostics : public FlowPostprocessor<dim>
     {
     public:
+      static bool
+      built_automatically(const PostprocessorScene &s)
+      {
+        return s.geometry == GeometryType::cylinder_in_channel;
+      }
+      static constexpr int column_group = 0;
+
       std::vector<std::string>
       names() const override
       {
@@ -46,14 +53,10 @@ namespace permeate
     };
 
   } // namespace
-} // namespace permeate
 
-PERMEATE_REGISTER_PLUGIN(
-  permeate::FlowPostprocessorPlugin<2>,
-  cylinder,
-  permeate::postprocessor_plugin<permeate::CylinderDiagnostics<2>>(
+  PERMEATE_REGISTER_POSTPROCESSOR(
+    CylinderDiagnostics,
     "cylinder",
-    "drag, lift [N/m], their coefficients 2 F / (rho U^2 "
-    "D), dp_probe, dp_total [Pa] (cylinder in channel)",
-    [](const permeate::PostprocessorScene &s)
-    { return s.geometry == permeate::GeometryType::cylinder_in_channel; }))
+    "drag, lift [N/m], their coefficients 2 F / (rho U^2 D), dp_probe, "
+    "dp_total [Pa] (cylinder in channel)")
+} // namespace permeate

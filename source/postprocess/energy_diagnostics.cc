@@ -12,6 +12,13 @@ namespace permeate
     class EnergyDiagnostics : public FlowPostprocessor<dim>
     {
     public:
+      static bool
+      built_automatically(const PostprocessorScene &s)
+      {
+        return s.energy_diagnostics;
+      }
+      static constexpr int column_group = 1;
+
       std::vector<std::string>
       names() const override
       {
@@ -38,15 +45,10 @@ namespace permeate
     };
 
   } // namespace
-} // namespace permeate
 
-PERMEATE_REGISTER_PLUGIN(
-  permeate::FlowPostprocessorPlugin<2>,
-  energy,
-  permeate::postprocessor_plugin<permeate::EnergyDiagnostics<2>>(
+  PERMEATE_REGISTER_POSTPROCESSOR(
+    EnergyDiagnostics,
     "energy",
-    "kinetic_energy [J/m], dissipation [W/m], "
-    "divergence_l2 [m/s], weak_divergence_max [1/s] (with "
-    "`Output/Energy diagnostics' = true)",
-    [](const permeate::PostprocessorScene &s) { return s.energy_diagnostics; },
-    1))
+    "kinetic_energy [J/m], dissipation [W/m], divergence_l2 [m/s], "
+    "weak_divergence_max [1/s] (with `Output/Energy diagnostics' = true)")
+} // namespace permeate

@@ -12,6 +12,13 @@ namespace permeate
     class ManufacturedErrors : public FlowPostprocessor<dim>
     {
     public:
+      static bool
+      built_automatically(const PostprocessorScene &s)
+      {
+        return s.manufactured_solution;
+      }
+      static constexpr int column_group = 2;
+
       std::vector<std::string>
       names() const override
       {
@@ -27,16 +34,10 @@ namespace permeate
     };
 
   } // namespace
-} // namespace permeate
 
-PERMEATE_REGISTER_PLUGIN(
-  permeate::FlowPostprocessorPlugin<2>,
-  manufactured_errors,
-  permeate::postprocessor_plugin<permeate::ManufacturedErrors<2>>(
+  PERMEATE_REGISTER_POSTPROCESSOR(
+    ManufacturedErrors,
     "manufactured errors",
-    "velocity_l2_error, pressure_l2_error, "
-    "velocity_h1_error (non-dimensional; with a "
-    "`Manufactured solution')",
-    [](const permeate::PostprocessorScene &s)
-    { return s.manufactured_solution; },
-    2))
+    "velocity_l2_error, pressure_l2_error, velocity_h1_error "
+    "(non-dimensional; with a `Manufactured solution')")
+} // namespace permeate

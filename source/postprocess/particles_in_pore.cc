@@ -27,9 +27,29 @@ namespace permeate
     class ParticlesInPore : public FlowPostprocessor<dim>
     {
     public:
-      explicit ParticlesInPore(const bool by_centre)
-          : by_centre(by_centre)
+      static void
+      declare_parameters(dealii::ParameterHandler &prm)
       {
+        prm.declare_entry("Criterion",
+                          "overlap",
+                          dealii::Patterns::Selection("overlap|centre"),
+                          "When a particle counts as in the pore: overlap "
+                          "(its disk meets the slit between the membrane "
+                          "faces and the pore walls) or centre (its centre "
+                          "lies in the slit).");
+      }
+
+      void
+      parse_parameters(dealii::ParameterHandler &prm,
+                       const PostprocessorScene &)
+      {
+        by_centre = prm.get("Criterion") == "centre";
+      }
+
+      static std::string
+      refuses(const PostprocessorScene &s)
+      {
+        return needs_particles_at_a_membrane(s);
       }
 
       std::vector<std::string>
@@ -67,37 +87,13 @@ namespace permeate
       }
 
     private:
-      const bool by_centre;
+      bool by_centre = false;
     };
 
-    FlowPostprocessorPlugin<2>
-    particles_in_pore_plugin()
-    {
-      FlowPostprocessorPlugin<2> p;
-      p.name        = "particles in pore";
-      p.description = "particles_in_pore: the number of particles in the "
-                      "membrane pore (no unit)";
-      p.declare_parameters = [](dealii::ParameterHandler &prm)
-      {
-        prm.declare_entry("Criterion",
-                          "overlap",
-                          dealii::Patterns::Selection("overlap|centre"),
-                          "When a particle counts as in the pore: overlap "
-                          "(its disk meets the slit between the membrane "
-                          "faces and the pore walls) or centre (its centre "
-                          "lies in the slit).");
-      };
-      p.create = [](dealii::ParameterHandler &prm, const PostprocessorScene &)
-      {
-        return std::make_unique<ParticlesInPore<2>>(prm.get("Criterion")
-                                                    == "centre");
-      };
-      p.refuses = needs_particles_at_a_membrane;
-      return p;
-    }
   } // namespace
-} // namespace permeate
 
-PERMEATE_REGISTER_PLUGIN(permeate::FlowPostprocessorPlugin<2>,
-                         particles_in_pore,
-                         permeate::particles_in_pore_plugin())
+  PERMEATE_REGISTER_POSTPROCESSOR(ParticlesInPore,
+                                  "particles in pore",
+                                  "particles_in_pore: the number of particles "
+                                  "in the membrane pore (no unit)")
+} // namespace permeate

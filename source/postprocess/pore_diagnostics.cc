@@ -15,9 +15,17 @@ namespace permeate
     class PoreDiagnostics : public FlowPostprocessor<dim>
     {
     public:
-      explicit PoreDiagnostics(const unsigned int n_pores)
-          : n_pores(n_pores)
+      static bool
+      built_automatically(const PostprocessorScene &s)
       {
+        return s.geometry == GeometryType::membrane_pore;
+      }
+      static constexpr int column_group = 0;
+
+      void
+      parse_parameters(dealii::ParameterHandler &, const PostprocessorScene &s)
+      {
+        n_pores = s.n_pores;
       }
 
       std::vector<std::string>
@@ -80,31 +88,16 @@ namespace permeate
       }
 
     private:
-      const unsigned int n_pores;
+      unsigned int n_pores = 1;
     };
 
-    FlowPostprocessorPlugin<2>
-    pore_plugin()
-    {
-      FlowPostprocessorPlugin<2> p;
-      p.name = "pore";
-      p.description
-        = "tmp_corner, tmp_vertex (first pore), tmp_plane [Pa], dp_total "
-          "[Pa], flux [m^2/s] (membrane pore); with several pores also "
-          "tmp_plane_k and flux_k of each pore k = 1 .. N (tmp_plane their "
-          "width-weighted mean, flux their sum)";
-      p.create = [](dealii::ParameterHandler &, const PostprocessorScene &s)
-      {
-        return std::unique_ptr<FlowPostprocessor<2>>(
-          new PoreDiagnostics<2>(s.n_pores));
-      };
-      p.automatic = [](const PostprocessorScene &s)
-      { return s.geometry == GeometryType::membrane_pore; };
-      return p;
-    }
   } // namespace
-} // namespace permeate
 
-PERMEATE_REGISTER_PLUGIN(permeate::FlowPostprocessorPlugin<2>,
-                         pore,
-                         permeate::pore_plugin())
+  PERMEATE_REGISTER_POSTPROCESSOR(
+    PoreDiagnostics,
+    "pore",
+    "tmp_corner, tmp_vertex (first pore), tmp_plane [Pa], dp_total [Pa], "
+    "flux [m^2/s] (membrane pore); with several pores also tmp_plane_k and "
+    "flux_k of each pore k = 1 .. N (tmp_plane their width-weighted mean, "
+    "flux their sum)")
+} // namespace permeate

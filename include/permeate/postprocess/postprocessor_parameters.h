@@ -13,6 +13,8 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace permeate
@@ -45,8 +47,8 @@ namespace permeate
     return "";
   }
 
-  /// A registered flow postprocessor (PERMEATE_REGISTER_PLUGIN in its .cc
-  /// file): its name in `Output/Postprocessors', what it reports, its own
+  /// A registered flow postprocessor (PERMEATE_REGISTER_POSTPROCESSOR in its
+  /// .cc file): its name in `Output/Postprocessors', what it reports, its own
   /// entries (subsection `Output/<name>'), and when it is built.
   template <int dim>
   struct FlowPostprocessorPlugin
@@ -71,23 +73,74 @@ namespace permeate
     std::function<std::string(const PostprocessorScene &)> refuses;
   };
 
-  /// The record of a postprocessor that has no entries of its own (built
-  /// by its default constructor): automatic when @p automatic is set.
+  namespace postprocessor_traits
+  {
+    // What a postprocessor class declares of the optional members that
+    // postprocessor_record() reads (the detection idiom of C++17).
+    template <template <class> class Member, class T, class = void>
+    struct has : std::false_type
+    {
+    };
+    template <template <class> class Member, class T>
+    struct has<Member, T, std::void_t<Member<T>>> : std::true_type
+    {
+    };
+
+    template <class T>
+    using declare_parameters = decltype(T::declare_parameters(
+      std::declval<dealii::ParameterHandler &>()));
+    template <class T>
+    using parse_parameters = decltype(std::declval<T &>().parse_parameters(
+      std::declval<dealii::ParameterHandler &>(),
+      std::declval<const PostprocessorScene &>()));
+    template <class T>
+    using built_automatically = decltype(T::built_automatically(
+      std::declval<const PostprocessorScene &>()));
+    template <class T>
+    using refuses
+      = decltype(T::refuses(std::declval<const PostprocessorScene &>()));
+  } // namespace postprocessor_traits
+
+  /// The registry record of the postprocessor class @p Postprocessor (in
+  /// the manner of ASPECT's ASPECT_REGISTER_POSTPROCESSOR): built by its
+  /// default constructor, and taking from the class whichever of these
+  /// members it has:
+  ///   static void declare_parameters(dealii::ParameterHandler &)
+  ///       its own entries, in subsection `Output/<name>';
+  ///   void parse_parameters(dealii::ParameterHandler &,
+  ///                         const PostprocessorScene &)
+  ///       reads them (and what it needs of the scene) when it is built;
+  ///   static bool built_automatically(const PostprocessorScene &)
+  ///       built, never named, in every scene for which it is true, its
+  ///       columns placed by `static constexpr int column_group';
+  ///   static std::string refuses(const PostprocessorScene &)
+  ///       why a scene cannot use it when named ("" if it can).
   template <typename Postprocessor>
   FlowPostprocessorPlugin<2>
-  postprocessor_plugin(const std::string &name,
-                       const std::string &description,
-                       std::function<bool(const PostprocessorScene &)> automatic
-                       = {},
-                       const int column_group = 0)
+  postprocessor_record(const std::string &name, const std::string &description)
   {
+    using namespace postprocessor_traits;
     FlowPostprocessorPlugin<2> p;
     p.name        = name;
     p.description = description;
-    p.create      = [](dealii::ParameterHandler &, const PostprocessorScene &)
-    { return std::unique_ptr<FlowPostprocessor<2>>(new Postprocessor()); };
-    p.automatic    = std::move(automatic);
-    p.column_group = column_group;
+    if constexpr (has<declare_parameters, Postprocessor>::value)
+      p.declare_parameters = &Postprocessor::declare_parameters;
+    p.create = [](dealii::ParameterHandler &prm, const PostprocessorScene &s)
+    {
+      auto postprocessor = std::make_unique<Postprocessor>();
+      if constexpr (has<parse_parameters, Postprocessor>::value)
+        postprocessor->parse_parameters(prm, s);
+      (void)prm;
+      (void)s;
+      return std::unique_ptr<FlowPostprocessor<2>>(std::move(postprocessor));
+    };
+    if constexpr (has<built_automatically, Postprocessor>::value)
+    {
+      p.automatic    = &Postprocessor::built_automatically;
+      p.column_group = Postprocessor::column_group;
+    }
+    if constexpr (has<refuses, Postprocessor>::value)
+      p.refuses = &Postprocessor::refuses;
     return p;
   }
 
@@ -113,3 +166,13 @@ namespace permeate
   };
 
 } // namespace permeate
+
+/// Register the flow postprocessor class @p Class (instantiated for 2D) under
+/// @p name, the name `Output/Postprocessors' uses, with @p description (what
+/// it reports, with units): one line after the class, in its own .cc file
+/// inside namespace permeate.
+#define PERMEATE_REGISTER_POSTPROCESSOR(Class, name, description) \
+  PERMEATE_REGISTER_PLUGIN(                                       \
+    ::permeate::FlowPostprocessorPlugin<2>,                       \
+    Class,                                                        \
+    ::permeate::postprocessor_record<Class<2>>(name, description))
