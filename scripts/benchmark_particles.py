@@ -31,6 +31,9 @@ os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
 root = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 sys.path.insert(0, os.path.join(root, "scripts"))
 from prm_overrides import apply_overrides  # noqa: E402
+from script_help import answer_help  # noqa: E402
+
+answer_help(__doc__)
 
 binary = os.environ.get("PERMEATE_BINARY", os.path.join(root, "build", "permeate"))
 base = os.path.join(root, "parameters", "paper", "fig12-volume-fraction.prm")

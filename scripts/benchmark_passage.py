@@ -21,6 +21,9 @@ import re
 import subprocess
 import sys
 import tempfile
+from script_help import answer_help  # noqa: E402
+
+answer_help(__doc__)
 
 # Open MPI refuses to run as root unless told that it is intended (the CI
 # machines run as root).

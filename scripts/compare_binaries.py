@@ -108,4 +108,7 @@ def main(argv):
 
 
 if __name__ == "__main__":
+    from script_help import answer_help
+
+    answer_help(__doc__)
     sys.exit(main(sys.argv[1:]))

@@ -13,6 +13,9 @@ import os
 import re
 import sys
 from collections import defaultdict
+from script_help import answer_help  # noqa: E402
+
+answer_help(__doc__)
 
 root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..")
 # Which concern may include which (the floors of doc/architecture.md): the

@@ -22,6 +22,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+from script_help import answer_help  # noqa: E402
+
+answer_help(__doc__)
 
 root = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 d = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "output", "signature")

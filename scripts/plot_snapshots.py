@@ -113,6 +113,9 @@ def snapshots(study, cases, times, name):
 
 
 if __name__ == "__main__":
+    from script_help import answer_help
+
+    answer_help(__doc__)
     if os.path.isdir(os.path.join(out, "fig08", "single")):
         snapshots("fig08", ["single"], [0, 2.6e-6, 3.2e-6, 4.4e-6, 5.7e-6, 7.5e-6],
                   "paper_fig06_07_snapshots.png")

@@ -12,6 +12,9 @@ import sys
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+from script_help import answer_help  # noqa: E402
+
+answer_help(__doc__)
 
 root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 results = os.path.join(root, "benchmarks", "results")

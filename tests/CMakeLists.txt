@@ -30,6 +30,8 @@ function(permeate_scene_test name script label)
 endfunction()
 
 permeate_scene_test(program.cli program/cli.py quick)
+# Every command in scripts/ answers --help without running anything.
+permeate_scene_test(program.script_help program/script_help.py quick)
 permeate_scene_test(program.bad_input program/bad_input.py quick)
 # Every .prm under tests/ is accepted by the input reader (no run).
 permeate_scene_test(program.test_scenes program/test_scenes.py quick)
