@@ -23,7 +23,7 @@ import sys
 import tempfile
 from script_help import answer_help  # noqa: E402
 
-answer_help(__doc__)
+answer_help(__doc__, ["--np", "--repeat", "--set", "--steps"])
 
 # Open MPI refuses to run as root unless told that it is intended (the CI
 # machines run as root).

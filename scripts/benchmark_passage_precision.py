@@ -35,7 +35,7 @@ sys.path.insert(0, os.path.join(root, "scripts"))
 from prm_overrides import apply_overrides  # noqa: E402
 from script_help import answer_help  # noqa: E402
 
-answer_help(__doc__)
+answer_help(__doc__, ["--plot-only", "--quick", "--repeat"])
 
 binary = os.environ.get("PERMEATE_BINARY", os.path.join(root, "build", "permeate"))
 base = os.path.join(root, "parameters", "single-particle.prm")

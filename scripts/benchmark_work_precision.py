@@ -25,7 +25,7 @@ import subprocess
 import sys
 from script_help import answer_help  # noqa: E402
 
-answer_help(__doc__)
+answer_help(__doc__, ["--plot-only", "--repeat"])
 
 root = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 binary = os.environ.get("PERMEATE_BINARY", os.path.join(root, "build", "permeate"))

@@ -267,5 +267,7 @@ def main():
 if __name__ == "__main__":
     from script_help import answer_help
 
-    answer_help(__doc__)
+    answer_help(__doc__, ["--analyse-only", "--csv", "--jobs", "--merge",
+                          "--phi", "--plot", "--seeds", "--snapshot-runs",
+                          "--snapshots", "--speed", "--steps", "--widths"])
     main()

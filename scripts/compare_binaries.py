@@ -110,5 +110,5 @@ def main(argv):
 if __name__ == "__main__":
     from script_help import answer_help
 
-    answer_help(__doc__)
+    answer_help(__doc__, ["--work"])
     sys.exit(main(sys.argv[1:]))

@@ -13,7 +13,7 @@ import subprocess
 import sys
 from script_help import answer_help  # noqa: E402
 
-answer_help(__doc__)
+answer_help(__doc__, ["--plot-only"])
 
 root = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 out = os.path.join(root, "output", "immersed-study")
