@@ -6,17 +6,28 @@ feed off and N particles held on a grid upstream of the pore and inside it
 (free particles, released at the start with the inflow velocity), N = 0, 1,
 4, 16, 32 by default.
 
-Per step = (wall(S + 20 steps) - wall(S steps)) / 20 with S = 5, so that
-set-up and the steady start cancel; the ratio to N = 0 is printed with the
-bound 1 + 0.1 N of the issue. Not a test: the figures are machine
-dependent (a shared 2-core machine is noisy by +-20 %); --repeat R keeps
-the fastest of R runs.
+Per step = (wall(S + M steps) - wall(S steps)) / M with S = 5 and M = 20
+(--steps M), so that set-up and the steady start cancel; the ratio to N = 0
+is printed with the bound 1 + 0.1 N of the issue. Not a test: the figures
+are machine dependent.
 
-  scripts/benchmark_particles.py [--np P] [--repeat R] [--counts 0,1,4,16,32]
+--repeat R runs R rounds, each of every N in turn (short and long run), and
+prints the median over the rounds of the per-step cost and of the ratio to
+N = 0 of the same round, with the ratio's range. The machine's speed
+drifts (the same run took 12.7 to 19.3 s of CPU on 2026-12-25), and a ratio
+within one round holds better than one between runs minutes apart; a wide
+range says the figure is not settled. The four factorisations of A0 at the
+start (about 2 s together) vary by about 0.2 s between runs, +-10 ms a step
+over the default 20 steps: against the 25-50 ms of a particle-free step,
+--steps 100 gives a ratio that holds.
+
+  scripts/benchmark_particles.py [--np P] [--repeat R] [--steps M]
+                                 [--counts 0,1,4,16,32]
                                  [--set 'Sub/Entry=value' ...] [--sections]
 
 With --sections, where the time of a step goes: the TimerOutput sections
-of run_summary.txt, (long - short) / 20 per step, for every N."""
+of run_summary.txt, (long - short) / M per step, for every N (the first
+round)."""
 import os
 import re
 import subprocess
@@ -33,7 +44,8 @@ sys.path.insert(0, os.path.join(root, "scripts"))
 from prm_overrides import apply_overrides  # noqa: E402
 from script_help import answer_help  # noqa: E402
 
-answer_help(__doc__, ["--counts", "--np", "--repeat", "--sections", "--set"])
+answer_help(__doc__, ["--counts", "--np", "--repeat", "--sections", "--set",
+                      "--steps"])
 
 binary = os.environ.get("PERMEATE_BINARY", os.path.join(root, "build", "permeate"))
 base = os.path.join(root, "parameters", "paper", "fig12-volume-fraction.prm")
@@ -44,6 +56,7 @@ def arg(name, default):
 
 
 ranks, repeat = int(arg("--np", 1)), int(arg("--repeat", 1))
+window, start_steps = int(arg("--steps", 20)), 5
 counts = [int(c) for c in arg("--counts", "0,1,4,16,32").split(",")]
 extra = {}
 for i, a in enumerate(sys.argv):
@@ -74,27 +87,24 @@ work = tempfile.mkdtemp(prefix="permeate-particles-")
 
 
 def run(n, steps):
-    best = None
-    for _ in range(repeat):
-        d = os.path.join(work, f"n{n}_{steps}")
-        over = dict(extra)
-        over.update({
-            "Simulation control/Output directory": d,
-            "Simulation control/Progress": "off",
-            "Output/Field format": "none",
-            "Time stepping/End time": steps * dt,
-            "Particles/Feed/Enabled": "false",
-            "Particles/Initial particles": "; ".join(
-                f"{x:.4e}, {y:.4e}, 1.0, 0" for x, y in positions()[:n])})
-        path = d + ".prm"
-        open(path, "w").write(apply_overrides(open(base).read(), over))
-        cmd = [binary, path] if ranks == 1 else ["mpirun", "-np", str(ranks), binary, path]
-        subprocess.run(cmd, check=True, capture_output=True)
-        summary = open(os.path.join(d, "run_summary.txt")).read()
-        t = float(re.search(r"^wall time:\s+([0-9.]+)", summary, re.M).group(1))
-        if best is None or t < best[0]:
-            best = (t, summary)
-    return best
+    """One run of N particles over STEPS steps: (wall time [s], summary)."""
+    d = os.path.join(work, f"n{n}_{steps}")
+    over = dict(extra)
+    over.update({
+        "Simulation control/Output directory": d,
+        "Simulation control/Progress": "off",
+        "Output/Field format": "none",
+        "Time stepping/End time": steps * dt,
+        "Particles/Feed/Enabled": "false",
+        "Particles/Initial particles": "; ".join(
+            f"{x:.4e}, {y:.4e}, 1.0, 0" for x, y in positions()[:n])})
+    path = d + ".prm"
+    open(path, "w").write(apply_overrides(open(base).read(), over))
+    cmd = [binary, path] if ranks == 1 else ["mpirun", "-np", str(ranks), binary, path]
+    subprocess.run(cmd, check=True, capture_output=True)
+    summary = open(os.path.join(d, "run_summary.txt")).read()
+    t = float(re.search(r"^wall time:\s+([0-9.]+)", summary, re.M).group(1))
+    return t, summary
 
 
 def sections(summary):
@@ -105,25 +115,42 @@ def sections(summary):
     return out
 
 
+def median(values):
+    v = sorted(values)
+    return 0.5 * (v[(len(v) - 1) // 2] + v[len(v) // 2])
+
+
+# Rounds: every N in turn, so that a drift of the machine's speed falls on
+# all N of a round alike.
+step, first = {n: [] for n in counts}, {}
+for r in range(repeat):
+    for n in counts:
+        long_t, summary = run(n, start_steps + window)
+        short_t, short_summary = run(n, start_steps)
+        step[n].append((long_t - short_t) / window)
+        if r == 0:
+            first[n] = (summary, short_summary)
+
 breakdown = {}
-print(f"D = 5 um pore, {ranks} rank(s); per step from 25 - 5 steps\n")
-print("| N | DOFs | per step [ms] | / N = 0 | bound 1 + 0.1 N | Krylov its / step | fallbacks |")
+print(f"D = 5 um pore, {ranks} rank(s); per step from {start_steps + window} - "
+      f"{start_steps} steps, median of {repeat} round(s)\n")
+print("| N | DOFs | per step [ms] | / N = 0 (range) | bound 1 + 0.1 N | "
+      "Krylov its / step | fallbacks |")
 print("|---:|---:|---:|---:|---:|---:|---:|")
-base_step = None
 for n in counts:
-    long_t, summary = run(n, 25)
-    short_t, short_summary = run(n, 5)
-    step = (long_t - short_t) / 20
-    if base_step is None:
-        base_step = step if n == 0 else None
+    summary, short_summary = first[n]
     dofs = re.search(r"(\d+) DOFs", summary).group(1)
     its = lambda s: int(re.search(r"(\d+) Krylov iterations", s).group(1))
     fb = re.search(r"(\d+) local-update fallbacks", summary)
-    ratio = f"{step / base_step:.2f}" if base_step else "-"
-    print(f"| {n} | {dofs} | {step * 1e3:.1f} | {ratio} | {1 + 0.1 * n:.1f} | "
-          f"{(its(summary) - its(short_summary)) / 20:.1f} | {fb.group(1) if fb else '-'} |")
+    ratio = "-"
+    if 0 in step:
+        ratios = [a / b for a, b in zip(step[n], step[0])]
+        ratio = f"{median(ratios):.2f} ({min(ratios):.2f}-{max(ratios):.2f})"
+    print(f"| {n} | {dofs} | {median(step[n]) * 1e3:.1f} | {ratio} | {1 + 0.1 * n:.1f} | "
+          f"{(its(summary) - its(short_summary)) / window:.1f} | "
+          f"{fb.group(1) if fb else '-'} |")
     a, b = sections(short_summary), sections(summary)
-    breakdown[n] = {k: (b[k] - a.get(k, 0)) / 20 for k in b}
+    breakdown[n] = {k: (b[k] - a.get(k, 0)) / window for k in b}
 
 if "--sections" in sys.argv:
     names = sorted({k for d in breakdown.values() for k in d})
