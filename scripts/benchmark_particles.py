@@ -30,6 +30,7 @@ of run_summary.txt, (long - short) / M per step, for every N (the first
 round)."""
 import os
 import re
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -115,11 +116,6 @@ def sections(summary):
     return out
 
 
-def median(values):
-    v = sorted(values)
-    return 0.5 * (v[(len(v) - 1) // 2] + v[len(v) // 2])
-
-
 # Rounds: every N in turn, so that a drift of the machine's speed falls on
 # all N of a round alike.
 step, first = {n: [] for n in counts}, {}
@@ -145,8 +141,8 @@ for n in counts:
     ratio = "-"
     if 0 in step:
         ratios = [a / b for a, b in zip(step[n], step[0])]
-        ratio = f"{median(ratios):.2f} ({min(ratios):.2f}-{max(ratios):.2f})"
-    print(f"| {n} | {dofs} | {median(step[n]) * 1e3:.1f} | {ratio} | {1 + 0.1 * n:.1f} | "
+        ratio = f"{statistics.median(ratios):.2f} ({min(ratios):.2f}-{max(ratios):.2f})"
+    print(f"| {n} | {dofs} | {statistics.median(step[n]) * 1e3:.1f} | {ratio} | {1 + 0.1 * n:.1f} | "
           f"{(its(summary) - its(short_summary)) / window:.1f} | "
           f"{fb.group(1) if fb else '-'} |")
     a, b = sections(short_summary), sections(summary)
