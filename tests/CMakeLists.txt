@@ -48,6 +48,8 @@ permeate_scene_test(program.restart program/restart.py quick)
 permeate_scene_test(program.determinism program/determinism.py quick)
 set_tests_properties(program.fuzz program.fuzz_quick program.run_stops program.restart program.determinism PROPERTIES PROCESSORS 2)
 permeate_scene_test(fluid.poiseuille fluid/poiseuille.py quick)
+# Dimension = 3: plane Poiseuille exact, Hagen-Poiseuille in a round tube.
+permeate_scene_test(fluid.poiseuille_3d fluid/poiseuille_3d.py quick)
 permeate_scene_test(fluid.manufactured fluid/manufactured.py quick)
 permeate_scene_test(fluid.bdf_order fluid/bdf_order.py quick)
 permeate_scene_test(fluid.bdf_variable fluid/bdf_variable.py quick)

@@ -461,9 +461,12 @@ namespace permeate
                                         const double       a,
                                         const double       b) const
   {
-    static_assert(dim == 2, "planes are segments in 2D");
+    // (Immersed disks only: Parameters::validate() refuses particles in
+    // 3D, so no 3D scene reaches the cut cells.)
+    AssertThrow(dim == 2,
+                ExcNotImplemented("the fluid section of a plane (3D)"));
     std::vector<std::pair<double, double>> pieces = {{a, b}};
-    const unsigned int                     e      = 1 - d;
+    const unsigned int                     e      = dim == 2 ? 1 - d : 0;
     for (const auto &disk : disk_list)
     {
       const double s2 = disk.radius * disk.radius
@@ -489,4 +492,5 @@ namespace permeate
   }
 
   template class CutCellGeometry<2>;
+  template class CutCellGeometry<3>;
 } // namespace permeate

@@ -30,14 +30,15 @@ namespace permeate
         f(*w);
     }
 
-    dem::MembraneGeometry<2>
-    membrane_geometry(const GeometryParameters &prm, const Domain<2> &domain)
+    template <int dim>
+    dem::MembraneGeometry<dim>
+    membrane_geometry(const GeometryParameters &prm, const Domain<dim> &domain)
     {
-      dem::MembraneGeometry<2> g;
-      const double             L = domain.scaling().length;
-      g.lengths(0)               = domain.length * L;
-      g.lengths(1)               = domain.height * L;
-      g.has_membrane             = prm.has_membrane();
+      dem::MembraneGeometry<dim> g;
+      const double               L = domain.scaling().length;
+      g.lengths(0)                 = domain.length * L;
+      g.lengths(1)                 = domain.height * L;
+      g.has_membrane               = prm.has_membrane();
       if (g.has_membrane)
       {
         g.membrane_x0 = domain.x0 * L;
@@ -470,8 +471,9 @@ namespace permeate
         = old != history.end() ? old->second.velocity_older : h.velocity_older;
       h.spin_oldest
         = old != history.end() ? old->second.spin_older : h.spin_older;
-      dem::Vector<dim>        force;
-      dem::AngularVector<dim> torque;
+      dem::Vector<dim> force;
+      // (The disks' torque is about z; a 3D scene has no particles here.)
+      dem::AngularVector<dim> torque = dem::AngularVector<dim>::Zero();
       for (unsigned int i = 0; i < dim; ++i)
         force(i) = s.force[i] * F;
       torque(0)                  = s.torque * F * sc.length;
@@ -671,4 +673,5 @@ namespace permeate
   }
 
   template class ParticleCoupling<2>;
+  template class ParticleCoupling<3>;
 } // namespace permeate

@@ -72,7 +72,8 @@ namespace permeate
       n_total *= n_bins[d];
     }
     bins.resize(n_total);
-    static_assert(dim == 2, "the bins are written for 2D");
+    // (2D bins: Parameters::validate() refuses particles in 3D.)
+    AssertThrow(dim == 2, ExcNotImplemented("the refinement band in 3D"));
     for (unsigned int c = 0; c < static_cells.size(); ++c)
     {
       const auto &b = static_cells[c].box;
@@ -223,4 +224,5 @@ namespace permeate
   }
 
   template class ParticleRefinementBand<2>;
+  template class ParticleRefinementBand<3>;
 } // namespace permeate

@@ -386,6 +386,7 @@ namespace permeate
     }
 
     template class FlowAssembler<2>;
+    template class FlowAssembler<3>;
   } // namespace fluid_internal
 
 } // namespace permeate

@@ -193,5 +193,13 @@ namespace permeate
                                const FESystem<2> &,
                                bool,
                                bool);
+    template void
+    BlockSchurSolver::build<3>(const BlockMatrix &,
+                               const BlockMatrix &,
+                               const BlockMatrix &,
+                               const DoFHandler<3> &,
+                               const FESystem<3> &,
+                               bool,
+                               bool);
   } // namespace fluid_internal
 } // namespace permeate

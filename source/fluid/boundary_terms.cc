@@ -273,5 +273,7 @@ namespace permeate
 
     template std::vector<std::unique_ptr<BoundaryTerm<2>>>
     make_boundary_terms<2>(const FluidParameters &, bool, bool, double);
+    template std::vector<std::unique_ptr<BoundaryTerm<3>>>
+    make_boundary_terms<3>(const FluidParameters &, bool, bool, double);
   } // namespace fluid_internal
 } // namespace permeate

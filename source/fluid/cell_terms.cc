@@ -291,5 +291,6 @@ namespace permeate
     }
 
     template class CellTerms<2>;
+    template class CellTerms<3>;
   } // namespace fluid_internal
 } // namespace permeate

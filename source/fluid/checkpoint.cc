@@ -74,5 +74,6 @@ namespace permeate
                                                          BinaryIn &);
 
   PERMEATE_INSTANTIATE(2)
+  PERMEATE_INSTANTIATE(3)
 #undef PERMEATE_INSTANTIATE
 } // namespace permeate

@@ -279,4 +279,5 @@ namespace permeate
   }
 
   template class FlowIntegrals<2>;
+  template class FlowIntegrals<3>;
 } // namespace permeate

@@ -206,5 +206,6 @@ namespace permeate
     }
 
     template class FlowLinearSolver<2>;
+    template class FlowLinearSolver<3>;
   } // namespace fluid_internal
 } // namespace permeate

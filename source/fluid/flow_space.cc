@@ -38,11 +38,14 @@ namespace permeate
     const unsigned int k = prm.pressure_degree;
     fe
       = std::make_unique<FESystem<dim>>(FE_Q<dim>(k + 1), dim, FE_Q<dim>(k), 1);
-    // Curved boundaries (the cylinder) need a mapping of the velocity
-    // degree to keep the element's order; straight-sided meshes are
-    // represented exactly by the cheaper bilinear mapping.
-    const bool curved = domain.type() == GeometryType::cylinder_in_channel
-                        || domain.has_particle();
+    // Curved boundaries (the cylinder, the round tube) need a mapping of
+    // the velocity degree to keep the element's order; straight-sided
+    // meshes are represented exactly by the cheaper bilinear mapping.
+    const bool curved
+      = domain.type() == GeometryType::cylinder_in_channel
+        || domain.has_particle()
+        || (dim == 3
+            && domain.parameters().cross_section == CrossSection::round);
     mapping = std::make_unique<MappingQ<dim>>(
       prm.mapping_degree != 0 ? prm.mapping_degree : (curved ? k + 1 : 1));
 
@@ -89,6 +92,13 @@ namespace permeate
                                              BoundaryIds::lateral_top,
                                              1,
                                              c);
+    if (dim == 3 && domain.parameters().cross_section == CrossSection::rectangle
+        && domain.parameters().depth_boundary == LateralBoundary::periodic)
+      DoFTools::make_periodicity_constraints(dof_handler,
+                                             BoundaryIds::lateral_front,
+                                             BoundaryIds::lateral_back,
+                                             2,
+                                             c);
   }
 
   template <int dim>
@@ -129,4 +139,5 @@ namespace permeate
   }
 
   template class FlowSpace<2>;
+  template class FlowSpace<3>;
 } // namespace permeate

@@ -284,5 +284,6 @@ namespace permeate
     }
 
     template class GhostPenalty<2>;
+    template class GhostPenalty<3>;
   } // namespace fluid_internal
 } // namespace permeate

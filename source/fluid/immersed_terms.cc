@@ -62,6 +62,7 @@ namespace permeate
     }
 
     template class ImmersedTerms<2>;
+    template class ImmersedTerms<3>;
   } // namespace fluid_internal
 
 

@@ -116,5 +116,6 @@ namespace permeate
     }
 
     template class InactiveDofs<2>;
+    template class InactiveDofs<3>;
   } // namespace fluid_internal
 } // namespace permeate

@@ -587,5 +587,6 @@ namespace permeate
     }
 
     template class LocalUpdateSolver<2>;
+    template class LocalUpdateSolver<3>;
   } // namespace fluid_internal
 } // namespace permeate

@@ -124,4 +124,15 @@ namespace permeate
       return std::make_unique<UnsteadyQuadratic>();
     throw InputError("unknown `Manufactured solution/Name': " + name);
   }
+  // 3D: no manufactured solution yet (Parameters::validate() refuses one in
+  // a 3D scene).
+  template <>
+  std::unique_ptr<ManufacturedSolution<3>>
+  create_manufactured_solution<3>(const std::string &name)
+  {
+    if (name == "none")
+      return nullptr;
+    throw InputError("`Manufactured solution/Name' = " + name
+                     + " exists only in 2D (Dimension = 2)");
+  }
 } // namespace permeate

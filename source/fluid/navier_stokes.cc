@@ -76,6 +76,16 @@ namespace permeate
         if (prm.inflow_time_dependence == "sine")
           factor *= std::sin(2 * numbers::PI * t * domain.scaling().time()
                              / prm.inflow_period);
+        if constexpr (dim == 3)
+        {
+          const GeometryParameters &g = domain.parameters();
+          InletSection              section;
+          section.height     = domain.height;
+          section.depth      = domain.depth;
+          section.round      = g.cross_section == CrossSection::round;
+          section.walls_in_z = g.depth_boundary == LateralBoundary::no_slip;
+          return profile.velocity_3d(factor, p[1], p[2], section);
+        }
         return profile.velocity(factor, p[1], domain.height);
       }
 
@@ -231,16 +241,29 @@ namespace permeate
                                                g,
                                                c,
                                                velocity_mask);
-    for (const auto id : {BoundaryIds::membrane, BoundaryIds::obstacle})
+    for (const auto id :
+         {BoundaryIds::membrane, BoundaryIds::obstacle, BoundaryIds::tube_wall})
       VectorTools::interpolate_boundary_values(
         *space.mapping, space.dof_handler, id, zero, c, velocity_mask);
-    for (const auto id :
-         {BoundaryIds::lateral_bottom, BoundaryIds::lateral_top})
+    // The sides y = 0, H and, in 3D, z = 0, W (their normal component:
+    // 1 or 2).
+    for (const auto id : {BoundaryIds::lateral_bottom,
+                          BoundaryIds::lateral_top,
+                          BoundaryIds::lateral_front,
+                          BoundaryIds::lateral_back})
     {
+      const bool z_side
+        = id == BoundaryIds::lateral_front || id == BoundaryIds::lateral_back;
+      const unsigned int normal = z_side ? 2 : 1;
+      if (z_side && dim == 2)
+        continue;
+      const LateralBoundary kind = z_side
+                                     ? domain.parameters().depth_boundary
+                                     : domain.parameters().lateral_boundary;
       if (exact)
         VectorTools::interpolate_boundary_values(
           *space.mapping, space.dof_handler, id, g, c, velocity_mask);
-      else if (domain.parameters().lateral_boundary == LateralBoundary::no_slip)
+      else if (kind == LateralBoundary::no_slip)
         // Walls at rest, or moving with the shear profile's -U and +U, or
         // with the plug profile's U.
         VectorTools::interpolate_boundary_values(*space.mapping,
@@ -249,16 +272,17 @@ namespace permeate
                                                  prm.moving_walls() ? g : zero,
                                                  c,
                                                  velocity_mask);
-      else if (domain.parameters().lateral_boundary == LateralBoundary::slip)
-        // The lateral sides are the lines y = const: slip means v_y = 0
-        // there, with the tangential stress free (natural).
+      else if (kind == LateralBoundary::slip)
+        // The lateral sides are the lines (planes) y = const (z = const):
+        // slip means v_y = 0 (v_z = 0) there, with the tangential stress
+        // free (natural).
         VectorTools::interpolate_boundary_values(
           *space.mapping,
           space.dof_handler,
           id,
           zero,
           c,
-          space.fe->component_mask(FEValuesExtractors::Scalar(1)));
+          space.fe->component_mask(FEValuesExtractors::Scalar(normal)));
     }
     // A body-fitted particle's surface moves rigidly (at rest by default).
     const fluid_internal::RigidVelocity<dim> rigid(particle_motion);
@@ -399,4 +423,5 @@ namespace permeate
   }
 
   template class NavierStokesSolver<2>;
+  template class NavierStokesSolver<3>;
 } // namespace permeate

@@ -289,5 +289,6 @@ namespace permeate
     }
 
     template class NitscheSurface<2>;
+    template class NitscheSurface<3>;
   } // namespace fluid_internal
 } // namespace permeate

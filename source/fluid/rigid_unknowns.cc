@@ -282,4 +282,5 @@ namespace permeate
   }
 
   template class RigidUnknowns<2>;
+  template class RigidUnknowns<3>;
 } // namespace permeate

@@ -526,5 +526,6 @@ namespace permeate
   template void NavierStokesSolver<dim>::check_velocity_bounded() const;
 
   PERMEATE_INSTANTIATE(2)
+  PERMEATE_INSTANTIATE(3)
 #undef PERMEATE_INSTANTIATE
 } // namespace permeate

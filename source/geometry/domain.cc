@@ -81,6 +81,90 @@ namespace permeate
       return steps;
     }
 
+    /// The 3D channel (Domain's header): a box of cells of about size h, or
+    /// a tube of diameter H, its wall meshed with GridGenerator::
+    /// subdivided_cylinder's five-cell cross section (a cylindrical manifold
+    /// on the wall, transfinite interpolation inside, so that refined and
+    /// higher-order mapped cells follow the circle).
+    void
+    create_channel_3d(const Domain<3>                            &domain,
+                      const double                                h,
+                      parallel::distributed::Triangulation<3, 3> &tria)
+    {
+      const GeometryParameters &prm = domain.parameters();
+      const double              L = domain.length, H = domain.height;
+      if (prm.cross_section == CrossSection::round)
+      {
+        Triangulation<3>   serial;
+        const unsigned int n_x = spacing(0, L, H / 2).size();
+        GridGenerator::subdivided_cylinder(serial, n_x, H / 2, L / 2);
+        GridTools::shift(Point<3>(L / 2, H / 2, H / 2), serial);
+        // Ids of the generator: 0 the wall, 1 the end x = 0, 2 the other.
+        for (const auto &cell : serial.active_cell_iterators())
+        {
+          cell->set_all_manifold_ids(1);
+          for (const auto &face : cell->face_iterators())
+            if (face->at_boundary())
+              face->set_boundary_id(
+                face->boundary_id() == 1   ? BoundaryIds::inlet
+                : face->boundary_id() == 2 ? BoundaryIds::outlet
+                                           : BoundaryIds::tube_wall);
+        }
+        for (const auto &cell : serial.active_cell_iterators())
+          for (const auto &face : cell->face_iterators())
+            if (face->at_boundary()
+                && face->boundary_id() == BoundaryIds::tube_wall)
+              face->set_all_manifold_ids(0);
+        tria.copy_triangulation(serial);
+        tria.set_manifold(0,
+                          CylindricalManifold<3>(Tensor<1, 3>({1., 0., 0.}),
+                                                 Point<3>(0, H / 2, H / 2)));
+        TransfiniteInterpolationManifold<3> tfi;
+        tfi.initialize(tria);
+        tria.set_manifold(1, tfi);
+        return;
+      }
+      const std::vector<unsigned int> repetitions
+        = {static_cast<unsigned int>(spacing(0, L, h).size()),
+           static_cast<unsigned int>(spacing(0, H, h).size()),
+           static_cast<unsigned int>(spacing(0, domain.depth, h).size())};
+      GridGenerator::subdivided_hyper_rectangle(tria,
+                                                repetitions,
+                                                Point<3>(),
+                                                Point<3>(L, H, domain.depth));
+      // Ids 1-6 of the colorized faces in order x-, x+, y-, y+, z-, z+.
+      const double tol = 1e-10 * std::max({L, H, domain.depth});
+      for (const auto &face : tria.active_face_iterators())
+        if (face->at_boundary())
+        {
+          const Point<3> c = face->center();
+          face->set_boundary_id(
+            std::abs(c[0]) < tol       ? BoundaryIds::inlet
+            : std::abs(c[0] - L) < tol ? BoundaryIds::outlet
+            : std::abs(c[1]) < tol     ? BoundaryIds::lateral_bottom
+            : std::abs(c[1] - H) < tol ? BoundaryIds::lateral_top
+            : std::abs(c[2]) < tol     ? BoundaryIds::lateral_front
+                                       : BoundaryIds::lateral_back);
+        }
+      std::vector<GridTools::PeriodicFacePair<
+        typename parallel::distributed::Triangulation<3>::cell_iterator>>
+        pairs;
+      if (prm.lateral_boundary == LateralBoundary::periodic)
+        GridTools::collect_periodic_faces(tria,
+                                          BoundaryIds::lateral_bottom,
+                                          BoundaryIds::lateral_top,
+                                          1,
+                                          pairs);
+      if (prm.depth_boundary == LateralBoundary::periodic)
+        GridTools::collect_periodic_faces(tria,
+                                          BoundaryIds::lateral_front,
+                                          BoundaryIds::lateral_back,
+                                          2,
+                                          pairs);
+      if (!pairs.empty())
+        tria.add_periodicity(pairs);
+    }
+
     /// Refine once every locally owned cell for which @p predicate holds.
     template <int dim, typename Predicate>
     void
@@ -114,6 +198,7 @@ namespace permeate
     {
       length = prm.length / L_ref;
       height = prm.height / L_ref;
+      depth  = prm.channel_depth() / L_ref;
     }
     if (prm.has_membrane())
     {
@@ -207,7 +292,12 @@ namespace permeate
 
     if (body_fitted_mesh)
     {
-      create_particle_mesh(*this, tria);
+      // (gmsh meshes of the 2D scenes; refused in 3D by Parameters::
+      // validate().)
+      if constexpr (dim == 2)
+        create_particle_mesh(*this, tria);
+      else
+        AssertThrow(false, ExcNotImplemented("body-fitted particles in 3D"));
       return;
     }
 
@@ -248,40 +338,52 @@ namespace permeate
                        ? prm.coarse_cell_size / scales.length
                        : automatic_cell_size(*this);
 
-    if (prm.has_membrane())
+    if constexpr (dim == 3)
     {
-      const std::vector<std::vector<double>> steps
-        = membrane_grid_steps(*this, h);
-
-      // Cells of the solid membrane get an invalid material id and are
-      // removed by the generator.
-      Table<dim, types::material_id> material(steps[0].size(), steps[1].size());
-      double                         xc = 0;
-      for (unsigned int i = 0; i < steps[0].size(); ++i)
-      {
-        const double xm = xc + steps[0][i] / 2;
-        xc += steps[0][i];
-        double yc = 0;
-        for (unsigned int j = 0; j < steps[1].size(); ++j)
-        {
-          const double ym = yc + steps[1][j] / 2;
-          yc += steps[1][j];
-          const bool solid = xm > x0 && xm < x1 && !in_a_pore(ym);
-          material(i, j)   = solid ? numbers::invalid_material_id : 0;
-        }
-      }
-      GridGenerator::subdivided_hyper_rectangle(
-        tria, steps, Point<dim>(), material, false);
+      // Parameters::validate() lets only the channel through in 3D.
+      AssertThrow(prm.geometry_type == GeometryType::channel,
+                  ExcNotImplemented("this Geometry/Type in 3D"));
+      create_channel_3d(*this, h, tria);
+      return;
     }
-    else
+
+    if constexpr (dim == 2)
     {
-      const std::vector<unsigned int> repetitions
-        = {static_cast<unsigned int>(spacing(0, length, h).size()),
-           static_cast<unsigned int>(spacing(0, height, h).size())};
-      GridGenerator::subdivided_hyper_rectangle(tria,
-                                                repetitions,
-                                                Point<dim>(),
-                                                Point<dim>(length, height));
+      if (prm.has_membrane())
+      {
+        const std::vector<std::vector<double>> steps
+          = membrane_grid_steps(*this, h);
+
+        // Cells of the solid membrane get an invalid material id and are
+        // removed by the generator.
+        Table<2, types::material_id> material(steps[0].size(), steps[1].size());
+        double                       xc = 0;
+        for (unsigned int i = 0; i < steps[0].size(); ++i)
+        {
+          const double xm = xc + steps[0][i] / 2;
+          xc += steps[0][i];
+          double yc = 0;
+          for (unsigned int j = 0; j < steps[1].size(); ++j)
+          {
+            const double ym = yc + steps[1][j] / 2;
+            yc += steps[1][j];
+            const bool solid = xm > x0 && xm < x1 && !in_a_pore(ym);
+            material(i, j)   = solid ? numbers::invalid_material_id : 0;
+          }
+        }
+        GridGenerator::subdivided_hyper_rectangle(
+          tria, steps, Point<dim>(), material, false);
+      }
+      else
+      {
+        const std::vector<unsigned int> repetitions
+          = {static_cast<unsigned int>(spacing(0, length, h).size()),
+             static_cast<unsigned int>(spacing(0, height, h).size())};
+        GridGenerator::subdivided_hyper_rectangle(tria,
+                                                  repetitions,
+                                                  Point<dim>(),
+                                                  Point<dim>(length, height));
+      }
     }
 
     for (const auto &face : tria.active_face_iterators())
@@ -399,4 +501,5 @@ namespace permeate
   }
 
   template class Domain<2>;
+  template class Domain<3>;
 } // namespace permeate

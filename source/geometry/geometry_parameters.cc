@@ -44,6 +44,23 @@ namespace permeate
              "slip (symmetry: no normal flow, no shear stress), "
              "no-slip (walls), or periodic (a membrane of many "
              "pores).")
+        .add("Cross section",
+             &P::cross_section,
+             "Dimension = 3 only: the cross section of a channel. "
+             "rectangle: [0,H]x[0,W] (W = Depth); round: a tube of "
+             "diameter H (Height) along x, its wall no-slip (Lateral "
+             "boundary must be no-slip).")
+        .add("Depth",
+             &P::depth,
+             pattern::real(0),
+             "Dimension = 3 only: the extent W of a rectangular cross "
+             "section along z [m], >= 0; 0 takes the Height.")
+        .add("Depth boundary",
+             &P::depth_boundary,
+             "Dimension = 3 only: the condition on the sides z = 0 and "
+             "z = W of a rectangular cross section: slip (symmetry; the "
+             "default, so that a 3D channel reproduces the 2D one), "
+             "no-slip (walls: a rectangular duct), or periodic.")
         .add("Reference length",
              &P::reference_length,
              pattern::real(0),

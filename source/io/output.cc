@@ -339,5 +339,7 @@ namespace permeate
   }
 
   template class ParticleWriter<2>;
+  template class ParticleWriter<3>;
   template class FieldWriter<2>;
+  template class FieldWriter<3>;
 } // namespace permeate

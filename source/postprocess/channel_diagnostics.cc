@@ -36,5 +36,6 @@ namespace permeate
   PERMEATE_REGISTER_POSTPROCESSOR(
     ChannelDiagnostics,
     "channel",
-    "dp_total [Pa], flux through the outlet [m^2/s] (channel)")
+    "dp_total [Pa], flux through the outlet [m^2/s per unit depth in "
+    "2D, m^3/s in 3D] (channel)")
 } // namespace permeate

@@ -197,7 +197,7 @@ namespace permeate
     const double mean_p = measure > 0
                             ? integral_p / measure * domain.scaling().pressure()
                             : std::numeric_limits<double>::quiet_NaN();
-    return {mean_p, integral_u * domain.scaling().flux_per_depth()};
+    return {mean_p, integral_u * domain.scaling().flux(dim)};
   }
 
   template <int dim>
@@ -238,7 +238,7 @@ namespace permeate
     integral_u          = Utilities::MPI::sum(integral_u, comm);
     measure             = Utilities::MPI::sum(measure, comm);
     return {integral_p / measure * domain.scaling().pressure(),
-            integral_u * domain.scaling().flux_per_depth()};
+            integral_u * domain.scaling().flux(dim)};
   }
 
   template <int dim>
@@ -252,7 +252,7 @@ namespace permeate
   void
   PostprocessorParameters::declare(ParameterHandler &prm)
   {
-    using Registry = PluginRegistry<FlowPostprocessorPlugin<2>>;
+    using Registry = PluginRegistry<FlowPostprocessorPlugin>;
     std::string optional;
     std::string documentation;
     for (const auto *plugin : Registry::instance().all())
@@ -286,11 +286,12 @@ namespace permeate
   PostprocessorParameters::parse(ParameterHandler         &prm,
                                  const PostprocessorScene &scene)
   {
-    using Registry           = PluginRegistry<FlowPostprocessorPlugin<2>>;
+    using Registry           = PluginRegistry<FlowPostprocessorPlugin>;
     const Registry &registry = Registry::instance();
     names.clear();
     postprocessors.clear();
-    std::vector<const FlowPostprocessorPlugin<2> *> chosen;
+    postprocessors_3d.clear();
+    std::vector<const FlowPostprocessorPlugin *> chosen;
     for (const auto *plugin : registry.all())
       if (plugin->automatic && plugin->automatic(scene))
         chosen.push_back(plugin);
@@ -315,7 +316,10 @@ namespace permeate
     {
       if (plugin->declare_parameters)
         prm.enter_subsection(plugin->name);
-      postprocessors.push_back(plugin->create(prm, scene));
+      if (scene.dimension == 3)
+        postprocessors_3d.push_back(plugin->create_3d(prm, scene));
+      else
+        postprocessors.push_back(plugin->create_2d(prm, scene));
       if (plugin->declare_parameters)
         prm.leave_subsection();
       names.push_back(plugin->name);
@@ -341,7 +345,7 @@ namespace permeate
   FlowDiagnostics<dim>::names() const
   {
     std::vector<std::string> n;
-    for (const auto &p : postprocessing.postprocessors)
+    for (const auto &p : postprocessing.template built<dim>())
       for (const auto &name : p->names())
         n.push_back(name);
     return n;
@@ -352,7 +356,7 @@ namespace permeate
   FlowDiagnostics<dim>::evaluate() const
   {
     NamedValues v;
-    for (const auto &p : postprocessing.postprocessors)
+    for (const auto &p : postprocessing.template built<dim>())
     {
       const std::vector<std::string> n      = p->names();
       const std::vector<double>      values = p->values(*this);
@@ -368,4 +372,5 @@ namespace permeate
   }
 
   template class FlowDiagnostics<2>;
+  template class FlowDiagnostics<3>;
 } // namespace permeate

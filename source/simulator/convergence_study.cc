@@ -56,12 +56,16 @@ namespace permeate
         Level lv;
         if (!prm.body_fitted.positions.empty())
         {
-          // The body-fitted particle (reference/body_fitted_particle.h).
-          const BodyFittedResult r = solve_body_fitted_particle<dim>(
-            body_fitted_scene(p), comm, timer, pcout);
-          lv.values = r.values();
-          lv.cells  = r.cells;
-          lv.dofs   = r.dofs;
+          // The body-fitted particle (reference/body_fitted_particle.h; 2D
+          // only, Parameters::validate() refuses it in 3D).
+          if constexpr (dim == 2)
+          {
+            const BodyFittedResult r = solve_body_fitted_particle<dim>(
+              body_fitted_scene(p), comm, timer, pcout);
+            lv.values = r.values();
+            lv.cells  = r.cells;
+            lv.dofs   = r.dofs;
+          }
         }
         else
         {
@@ -176,6 +180,11 @@ namespace permeate
 
     template void
     run_convergence_study<2>(const Parameters &,
+                             MPI_Comm,
+                             TimerOutput &,
+                             ConditionalOStream &);
+    template void
+    run_convergence_study<3>(const Parameters &,
                              MPI_Comm,
                              TimerOutput &,
                              ConditionalOStream &);

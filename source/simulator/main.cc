@@ -3,8 +3,8 @@
 // Chem. Res. 2013, 52, 4650) with Taylor-Hood finite elements.
 //
 // The program only reads the parameter file, checks all of it before it
-// writes anything, and runs the scene (run_simulation<2>: the flow solver
-// is two-dimensional); everything else lives in the libraries.
+// writes anything, and runs the scene (run_simulation<dim> for its
+// `Dimension'); everything else lives in the libraries.
 #include <permeate/io/checkpoint.h>
 #include <permeate/simulator/parameters.h>
 #include <permeate/simulator/prm_text.h>
@@ -306,7 +306,10 @@ main(int argc, char *argv[])
   }
   try
   {
-    permeate::run_simulation<2>(prm, arg, MPI_COMM_WORLD);
+    if (prm.dimension == 3)
+      permeate::run_simulation<3>(prm, arg, MPI_COMM_WORLD);
+    else
+      permeate::run_simulation<2>(prm, arg, MPI_COMM_WORLD);
   }
   catch (const std::exception &e)
   {

@@ -356,13 +356,53 @@ namespace permeate
     }
   } // namespace
 
+  namespace
+  {
+    /// What a 3D scene can have in this version: the particle-free flow in
+    /// a channel of rectangular or round cross section (geometry/domain.h).
+    void
+    check_3d_entries(const Parameters &p)
+    {
+      if (p.geometry_type != GeometryType::channel)
+        fail("Geometry/Type",
+             "must be channel with Dimension = 3 (membrane pore and cylinder "
+             "in channel are two-dimensional in this version)");
+      if (p.particles.active())
+        fail("Particles/Initial particles",
+             "particles need Dimension = 2 (the immersed spheres of 3D are "
+             "not in this version): no initial particles, no particle file "
+             "and no feed with Dimension = 3");
+      if (p.run_mode == RunMode::body_fitted_particle)
+        fail("Simulation control/Run mode",
+             "body-fitted particle needs Dimension = 2");
+      if (!p.body_fitted.positions.empty())
+        fail("Body-fitted particle/Positions",
+             "must be empty with Dimension = 3 (the body-fitted particle "
+             "meshes are two-dimensional)");
+      if (p.manufactured_solution != "none")
+        fail("Manufactured solution/Name",
+             "must be none with Dimension = 3 (the manufactured solutions "
+             "are two-dimensional)");
+      if (p.pressure_driven)
+        fail("Inflow/Driving",
+             "constant pressure needs Dimension = 2 in this version");
+      if (!p.inflow().velocity_3d)
+        fail("Inflow/Profile",
+             "`" + p.inflow_profile
+               + "' has no 3D form; with Dimension = 3: uniform or "
+                 "parabolic");
+      if (p.cross_section == CrossSection::round
+          && p.lateral_boundary != LateralBoundary::no_slip)
+        fail("Geometry/Lateral boundary",
+             "must be no-slip for a round cross section (the tube's wall)");
+    }
+  } // namespace
+
   void
   Parameters::validate() const
   {
-    if (dimension != 2)
-      fail("Dimension",
-           "only 2 is available in this version (3D is planned); got "
-             + std::to_string(dimension));
+    if (dimension == 3)
+      check_3d_entries(*this);
     check_scene_entries(*this);
     check_particle_entries(*this);
 

@@ -46,8 +46,10 @@ namespace permeate
       t.add("Dimension",
             &P::dimension,
             pattern::integer(2, 3),
-            "Space dimension of the scene. Allowed: 2 (3 is "
-            "reserved for the 3D extension and refused for now).");
+            "Space dimension of the scene: 2 or 3. In 3D this version "
+            "has the particle-free flow in a channel (Geometry/Type = "
+            "channel, Geometry/Cross section rectangle or round); the "
+            "other scenes are refused with Dimension = 3.");
     }
 
     void
@@ -163,7 +165,8 @@ namespace permeate
                           has_manufactured_solution(),
                           energy_diagnostics,
                           particles.active(),
-                          n_pores});
+                          n_pores,
+                          dimension});
     {
       // Default: one diameter of the largest particle the scene can have.
       const auto  &dem = particles.dem;

@@ -358,8 +358,13 @@ namespace permeate
     }
     if (prm.run_mode == RunMode::body_fitted_particle)
     {
-      run_body_fitted_particle<dim>(
-        simulator::body_fitted_scene(prm), parameter_file, comm, timer, pcout);
+      // (2D only: Parameters::validate() refuses it in 3D.)
+      if constexpr (dim == 2)
+        run_body_fitted_particle<dim>(simulator::body_fitted_scene(prm),
+                                      parameter_file,
+                                      comm,
+                                      timer,
+                                      pcout);
       finish_study("body-fitted particle run");
       return;
     }
@@ -584,6 +589,7 @@ namespace permeate
   Simulator<dim>::~Simulator() = default;
 
   template class Simulator<2>;
+  template class Simulator<3>;
 
   template <int dim>
   void
@@ -596,4 +602,6 @@ namespace permeate
 
   template void
   run_simulation<2>(const Parameters &, const std::string &, MPI_Comm);
+  template void
+  run_simulation<3>(const Parameters &, const std::string &, MPI_Comm);
 } // namespace permeate

@@ -46,5 +46,13 @@ namespace permeate
     {
       return velocity * length;
     }
+
+    /// Volume flux in dimension @p dim: U L^(dim-1) (2D: per unit depth,
+    /// m^2/s; 3D: m^3/s).
+    double
+    flux(const int dim) const
+    {
+      return dim == 3 ? velocity * length * length : flux_per_depth();
+    }
   };
 } // namespace permeate

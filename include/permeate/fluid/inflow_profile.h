@@ -12,6 +12,15 @@
 
 namespace permeate
 {
+  /// The inlet of a 3D channel (geometry/domain.h), in the units of the
+  /// call: its height H (the tube's diameter) and depth W, whether it is
+  /// round, and whether the sides z = 0, W are walls (no-slip).
+  struct InletSection
+  {
+    double height = 1, depth = 1;
+    bool   round = false, walls_in_z = false;
+  };
+
   /// A registered inflow profile.
   struct InflowProfilePlugin
   {
@@ -23,6 +32,10 @@ namespace permeate
     /// the velocity U of `Inflow/Mean velocity' (times the time dependence),
     /// in any consistent units (the solver's are non-dimensional).
     std::function<double(double U, double y, double H)> velocity;
+    /// In 3D, u_x at (y, z) of the inlet @p section, with mean U over it;
+    /// empty for a profile that exists only in 2D (refused in 3D scenes).
+    std::function<double(double U, double y, double z, const InletSection &)>
+      velocity_3d;
     /// Whether the lateral walls move with the profile: they then carry
     /// velocity(U, 0, H) and velocity(U, H, H) (only in the channel scene
     /// with no-slip sides, at constant flux).

@@ -40,7 +40,9 @@ namespace permeate
     dealii::Tensor<1, dim>
     rigid_mode(const unsigned int c, const dealii::Tensor<1, dim> &r)
     {
-      static_assert(dim == 2, "rigid modes: 2D");
+      // (Immersed disks only: Parameters::validate() refuses particles in
+      // 3D.)
+      AssertThrow(dim == 2, dealii::ExcNotImplemented("rigid modes in 3D"));
       dealii::Tensor<1, dim> z;
       if (c < dim)
         z[c] = 1;

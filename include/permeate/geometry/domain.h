@@ -9,6 +9,11 @@
 // cylinder in channel: the DFG benchmark (Schaefer & Turek 1996), built by
 //   GridGenerator::channel_with_cylinder with a polar manifold on the
 //   cylinder, so that a higher-order mapping follows the curved boundary.
+// In 3D (Dimension = 3) only the channel so far: [0,L]x[0,H]x[0,W] with a
+//   rectangular cross section (Geometry/Depth W, Geometry/Depth boundary on
+//   z = 0 and z = W), or a round tube of diameter H along x, its axis at
+//   y = z = H/2 (Geometry/Cross section = round), with a cylindrical
+//   manifold on the wall and transfinite interpolation inside.
 // body-fitted particle (membrane pore or channel, run mode `body-fitted
 //   particle'): the same fluid region with one disk cut out, meshed by gmsh
 //   (geometry/particle_mesh.h).
@@ -52,6 +57,11 @@ namespace permeate
     constexpr dealii::types::boundary_id obstacle       = 6;
     /// The surface of a body-fitted particle (geometry/particle_mesh.h).
     constexpr dealii::types::boundary_id particle = 7;
+    /// 3D, rectangular cross section: the sides z = 0 and z = W.
+    constexpr dealii::types::boundary_id lateral_front = 8;
+    constexpr dealii::types::boundary_id lateral_back  = 9;
+    /// 3D, round cross section: the tube's wall (no-slip).
+    constexpr dealii::types::boundary_id tube_wall = 10;
   } // namespace BoundaryIds
 
   /// Where a particle is relative to the membrane (Domain::place_of): in
@@ -114,8 +124,9 @@ namespace permeate
       return prm.geometry_type;
     }
 
-    // Non-dimensional geometry.
-    double length, height;
+    // Non-dimensional geometry (depth: 3D, the z extent of a rectangular
+    // cross section; the tube's diameter is the height).
+    double length, height, depth = 0;
     /// membrane pore: membrane faces x0 (pore inlet plane), x1 (outlet
     /// plane); the walls of each pore, lowest first
     /// (GeometryParameters::pores(), made non-dimensional).

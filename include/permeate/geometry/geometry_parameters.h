@@ -28,6 +28,23 @@ namespace permeate
     periodic
   };
 
+  /// `Geometry/Cross section' (3D channels).
+  enum class CrossSection
+  {
+    rectangle,
+    round
+  };
+
+  /// `Geometry/Cross section'.
+  inline const EnumNames<CrossSection> &
+  enum_names(CrossSection)
+  {
+    static const EnumNames<CrossSection> names{{CrossSection::rectangle,
+                                                "rectangle"},
+                                               {CrossSection::round, "round"}};
+    return names;
+  }
+
   /// `Geometry/Type'.
   inline const EnumNames<GeometryType> &
   enum_names(GeometryType)
@@ -93,7 +110,12 @@ namespace permeate
     double              pore_centre      = 3e-6;
     double              pore_pitch       = 0;
     LateralBoundary     lateral_boundary = LateralBoundary::slip;
-    double              reference_length = 0; // 0: chosen by the geometry
+    /// 3D: the channel's cross section, its extent W along z (0: the
+    /// height) and the condition on the sides z = 0 and z = W.
+    CrossSection    cross_section    = CrossSection::rectangle;
+    double          depth            = 0;
+    LateralBoundary depth_boundary   = LateralBoundary::slip;
+    double          reference_length = 0; // 0: chosen by the geometry
 
     // Mesh
     double       coarse_cell_size         = 0; // 0: automatic
@@ -119,6 +141,13 @@ namespace permeate
     /// The entries of `Geometry' and `Mesh' (core/parameter_table.h).
     static const ParameterTable<GeometryParameters> &
     parameter_table();
+
+    /// 3D: the extent W of a rectangular cross section along z [m].
+    double
+    channel_depth() const
+    {
+      return depth > 0 ? depth : height;
+    }
 
     /// Whether the scene has a membrane with a pore.
     bool

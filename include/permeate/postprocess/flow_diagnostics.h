@@ -59,6 +59,8 @@ namespace permeate
   class FlowPostprocessor
   {
   public:
+    static constexpr int dimension = dim;
+
     virtual ~FlowPostprocessor() = default;
 
     /// The quantities' names, in the order values() returns them.

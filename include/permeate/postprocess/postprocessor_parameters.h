@@ -32,6 +32,8 @@ namespace permeate
     bool         particles             = false;
     /// `Geometry/Membrane/Number of pores' (membrane pore scenes).
     unsigned int n_pores = 1;
+    /// `Dimension': which of a plugin's constructors is called.
+    unsigned int dimension = 2;
   };
 
   /// The refusal of a postprocessor about the particles in the membrane
@@ -50,19 +52,23 @@ namespace permeate
   /// A registered flow postprocessor (PERMEATE_REGISTER_POSTPROCESSOR in its
   /// .cc file): its name in `Output/Postprocessors', what it reports, its own
   /// entries (subsection `Output/<name>'), and when it is built.
-  template <int dim>
   struct FlowPostprocessorPlugin
   {
+    /// Builds the postprocessor of dimension @p dim for the scene, reading
+    /// its entries (the handler is inside `Output/<name>' when the plugin
+    /// declared entries).
+    template <int dim>
+    using Creator = std::function<
+      std::unique_ptr<FlowPostprocessor<dim>>(dealii::ParameterHandler &,
+                                              const PostprocessorScene &)>;
+
     std::string name;
     std::string description;
     /// Declares the plugin's entries inside `Output/<name>' (empty: none).
     std::function<void(dealii::ParameterHandler &)> declare_parameters;
-    /// Builds the postprocessor for the scene, reading its entries (the
-    /// handler is inside `Output/<name>' when the plugin declared entries).
-    std::function<
-      std::unique_ptr<FlowPostprocessor<dim>>(dealii::ParameterHandler &,
-                                              const PostprocessorScene &)>
-      create;
+    /// The class instantiated in 2D and in 3D.
+    Creator<2> create_2d;
+    Creator<3> create_3d;
     /// Set: built in every scene for which it returns true, and never
     /// named. Empty: built only when `Output/Postprocessors' names it.
     std::function<bool(const PostprocessorScene &)> automatic;
@@ -99,6 +105,19 @@ namespace permeate
     template <class T>
     using refuses
       = decltype(T::refuses(std::declval<const PostprocessorScene &>()));
+
+    /// A postprocessor of class @p Postprocessor, its entries read.
+    template <class Postprocessor>
+    std::unique_ptr<FlowPostprocessor<Postprocessor::dimension>>
+    create(dealii::ParameterHandler &prm, const PostprocessorScene &s)
+    {
+      auto postprocessor = std::make_unique<Postprocessor>();
+      if constexpr (has<parse_parameters, Postprocessor>::value)
+        postprocessor->parse_parameters(prm, s);
+      (void)prm;
+      (void)s;
+      return postprocessor;
+    }
   } // namespace postprocessor_traits
 
   /// The registry record of the postprocessor class @p Postprocessor (in
@@ -115,25 +134,22 @@ namespace permeate
   ///       columns placed by `static constexpr int column_group';
   ///   static std::string refuses(const PostprocessorScene &)
   ///       why a scene cannot use it when named ("" if it can).
-  template <typename Postprocessor>
-  FlowPostprocessorPlugin<2>
+  ///
+  /// The class template is instantiated in 2D and 3D; the static members
+  /// are taken from the 2D class.
+  template <template <int> class PostprocessorClass>
+  FlowPostprocessorPlugin
   postprocessor_record(const std::string &name, const std::string &description)
   {
     using namespace postprocessor_traits;
-    FlowPostprocessorPlugin<2> p;
+    using Postprocessor = PostprocessorClass<2>;
+    FlowPostprocessorPlugin p;
     p.name        = name;
     p.description = description;
     if constexpr (has<declare_parameters, Postprocessor>::value)
       p.declare_parameters = &Postprocessor::declare_parameters;
-    p.create = [](dealii::ParameterHandler &prm, const PostprocessorScene &s)
-    {
-      auto postprocessor = std::make_unique<Postprocessor>();
-      if constexpr (has<parse_parameters, Postprocessor>::value)
-        postprocessor->parse_parameters(prm, s);
-      (void)prm;
-      (void)s;
-      return std::unique_ptr<FlowPostprocessor<2>>(std::move(postprocessor));
-    };
+    p.create_2d = &postprocessor_traits::create<PostprocessorClass<2>>;
+    p.create_3d = &postprocessor_traits::create<PostprocessorClass<3>>;
     if constexpr (has<built_automatically, Postprocessor>::value)
     {
       p.automatic    = &Postprocessor::built_automatically;
@@ -163,16 +179,29 @@ namespace permeate
     /// They hold only their own parameters (values() is const), so copies
     /// of the scene's parameters share them.
     std::vector<std::shared_ptr<const FlowPostprocessor<2>>> postprocessors;
+    /// The same in a 3D scene.
+    std::vector<std::shared_ptr<const FlowPostprocessor<3>>> postprocessors_3d;
+
+    /// The postprocessors of a scene of dimension @p dim.
+    template <int dim>
+    const std::vector<std::shared_ptr<const FlowPostprocessor<dim>>> &
+    built() const
+    {
+      if constexpr (dim == 2)
+        return postprocessors;
+      else
+        return postprocessors_3d;
+    }
   };
 
 } // namespace permeate
 
-/// Register the flow postprocessor class @p Class (instantiated for 2D) under
-/// @p name, the name `Output/Postprocessors' uses, with @p description (what
-/// it reports, with units): one line after the class, in its own .cc file
-/// inside namespace permeate.
+/// Register the flow postprocessor class template @p Class (instantiated
+/// for 2D and 3D) under @p name, the name `Output/Postprocessors' uses, with
+/// @p description (what it reports, with units): one line after the class,
+/// in its own .cc file inside namespace permeate.
 #define PERMEATE_REGISTER_POSTPROCESSOR(Class, name, description) \
   PERMEATE_REGISTER_PLUGIN(                                       \
-    ::permeate::FlowPostprocessorPlugin<2>,                       \
+    ::permeate::FlowPostprocessorPlugin,                          \
     Class,                                                        \
-    ::permeate::postprocessor_record<Class<2>>(name, description))
+    ::permeate::postprocessor_record<Class>(name, description))

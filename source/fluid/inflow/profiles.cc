@@ -1,7 +1,10 @@
 // The built-in inflow profiles of `Inflow/Profile' (fluid/inflow_profile.h).
 // u_x(y) at the inlet x = 0 of height H for the velocity U of `Inflow/Mean
-// velocity'; the other velocity component is zero.
+// velocity'; the other velocity components are zero. In 3D, u_x(y, z)
+// (InflowProfilePlugin::velocity_3d), for the profiles that have a 3D form.
 #include <permeate/fluid/inflow_profile.h>
+
+#include <algorithm>
 
 namespace permeate
 {
@@ -18,6 +21,8 @@ namespace permeate
       p.description = "u = U across the inlet (constant flux, the paper's "
                       "condition)";
       p.velocity    = [](const double U, double, double) { return U; };
+      p.velocity_3d = [](const double U, double, double, const InletSection &)
+      { return U; };
       return p;
     }
 
@@ -32,6 +37,26 @@ namespace permeate
                       "mean U (peak 1.5 U)";
       p.velocity    = [](const double U, const double y, const double H)
       { return U * 6 * y * (H - y) / (H * H); };
+      // 3D: in a tube of radius R = H/2, Hagen-Poiseuille flow u_x = 2 U
+      // (1 - r^2 / R^2) (White 2006, Viscous Fluid Flow, eq. 3-52); in a
+      // rectangular channel with slip or periodic sides z = 0, W, the plane
+      // profile above; with walls there, the product 36 U y (H - y) z (W -
+      // z) / (H W)^2 of mean U (an inlet condition; the developed flow of a
+      // rectangular duct is a series, White eq. 3-48).
+      p.velocity_3d = [](const double        U,
+                         const double        y,
+                         const double        z,
+                         const InletSection &s)
+      {
+        const double H = s.height, W = s.depth;
+        if (s.round)
+        {
+          const double R = H / 2, dy = y - R, dz = z - R;
+          return std::max(0., 2 * U * (1 - (dy * dy + dz * dz) / (R * R)));
+        }
+        const double u_y = 6 * y * (H - y) / (H * H);
+        return s.walls_in_z ? U * u_y * 6 * z * (W - z) / (W * W) : U * u_y;
+      };
       return p;
     }
 

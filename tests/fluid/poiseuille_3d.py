@@ -1,0 +1,65 @@
+"""The flow solver in three dimensions against exact solutions (validation):
+
+* plane Poiseuille flow in a 3D channel with slip sides z = 0, W
+  (tests/fluid/slit_3d.prm): the exact solution lies in the Q2/Q1 space, so
+  dp_total = 12 mu U L / H^2 and flux = U H W to solver tolerance (rel 1e-9,
+  as in fluid.poiseuille), for Stokes and Navier-Stokes (Convection =
+  implicit; the convection term vanishes), and with periodic sides z = 0, W;
+* Hagen-Poiseuille flow in a round tube (tests/fluid/tube_3d.prm; White 2006,
+  Viscous Fluid Flow, eq. 3-52): dp_total = 8 mu U L / R^2 and flux =
+  U pi R^2. The curved wall (cylindrical manifold, MappingQ2) keeps the
+  discrete solution from being exact. Measured 2026-12-25: the relative
+  errors of dp_total are 1.6e-2, 9.8e-4, 6.1e-5 at Global refinements 0, 1,
+  2 (40, 320, 2 560 cells; observed order 4.0 and 4.0), those of the flux
+  8.5e-3, 6.3e-4, 4.0e-5 (3.8, 4.0). Checked: the finest errors below 1e-4
+  (1.6 and 2.5 times the measured ones) and the observed orders from level 1
+  to 2 at least 3.5 (the velocity's L2 order of Q2 is 3; these functionals
+  converge faster). The finest level runs with the iterative solver (FGMRES
+  with the block Schur preconditioner), the others with the direct one; the
+  direct and iterative solutions agree to 1e-9 at level 2 (consistency, not
+  validation), also checked."""
+import math
+import sys
+sys.path.insert(0, sys.argv[1])
+from permeate_test import *
+
+L, H, W, U, rho, nu = 4e-6, 1e-6, 5e-7, 0.5, 1000.0, 1e-6
+mu = rho * nu
+for name, over in [("slip", {}),
+                   ("implicit", {"Fluid solver/Convection": "implicit"}),
+                   ("periodic", {"Geometry/Depth boundary": "periodic"})]:
+    prm = scene(sys.argv[1] + "/fluid/slit_3d.prm", over, "slit_3d_" + name)
+    run(prm)
+    row = read_csv("slit_3d_" + name + "/time_series.csv")[-1]
+    check(f"slit {name}: dp_total", row["dp_total"], 12 * mu * U * L / H**2, rel=1e-9)
+    check(f"slit {name}: flux", row["flux"], U * H * W, rel=1e-9)
+
+R = H / 2
+dp_exact, flux_exact = 8 * mu * U * L / R**2, U * math.pi * R**2
+errors = {"dp_total": [], "flux": []}
+for level in [0, 1, 2]:
+    over = {"Mesh/Global refinements": level}
+    if level == 2:
+        over["Fluid solver/Linear solver"] = "iterative"
+    prm = scene(sys.argv[1] + "/fluid/tube_3d.prm", over, f"tube_3d_{level}")
+    run(prm)
+    row = read_csv(f"tube_3d_{level}/time_series.csv")[-1]
+    errors["dp_total"].append(abs(row["dp_total"] - dp_exact) / dp_exact)
+    errors["flux"].append(abs(row["flux"] - flux_exact) / flux_exact)
+    print(f"level {level}: dp_total {row['dp_total']:.10g} (exact {dp_exact:.10g}), "
+          f"flux {row['flux']:.10g} (exact {flux_exact:.10g})")
+for q, e in errors.items():
+    check(f"tube: {q} relative error at level 2", e[2], 0, abs_tol=1e-4)
+    order = math.log2(e[1] / e[2])
+    check_true(f"tube: {q} observed order from level 1 to 2 >= 3.5",
+               order >= 3.5, f"{order:.2f} (errors {e[1]:.3g}, {e[2]:.3g})")
+
+# The same level-2 tube with the direct solver: the two solvers agree.
+prm = scene(sys.argv[1] + "/fluid/tube_3d.prm", {"Mesh/Global refinements": 2},
+            "tube_3d_2_direct")
+run(prm)
+direct = read_csv("tube_3d_2_direct/time_series.csv")[-1]
+iterative = read_csv("tube_3d_2/time_series.csv")[-1]
+for q in ["dp_total", "flux"]:
+    check(f"tube level 2: {q}, direct against iterative", direct[q], iterative[q], rel=1e-9)
+finish()
