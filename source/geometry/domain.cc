@@ -165,6 +165,45 @@ namespace permeate
         tria.add_periodicity(pairs);
     }
 
+    /// The DFG geometry (GridGenerator::channel_with_cylinder) with shells
+    /// around the cylinder, a polar manifold on it and transfinite
+    /// interpolation around.
+    template <int dim>
+    void
+    create_cylinder_in_channel(
+      const Domain<dim>                              &domain,
+      parallel::distributed::Triangulation<dim, dim> &tria)
+    {
+      // The DFG geometry with shells around the cylinder; ids: 0 inlet,
+      // 1 outlet, 2 cylinder, 3 walls.
+      Triangulation<dim> serial;
+      GridGenerator::channel_with_cylinder(serial, 0.03, 2, 2.0, true);
+      GridTools::scale(1. / domain.scaling().length, serial);
+      tria.copy_triangulation(serial);
+      tria.set_manifold(0, PolarManifold<dim>(domain.obstacle_centre));
+      TransfiniteInterpolationManifold<dim> tfi;
+      tfi.initialize(tria);
+      tria.set_manifold(1, tfi);
+      for (const auto &face : tria.active_face_iterators())
+        if (face->at_boundary())
+          switch (face->boundary_id())
+          {
+            case 0:
+              face->set_boundary_id(BoundaryIds::inlet);
+              break;
+            case 1:
+              face->set_boundary_id(BoundaryIds::outlet);
+              break;
+            case 2:
+              face->set_boundary_id(BoundaryIds::obstacle);
+              break;
+            default:
+              face->set_boundary_id(face->center()[1] < domain.height / 2
+                                      ? BoundaryIds::lateral_bottom
+                                      : BoundaryIds::lateral_top);
+          }
+    }
+
     /// Refine once every locally owned cell for which @p predicate holds.
     template <int dim, typename Predicate>
     void
@@ -303,34 +342,7 @@ namespace permeate
 
     if (prm.geometry_type == GeometryType::cylinder_in_channel)
     {
-      // The DFG geometry with shells around the cylinder; ids: 0 inlet,
-      // 1 outlet, 2 cylinder, 3 walls.
-      Triangulation<dim> serial;
-      GridGenerator::channel_with_cylinder(serial, 0.03, 2, 2.0, true);
-      GridTools::scale(1. / scales.length, serial);
-      tria.copy_triangulation(serial);
-      tria.set_manifold(0, PolarManifold<dim>(obstacle_centre));
-      TransfiniteInterpolationManifold<dim> tfi;
-      tfi.initialize(tria);
-      tria.set_manifold(1, tfi);
-      for (const auto &face : tria.active_face_iterators())
-        if (face->at_boundary())
-          switch (face->boundary_id())
-          {
-            case 0:
-              face->set_boundary_id(BoundaryIds::inlet);
-              break;
-            case 1:
-              face->set_boundary_id(BoundaryIds::outlet);
-              break;
-            case 2:
-              face->set_boundary_id(BoundaryIds::obstacle);
-              break;
-            default:
-              face->set_boundary_id(face->center()[1] < height / 2
-                                      ? BoundaryIds::lateral_bottom
-                                      : BoundaryIds::lateral_top);
-          }
+      create_cylinder_in_channel(*this, tria);
       return;
     }
 

@@ -5,6 +5,9 @@
   dp_total = 12 mu U L / H^2 and flux = U H W to solver tolerance (rel 1e-9,
   as in fluid.poiseuille), for Stokes and Navier-Stokes (Convection =
   implicit; the convection term vanishes), and with periodic sides z = 0, W;
+  and, with a sine inflow over 10 time steps, the 3D slit's dp_total equal
+  to the 2D channel's (tests/fluid/poiseuille.prm) to 1e-9 (consistency
+  between dimensions, not validation);
 * Hagen-Poiseuille flow in a round tube (tests/fluid/tube_3d.prm; White 2006,
   Viscous Fluid Flow, eq. 3-52): dp_total = 8 mu U L / R^2 and flux =
   U pi R^2. The curved wall (cylindrical manifold, MappingQ2) keeps the
@@ -33,6 +36,25 @@ for name, over in [("slip", {}),
     row = read_csv("slit_3d_" + name + "/time_series.csv")[-1]
     check(f"slit {name}: dp_total", row["dp_total"], 12 * mu * U * L / H**2, rel=1e-9)
     check(f"slit {name}: flux", row["flux"], U * H * W, rel=1e-9)
+
+# Unsteady (sine inflow, implicit convection, BDF2): the 3D slit with slip
+# sides is the 2D channel extruded, so its time series must be the 2D one
+# (consistency between dimensions, to solver tolerance).
+unsteady = {"Simulation control/Run mode": "unsteady",
+            "Fluid solver/Convection": "implicit",
+            "Inflow/Time dependence": "sine", "Inflow/Period": 4e-6,
+            "Time stepping/Time step": 1e-7, "Time stepping/End time": 1e-6}
+series = {}
+for dim, base in [(2, "poiseuille.prm"), (3, "slit_3d.prm")]:
+    prm = scene(sys.argv[1] + "/fluid/" + base, unsteady, f"sine_{dim}d")
+    run(prm)
+    series[dim] = read_csv(f"sine_{dim}d/time_series.csv")
+check_true("sine inflow: the same steps in 2D and 3D",
+           [r["time"] for r in series[2]] == [r["time"] for r in series[3]]
+           and len(series[2]) == 11, f"{len(series[2])} and {len(series[3])} rows")
+for r2, r3 in zip(series[2][1:], series[3][1:]):
+    check(f"sine inflow at t = {r2['time']:.3g} s: dp_total 3D against 2D",
+          r3["dp_total"], r2["dp_total"], rel=1e-9)
 
 R = H / 2
 dp_exact, flux_exact = 8 * mu * U * L / R**2, U * math.pi * R**2
