@@ -403,6 +403,16 @@ namespace permeate
   {
     if (dimension == 3)
       check_3d_entries(*this);
+    else
+    {
+      // The 3D channel's entries, refused rather than ignored in 2D.
+      if (cross_section != CrossSection::rectangle)
+        fail("Geometry/Cross section", "needs Dimension = 3");
+      if (depth != 0)
+        fail("Geometry/Depth", "needs Dimension = 3 (0 in 2D)");
+      if (depth_boundary != LateralBoundary::slip)
+        fail("Geometry/Depth boundary", "needs Dimension = 3");
+    }
     check_scene_entries(*this);
     check_particle_entries(*this);
 

@@ -113,6 +113,7 @@ ENTRIES = [
     ("Convergence study/First level", [0], [13], None),
     ("Convergence study/Last level", [3], [13], None),
     ("Dimension", [2], [3, 1, 4], None),
+    ("Geometry/Depth", [0], [1e-6, -1], None),  # 3D only: 0 in this 2D scene
     # Particle entries, in a scene with one particle.
     ("Particles/Diameter", [1e-6, 0.8e-6], [0, -1, 1e300, 1e-300], PARTICLE),
     ("Particles/Density", [1050, 2000], [0, 1e300, 1e-300], PARTICLE),
@@ -149,6 +150,9 @@ SELECTIONS = [
     ("Simulation control/Resume", ["false"], ["maybe", "true"]),
     ("Geometry/Type", [], ["sphere"]),
     ("Geometry/Lateral boundary", ["slip", "no-slip", "periodic"], ["sticky"]),
+    # The 3D channel's entries: only their defaults in this 2D scene.
+    ("Geometry/Cross section", ["rectangle"], ["round", "oval"]),
+    ("Geometry/Depth boundary", ["slip"], ["periodic", "sticky"]),
     ("Inflow/Profile", ["uniform", "parabolic"], ["sideways"]),
     ("Inflow/Time dependence", ["constant"], ["cosine"]),
     ("Fluid solver/Convection", ["explicit", "semi-implicit", "implicit"], ["sideways"]),
