@@ -19,8 +19,11 @@
   to 2 at least 3.5 (the velocity's L2 order of Q2 is 3; these functionals
   converge faster). The finest level runs with the iterative solver (FGMRES
   with the block Schur preconditioner), the others with the direct one; the
-  direct and iterative solutions agree to 1e-9 at level 2 (consistency, not
-  validation), also checked."""
+  direct and iterative solutions agree to 1e-9 at level 2, and 1 and 2
+  ranks to 2e-9 (consistency, not validation), also checked;
+* checkpoint and restart in 3D: a run resumed from a checkpoint repeats the
+  uninterrupted one (with the same checkpoints) bit for bit: time series
+  and state checksum."""
 import math
 import sys
 sys.path.insert(0, sys.argv[1])
@@ -56,6 +59,38 @@ for r2, r3 in zip(series[2][1:], series[3][1:]):
     check(f"sine inflow at t = {r2['time']:.3g} s: dp_total 3D against 2D",
           r3["dp_total"], r2["dp_total"], rel=1e-9)
 
+# Checkpoint and restart in 3D (consistency): the 3D sine run again with a
+# checkpoint every 3 steps, stopped after 5 steps and resumed (Resume =
+# true, End time the full 10 steps) from its step-3 checkpoint: the time
+# series byte for byte and the final state checksum of the uninterrupted run.
+restart = dict(unsteady, **{"Simulation control/Checkpoint interval": 3})
+run(scene(sys.argv[1] + "/fluid/slit_3d.prm", dict(restart, **{"Time stepping/End time": 5e-7}),
+          "sine_3d_restart"))
+resumed = dict(restart, **{"Simulation control/Output directory": "sine_3d_restart",
+                           "Simulation control/Resume": "true",
+                           "Simulation control/Progress": "off"})
+path = "sine_3d_resume.prm"
+open(path, "w").write(apply_overrides(open(sys.argv[1] + "/fluid/slit_3d.prm").read(), resumed))
+run(path)
+
+
+def checksum(d):
+    for line in open(d + "/run_summary.txt"):
+        if line.startswith("state checksum:"):
+            return line.split()[2]
+
+
+# (The uninterrupted reference writes the same checkpoints: a run with
+# checkpoints is the one without only to solver tolerance, as in
+# program.restart.)
+run(scene(sys.argv[1] + "/fluid/slit_3d.prm", restart, "sine_3d_checkpoints"))
+check_true("3D restart: time series byte for byte",
+           open("sine_3d_restart/time_series.csv").read()
+           == open("sine_3d_checkpoints/time_series.csv").read())
+check_true("3D restart: final state checksum",
+           checksum("sine_3d_restart") == checksum("sine_3d_checkpoints"),
+           f"{checksum('sine_3d_restart')} against {checksum('sine_3d_checkpoints')}")
+
 R = H / 2
 dp_exact, flux_exact = 8 * mu * U * L / R**2, U * math.pi * R**2
 errors = {"dp_total": [], "flux": []}
@@ -75,6 +110,17 @@ for q, e in errors.items():
     order = math.log2(e[1] / e[2])
     check_true(f"tube: {q} observed order from level 1 to 2 >= 3.5",
                order >= 3.5, f"{order:.2f} (errors {e[1]:.3g}, {e[2]:.3g})")
+
+# The level-2 tube at two ranks (distributed mesh, iterative solver): the
+# one-rank values to solver tolerance (consistency; measured 2026-12-25:
+# dp_total equal to 10 digits, flux 5e-10).
+run(scene(sys.argv[1] + "/fluid/tube_3d.prm",
+          {"Mesh/Global refinements": 2, "Fluid solver/Linear solver": "iterative"},
+          "tube_3d_2_np2"), ranks=2)
+two = read_csv("tube_3d_2_np2/time_series.csv")[-1]
+one = read_csv("tube_3d_2/time_series.csv")[-1]
+for q in ["dp_total", "flux"]:
+    check(f"tube level 2: {q}, 2 ranks against 1", two[q], one[q], rel=2e-9)
 
 # The same level-2 tube with the direct solver: the two solvers agree.
 prm = scene(sys.argv[1] + "/fluid/tube_3d.prm", {"Mesh/Global refinements": 2},

@@ -171,6 +171,11 @@ UNOBSERVABLE = {
     "Inflow/Time dependence": "not printed (constant: the state checksum when the reference's)",
     "Geometry/Length": _GEOMETRY, "Geometry/Height": _GEOMETRY,
     "Geometry/Lateral boundary": "not printed; its effect on the flow is not predictable here",
+    # The 3D channel's entries: this 2D scene accepts only their defaults (the
+    # state checksum then is the reference's); 3D runs: fluid.poiseuille_3d.
+    "Geometry/Cross section": "3D only; 2D accepts the default alone",
+    "Geometry/Depth": "3D only; 2D accepts the default alone",
+    "Geometry/Depth boundary": "3D only; 2D accepts the default alone",
     "Geometry/Membrane/Position": _GEOMETRY, "Geometry/Membrane/Thickness": _GEOMETRY,
     "Mesh/Coarse cell size": _MESH, "Mesh/Global refinements": _MESH,
     "Mesh/Corner refinements": _MESH, "Mesh/Corner refinement radius": _MESH,
