@@ -21,6 +21,8 @@
   with the block Schur preconditioner), the others with the direct one; the
   direct and iterative solutions agree to 1e-9 at level 2, and 1 and 2
   ranks to 2e-9 (consistency, not validation), also checked;
+* the 3D fields in ParaView's format (solution_0000.pvtu): the slit's
+  velocity at every point the exact profile to float32 rounding;
 * checkpoint and restart in 3D: a run resumed from a checkpoint repeats the
   uninterrupted one (with the same checkpoints) bit for bit: time series
   and state checksum."""
@@ -39,6 +41,18 @@ for name, over in [("slip", {}),
     row = read_csv("slit_3d_" + name + "/time_series.csv")[-1]
     check(f"slit {name}: dp_total", row["dp_total"], 12 * mu * U * L / H**2, rel=1e-9)
     check(f"slit {name}: flux", row["flux"], U * H * W, rel=1e-9)
+
+# The 3D fields as ParaView reads them (solution_0000.pvtu, SI): three
+# velocity components at every point, the exact profile to the float32
+# rounding of the VTU (measured 6.0e-8 m/s at a peak of 0.75 m/s).
+points, fields = read_pvtu("slit_3d_slip/solution_0000.pvtu")
+velocity = fields["velocity"]
+check_true("slit fields: 3D points and three velocity components",
+           points.shape[1] == 3 and velocity.shape[1] == 3, f"{points.shape}, {velocity.shape}")
+y = points[:, 1]
+check("slit fields: largest |u_x - 6 U y (H - y) / H^2| [m/s]",
+      float(abs(velocity[:, 0] - 6 * U * y * (H - y) / H**2).max()), 0, abs_tol=3e-7)
+check("slit fields: largest |u_y|, |u_z| [m/s]", float(abs(velocity[:, 1:]).max()), 0, abs_tol=1e-12)
 
 # Unsteady (sine inflow, implicit convection, BDF2): the 3D slit with slip
 # sides is the 2D channel extruded, so its time series must be the 2D one
