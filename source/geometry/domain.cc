@@ -83,9 +83,10 @@ namespace permeate
 
     /// The 3D channel (Domain's header): a box of cells of about size h, or
     /// a tube of diameter H, its wall meshed with GridGenerator::
-    /// subdivided_cylinder's five-cell cross section (a cylindrical manifold
-    /// on the wall, transfinite interpolation inside, so that refined and
-    /// higher-order mapped cells follow the circle).
+    /// subdivided_cylinder's five-cell cross section and cells of length
+    /// about H/2 along x (`Mesh/Coarse cell size' is not used there), a
+    /// cylindrical manifold on the wall, transfinite interpolation inside,
+    /// so that refined and higher-order mapped cells follow the circle.
     void
     create_channel_3d(const Domain<3>                            &domain,
                       const double                                h,
@@ -132,7 +133,8 @@ namespace permeate
                                                 repetitions,
                                                 Point<3>(),
                                                 Point<3>(L, H, domain.depth));
-      // Ids 1-6 of the colorized faces in order x-, x+, y-, y+, z-, z+.
+      // The boundary ids from the faces' centres: x = 0, L; y = 0, H;
+      // z = 0, W.
       const double tol = 1e-10 * std::max({L, H, domain.depth});
       for (const auto &face : tria.active_face_iterators())
         if (face->at_boundary())

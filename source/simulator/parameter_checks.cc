@@ -93,7 +93,8 @@ namespace permeate
       if (!dfg && p.manufactured_solution == "none")
         for (const auto &[entry, v] :
              {std::pair<std::string, double>{"Geometry/Length", p.length},
-              {"Geometry/Height", p.height}})
+              {"Geometry/Height", p.height},
+              {"Geometry/Depth", p.channel_depth()}})
           require_range(entry,
                         v,
                         1e-6 * sc.length,
