@@ -14,7 +14,7 @@
   discrete solution from being exact. Measured 2026-12-25: the relative
   errors of dp_total are 1.6e-2, 9.8e-4, 6.1e-5 at Global refinements 0, 1,
   2 (40, 320, 2 560 cells; observed order 4.0 and 4.0), those of the flux
-  8.5e-3, 6.3e-4, 4.0e-5 (3.8, 4.0). Checked: the finest errors below 1e-4
+  8.5e-3, 6.2e-4, 4.0e-5 (3.8, 4.0). Checked: the finest errors below 1e-4
   (1.6 and 2.5 times the measured ones) and the observed orders from level 1
   to 2 at least 3.5 (the velocity's L2 order of Q2 is 3; these functionals
   converge faster). The finest level runs with the iterative solver (FGMRES
