@@ -10,7 +10,11 @@ of run_summary.txt), and the relative error of dp_total against the exact
 8 mu U L / R^2. Not a test: the times are machine-dependent.
 
   scripts/benchmark_3d.py [--levels 1,2,3] [--ranks 1,2]
-                          [--solvers iterative,direct]"""
+                          [--solvers iterative,direct]
+                          [--set 'Sub/Entry=value' ...]
+
+--set changes the scene (e.g. --set 'Geometry/Length=1e-6' for a shorter
+tube; the exact dp_total follows the length)."""
 import os
 import re
 import subprocess
@@ -18,7 +22,7 @@ import sys
 import tempfile
 from script_help import answer_help  # noqa: E402
 
-answer_help(__doc__, ["--levels", "--ranks", "--solvers"])
+answer_help(__doc__, ["--levels", "--ranks", "--set", "--solvers"])
 
 os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
 os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
@@ -40,8 +44,15 @@ def listed(name, default):
 levels = [int(x) for x in listed("--levels", ["1", "2", "3"])]
 ranks = [int(x) for x in listed("--ranks", ["1", "2"])]
 solvers = listed("--solvers", ["iterative"])
+extra = {}
+for i, a in enumerate(sys.argv):
+    if a == "--set":
+        key, value = sys.argv[i + 1].split("=", 1)
+        extra[key] = value
 work = tempfile.mkdtemp(prefix="permeate-3d-")
-dp_exact = 64000.0
+# Hagen-Poiseuille: 8 mu U L / R^2 (water, U = 0.5 m/s, R = 0.5 um).
+length = float(extra.get("Geometry/Length", 4e-6))
+dp_exact = 8 * 1e-3 * 0.5 * length / 0.5e-6**2
 
 
 def section(summary, name):
@@ -58,6 +69,7 @@ for solver in solvers:
             d = os.path.join(work, f"{solver}_{n}_{level}")
             path = d + ".prm"
             open(path, "w").write(apply_overrides(base, {
+                **extra,
                 "Simulation control/Run mode": "steady",
                 "Simulation control/Output directory": d,
                 "Mesh/Global refinements": level,
