@@ -9,7 +9,7 @@
   to the 2D channel's (tests/fluid/poiseuille.prm) to 1e-9 (consistency
   between dimensions, not validation);
 * Hagen-Poiseuille flow in a round tube (tests/fluid/tube_3d.prm; White 2006,
-  Viscous Fluid Flow, eq. 3-52): dp_total = 8 mu U L / R^2 and flux =
+  Viscous Fluid Flow, ch. 3): dp_total = 8 mu U L / R^2 and flux =
   U pi R^2. The curved wall (cylindrical manifold, MappingQ2) keeps the
   discrete solution from being exact. Measured 2026-12-25: the relative
   errors of dp_total are 1.6e-2, 9.8e-4, 6.1e-5 at Global refinements 0, 1,

@@ -38,11 +38,11 @@ namespace permeate
       p.velocity    = [](const double U, const double y, const double H)
       { return U * 6 * y * (H - y) / (H * H); };
       // 3D: in a tube of radius R = H/2, Hagen-Poiseuille flow u_x = 2 U
-      // (1 - r^2 / R^2) (White 2006, Viscous Fluid Flow, eq. 3-52); in a
+      // (1 - r^2 / R^2) (White 2006, Viscous Fluid Flow, ch. 3); in a
       // rectangular channel with slip or periodic sides z = 0, W, the plane
       // profile above; with walls there, the product 36 U y (H - y) z (W -
       // z) / (H W)^2 of mean U (an inlet condition; the developed flow of a
-      // rectangular duct is a series, White eq. 3-48).
+      // rectangular duct is a series, White 2006, ch. 3).
       p.velocity_3d = [](const double        U,
                          const double        y,
                          const double        z,
