@@ -25,7 +25,26 @@
   velocity at every point the exact profile to float32 rounding;
 * checkpoint and restart in 3D: a run resumed from a checkpoint repeats the
   uninterrupted one (with the same checkpoints) bit for bit: time series
-  and state checksum."""
+  and state checksum.
+
+Tolerances, and why those more than five times the measured error are
+wider (all new with this test; none was widened):
+* 1e-9 (slit dp_total and flux, the 2D/3D sine series): measured 0 in the
+  printed digits; held at the solver tolerance, as in fluid.poiseuille.
+* 3e-7 m/s (slit fields against the exact profile): measured 6.0e-8, the
+  float32 rounding of the VTU (5x).
+* 1e-12 m/s (|u_y|, |u_z| in the slit fields): measured 5.6e-16; the exact
+  value is 0, and the bound is 1e-12 of the 0.75 m/s peak, the round-off
+  level of a double-precision solve, not fitted to the measured value.
+* 1e-4 (tube errors at level 2): measured 6.1e-5 (dp_total) and 4.0e-5
+  (flux), 1.6x and 2.5x.
+* 1e-9 (direct against iterative): measured 2.2e-11 (dp_total) and
+  2.1e-10 (flux, 4.8x); one bound for both, the iterative solver's
+  tolerance, so dp_total's is 45x its measured difference.
+* 2e-9 (2 ranks against 1): measured 1.9e-11 (dp_total) and 4.4e-10 (flux,
+  4.5x); one bound for both, so dp_total's is 105x (the two ranks' AMG
+  differs with the partition, and the difference is that of the solver
+  tolerance, not of the discretisation)."""
 import math
 import sys
 sys.path.insert(0, sys.argv[1])
