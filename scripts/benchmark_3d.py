@@ -21,6 +21,7 @@ import subprocess
 import sys
 import tempfile
 from script_help import answer_help  # noqa: E402
+from run_summary import set_overrides, timer_sections  # noqa: E402
 
 answer_help(__doc__, ["--levels", "--ranks", "--set", "--solvers"])
 
@@ -44,11 +45,7 @@ def listed(name, default):
 levels = [int(x) for x in listed("--levels", ["1", "2", "3"])]
 ranks = [int(x) for x in listed("--ranks", ["1", "2"])]
 solvers = listed("--solvers", ["iterative"])
-extra = {}
-for i, a in enumerate(sys.argv):
-    if a == "--set":
-        key, value = sys.argv[i + 1].split("=", 1)
-        extra[key] = value
+extra = set_overrides(sys.argv)
 work = tempfile.mkdtemp(prefix="permeate-3d-")
 # Hagen-Poiseuille: 8 mu U L / R^2 (water, U = 0.5 m/s, R = 0.5 um).
 length = float(extra.get("Geometry/Length", 4e-6))
@@ -56,8 +53,7 @@ dp_exact = 8 * 1e-3 * 0.5 * length / 0.5e-6**2
 
 
 def section(summary, name):
-    m = re.search(r"^\| " + re.escape(name) + r"\s*\|\s*\d+\s*\|\s*([0-9.e+-]+)s", summary, re.M)
-    return float(m.group(1)) if m else float("nan")
+    return timer_sections(summary).get(name, float("nan"))
 
 
 print("| solver | ranks | level | cells | DOFs | Krylov its | wall [s] | assembly [s] "

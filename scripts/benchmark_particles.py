@@ -44,6 +44,7 @@ root = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 sys.path.insert(0, os.path.join(root, "scripts"))
 from prm_overrides import apply_overrides  # noqa: E402
 from script_help import answer_help  # noqa: E402
+from run_summary import set_overrides, timer_sections  # noqa: E402
 
 answer_help(__doc__, ["--counts", "--np", "--repeat", "--sections", "--set",
                       "--steps"])
@@ -59,11 +60,7 @@ def arg(name, default):
 ranks, repeat = int(arg("--np", 1)), int(arg("--repeat", 1))
 window, start_steps = int(arg("--steps", 20)), 5
 counts = [int(c) for c in arg("--counts", "0,1,4,16,32").split(",")]
-extra = {}
-for i, a in enumerate(sys.argv):
-    if a == "--set":
-        key, value = sys.argv[i + 1].split("=", 1)
-        extra[key] = value
+extra = set_overrides(sys.argv)
 dt = 1.88e-8
 
 
@@ -108,14 +105,6 @@ def run(n, steps):
     return t, summary
 
 
-def sections(summary):
-    """TimerOutput rows of a run summary: name -> wall seconds."""
-    out = {}
-    for m in re.finditer(r"^\| (.+?)\s+\|\s+\d+ \|\s+([0-9.e+-]+)s \|", summary, re.M):
-        out[m.group(1)] = float(m.group(2))
-    return out
-
-
 # Rounds: every N in turn, so that a drift of the machine's speed falls on
 # all N of a round alike.
 step, first = {n: [] for n in counts}, {}
@@ -145,7 +134,7 @@ for n in counts:
     print(f"| {n} | {dofs} | {statistics.median(step[n]) * 1e3:.1f} | {ratio} | {1 + 0.1 * n:.1f} | "
           f"{(its(summary) - its(short_summary)) / window:.1f} | "
           f"{fb.group(1) if fb else '-'} |")
-    a, b = sections(short_summary), sections(summary)
+    a, b = timer_sections(short_summary), timer_sections(summary)
     breakdown[n] = {k: (b[k] - a.get(k, 0)) / window for k in b}
 
 if "--sections" in sys.argv:

@@ -22,6 +22,7 @@ import subprocess
 import sys
 import tempfile
 from script_help import answer_help  # noqa: E402
+from run_summary import set_overrides, timer_sections  # noqa: E402
 
 answer_help(__doc__, ["--np", "--repeat", "--set", "--steps"])
 
@@ -37,11 +38,7 @@ base = os.path.join(root, "parameters", "single-particle.prm")
 arg = lambda name, default: (int(sys.argv[sys.argv.index(name) + 1])
                              if name in sys.argv else default)
 ranks, repeat, steps = arg("--np", 1), arg("--repeat", 1), arg("--steps", 425)
-extra = {}
-for i, a in enumerate(sys.argv):
-    if a == "--set":
-        key, value = sys.argv[i + 1].split("=", 1)
-        extra[key] = value
+extra = set_overrides(sys.argv)
 work = tempfile.mkdtemp(prefix="permeate-passage-")
 
 

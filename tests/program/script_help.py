@@ -1,8 +1,8 @@
 """Every command in scripts/ answers -h / --help with its usage and exit 0,
 before it runs anything: a new user's first try must not start a study
 (clogging_statistics.py --help used to launch 15 runs). The libraries the
-scripts import (prm_overrides.py, script_help.py) are not commands. The
-scripts run with PERMEATE_BINARY pointing to a program that does not exist,
+scripts import (prm_overrides.py, run_summary.py, script_help.py) are not
+commands. The scripts run with PERMEATE_BINARY pointing to a program that does not exist,
 so a script that ran a scene instead of answering would fail, and with a
 timeout of 60 s. A script that lists its options refuses any other
 `--word' with exit 2, naming it (a misspelt option must not run the
@@ -15,7 +15,7 @@ sys.path.insert(0, sys.argv[1])
 from permeate_test import check_true, finish  # noqa: E402
 
 root = sys.argv[2]
-libraries = {"prm_overrides.py", "script_help.py"}
+libraries = {"prm_overrides.py", "run_summary.py", "script_help.py"}
 env = dict(os.environ, PERMEATE_BINARY="/nonexistent/permeate",
            MPLBACKEND="Agg")
 for path in sorted(glob.glob(os.path.join(root, "scripts", "*.py"))):
