@@ -22,7 +22,7 @@ import subprocess
 import sys
 import tempfile
 from script_help import answer_help  # noqa: E402
-from run_summary import set_overrides, timer_sections  # noqa: E402
+from run_summary import set_overrides  # noqa: E402
 
 answer_help(__doc__, ["--np", "--repeat", "--set", "--steps"])
 
